@@ -1,0 +1,1 @@
+"""The ``luxkit`` command line (typer). It calls only luxkit's public API."""

@@ -1,0 +1,558 @@
+"""The luminous intensity distribution model I(direction) in candela.
+
+One model for every format and photometric type. A :class:`Distribution`
+keeps
+
+- what the file stored: ``h_stored_deg`` (C or H angles), ``v_stored_deg``
+  (gamma or V angles) and ``values_stored`` (shape ``(n_h, n_v)``, the numbers
+  as written: candela before the multiplier for IES, cd/klm for EULUMDAT);
+- the ``symmetry`` that the stored angle set implies (see :data:`SYMMETRIES`);
+- the expansion of the stored values to the whole sphere (``h_deg``, ``v_deg``,
+  ``grid``), exact at every stored angle and its mirrors, zero where the file
+  has no data (a file whose gamma ends at 90 emits nothing above 90). Where
+  the data stop inside the sphere the boundary angle appears twice: once with
+  the data value, once with zero, so the model has a step there;
+- the factors that turn stored values into candela: ``candela_factor`` (the
+  IES candela multiplier; for EULUMDAT lamp flux/1000 times the conversion
+  factor), ``operating_factor`` (ballast factor, and the ballast-lamp factor of
+  LM-63-1986/1991 files; 1 when switched off) and ``scale`` (a user's lumen
+  override or tilt factor);
+- :class:`Metadata`: everything else the file says.
+
+The interpolation model is bilinear in (h, v) on the expanded grid, periodic in
+h (C across 0/360; H across +-180 for types A/B). Exactly at a pole every plane
+gives the span-weighted mean of the pole values, so the model is single-valued
+there. Angle conventions are in :mod:`luxkit.geometry`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from functools import cached_property
+
+import numpy as np
+
+from . import geometry
+from .errors import InputError, ParseWarning
+
+__all__ = ["Distribution", "Metadata", "LampSet", "Tilt", "LuminousOpening", "SYMMETRIES",
+           "expand"]
+
+#: Symmetry names, per photometric type.
+#:
+#: type C: ``"none"`` (0..360 stored), ``"rotational"`` (one plane), ``"quadrant"``
+#: (0..90), ``"bilateral-c0"`` (about the C0-C180 plane: 0..180 or 180..360
+#: stored), ``"bilateral-c90"`` (about the C90-C270 plane: 90..270 stored, or
+#: -90..90 meaning C270 -> C0 -> C90 as EULUMDAT Isym 3 stores it).
+#: types A and B: ``"none"`` (H -90..90 or wider), ``"lateral"`` (H 0..90,
+#: I(-H) = I(H)).
+SYMMETRIES = {
+    "C": ("none", "rotational", "quadrant", "bilateral-c0", "bilateral-c90"),
+    "B": ("none", "lateral"),
+    "A": ("none", "lateral"),
+}
+
+
+@dataclass(frozen=True)
+class LampSet:
+    """One lamp set. ``flux_lm`` is the total of the set (None for absolute photometry)."""
+
+    count: int
+    flux_lm: float | None
+    watts: float | None = None
+    lamp_type: str = ""
+    color: str = ""
+    cri: str = ""
+
+
+@dataclass(frozen=True, eq=False)
+class Tilt:
+    """LM-63 TILT data: candela factors against the luminaire's installed tilt.
+
+    Attributes
+    ----------
+    geometry : int
+        1 lamp vertical; 2 lamp horizontal along the C0-C180 axis; 3 lamp
+        horizontal along the C90-C270 axis.
+    angles_deg, factors : (n,) float
+        The tilt table.
+    source : str
+        ``"INCLUDE"`` or the path of the tilt file.
+    """
+
+    geometry: int
+    angles_deg: np.ndarray
+    factors: np.ndarray
+    source: str = "INCLUDE"
+
+    def factor(self, tilt_deg) -> np.ndarray:
+        """Multiplying factor at an installed tilt in degrees (linear, clamped).
+
+        A table that ends at or below 90 covers 90..180 by folding (as ies2rad).
+
+        >>> t = Tilt(1, np.array([0.0, 90.0]), np.array([1.0, 0.5]))
+        >>> float(t.factor(45.0)), float(t.factor(135.0))
+        (0.75, 0.75)
+        """
+        a = np.abs(np.asarray(tilt_deg, dtype=float))
+        if self.angles_deg[-1] <= 90.0:
+            a = np.where(a > 90.0, 180.0 - a, a)
+        return np.interp(a, self.angles_deg, self.factors)
+
+
+@dataclass(frozen=True)
+class LuminousOpening:
+    """The luminous opening (IES) or luminous area (EULUMDAT), in metres.
+
+    ``shape`` is one of ``point``, ``rectangular``, ``box`` (rectangular with
+    luminous sides), ``circular``, ``ellipse``, ``vertical cylinder``,
+    ``vertical ellipsoidal cylinder``, ``sphere``, ``ellipsoidal spheroid``,
+    ``horizontal cylinder along x``, ``horizontal ellipsoidal cylinder along x``,
+    ``horizontal cylinder along y``, ``horizontal ellipsoidal cylinder along y``,
+    ``vertical circle facing x``, ``vertical ellipse facing x``; ``length_m`` is
+    along x (C0-C180), ``width_m`` along y, ``height_m`` along z, all >= 0.
+    """
+
+    shape: str
+    length_m: float
+    width_m: float
+    height_m: float
+
+
+@dataclass(eq=False)
+class Metadata:
+    """Everything a file says besides the candela table.
+
+    Fields that a format does not have are None (or empty).
+    """
+
+    format: str  # "ies" or "ldt"
+    version: str  # e.g. "LM-63-2002", "LM-63-1986", "EULUMDAT"
+    source: str = "<string>"
+    encoding: str = "utf-8"
+    # IES
+    keywords: dict[str, str] = field(default_factory=dict)
+    keyword_lines: list[tuple[str, str]] = field(default_factory=list)
+    labels: list[str] = field(default_factory=list)
+    lamps: list[LampSet] = field(default_factory=list)
+    lumens_per_lamp: float | None = None
+    candela_multiplier: float = 1.0
+    ballast_factor: float = 1.0
+    ballast_lamp_factor: float = 1.0
+    file_generation_type: float | None = None
+    input_watts: float | None = None
+    units_type: int | None = None
+    opening: LuminousOpening | None = None
+    tilt: Tilt | None = None
+    tilt_spec: str = "NONE"
+    # EULUMDAT
+    company: str | None = None
+    ityp: int | None = None
+    isym: int | None = None
+    measurement_report: str | None = None
+    luminaire_name: str | None = None
+    luminaire_number: str | None = None
+    file_name: str | None = None
+    date_user: str | None = None
+    luminaire_dims_m: tuple[float, float, float] | None = None
+    luminous_heights_m: tuple[float, float, float, float] | None = None
+    dff_pct: float | None = None
+    lorl_pct: float | None = None
+    conversion_factor: float | None = None
+    measurement_tilt_deg: float | None = None
+    direct_ratios: tuple[float, ...] | None = None
+
+    @property
+    def manufacturer(self) -> str | None:
+        return self.keywords.get("MANUFAC") or self.company
+
+    @property
+    def luminaire(self) -> str | None:
+        return (self.keywords.get("LUMINAIRE") or self.luminaire_name
+                or self.keywords.get("LUMCAT") or None)
+
+
+# ---------------------------------------------------------------------------
+# expansion
+# ---------------------------------------------------------------------------
+
+def _fold_c(c: np.ndarray, symmetry: str, stored: np.ndarray) -> np.ndarray:
+    """Map C angles in [0, 360] into the stored range."""
+    if symmetry == "rotational":
+        return np.full_like(c, stored[0])
+    if symmetry == "quadrant":
+        f = np.mod(c, 180.0)
+        f = np.where(f > 90.0, 180.0 - f, f)
+        # 180 -> 0 via mod; 360 -> 0
+        return f
+    if symmetry == "bilateral-c0":
+        if stored[0] >= 180.0 - 1e-9:  # 180..360 stored
+            return np.where(c < 180.0, 360.0 - c, c)
+        return np.where(c > 180.0, 360.0 - c, c)
+    if symmetry == "bilateral-c90":
+        if stored[0] < 0.0:  # -90..90 stored (C270 -> C0 -> C90)
+            f = np.mod(c + 180.0, 360.0) - 180.0
+            f = np.where(f > 90.0, 180.0 - f, f)
+            return np.where(f < -90.0, -180.0 - f, f)
+        inside = (c >= 90.0) & (c <= 270.0)
+        return np.where(inside, c, np.mod(180.0 - c, 360.0))
+    # none: periodic
+    return np.mod(c, 360.0) if stored[-1] < 360.0 else c
+
+
+def _c_targets(symmetry: str, stored: np.ndarray) -> np.ndarray:
+    if symmetry == "rotational":
+        return np.array([0.0, 360.0])
+    if symmetry == "none":
+        c = np.mod(stored, 360.0)
+    else:
+        s = np.mod(stored, 360.0)
+        c = np.concatenate([s, np.mod(-s, 360.0), np.mod(180.0 - s, 360.0),
+                            np.mod(180.0 + s, 360.0)])
+        if symmetry == "bilateral-c0":
+            c = np.concatenate([s, np.mod(-s, 360.0)])
+        elif symmetry == "bilateral-c90":
+            c = np.concatenate([s, np.mod(180.0 - s, 360.0)])
+    c = np.unique(np.round(np.concatenate([c, [0.0, 360.0]]), 9))
+    return c
+
+
+def _interp_rows(x_query: np.ndarray, x: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """Linear interpolation of rows (n, m) at x_query (k,) along axis 0."""
+    if len(x) == 1:
+        return np.repeat(rows[:1], len(x_query), axis=0)
+    i = np.clip(np.searchsorted(x, x_query, side="left") - 1, 0, len(x) - 2)
+    dx = x[i + 1] - x[i]
+    t = np.where(dx > 0, (x_query - x[i]) / np.where(dx > 0, dx, 1.0), 0.0)
+    t = np.clip(t, 0.0, 1.0)[:, None]
+    return (1.0 - t) * rows[i] + t * rows[i + 1]
+
+
+def _pad(angles: np.ndarray, values: np.ndarray, lo: float, hi: float, axis: int):
+    """Extend a grid axis to [lo, hi] with zeros, doubling the data's edge angles."""
+    a = angles
+    v = values
+    if a[0] > lo + 1e-9:
+        zshape = list(v.shape)
+        zshape[axis] = 2
+        a = np.concatenate([[lo, a[0]], a])
+        v = np.concatenate([np.zeros(zshape), v], axis=axis)
+    if a[-1] < hi - 1e-9:
+        zshape = list(v.shape)
+        zshape[axis] = 2
+        a = np.concatenate([a, [a[-1], hi]])
+        v = np.concatenate([v, np.zeros(zshape)], axis=axis)
+    return a, v
+
+
+def expand(photometric_type: str, symmetry: str, h_stored: np.ndarray, v_stored: np.ndarray,
+           values: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Expand stored values to the whole sphere.
+
+    Returns
+    -------
+    h_deg : (n_h,) float
+        C in [0, 360] (type C) or H in [-180, 180] (types A, B), increasing;
+        an angle repeats where the data stop (the value steps to zero there).
+    v_deg : (n_v,) float
+        gamma in [0, 180] (type C) or V in [-90, 90] (types A, B).
+    grid : (n_h, n_v) float
+        Stored values (no factors applied) on that grid.
+
+    Examples
+    --------
+    >>> h, v, g = expand("C", "quadrant", np.array([0.0, 90.0]), np.array([0.0, 90.0]),
+    ...                  np.array([[1.0, 2.0], [3.0, 4.0]]))
+    >>> h.tolist(), v.tolist()
+    ([0.0, 90.0, 180.0, 270.0, 360.0], [0.0, 90.0, 90.0, 180.0])
+    >>> g[:, 1].tolist()
+    [2.0, 4.0, 2.0, 4.0, 2.0]
+    """
+    h_stored = np.asarray(h_stored, dtype=float)
+    v_stored = np.asarray(v_stored, dtype=float)
+    values = np.asarray(values, dtype=float).reshape(len(h_stored), len(v_stored))
+    if photometric_type == "C":
+        h = _c_targets(symmetry, h_stored)
+        folded = _fold_c(h, symmetry, h_stored)
+        if symmetry == "none" and h_stored[-1] < 360.0 - 1e-9:
+            # periodic closure: the 360 plane is the 0 plane
+            hs = np.concatenate([h_stored, [h_stored[0] + 360.0]])
+            vals = np.concatenate([values, values[:1]], axis=0)
+        elif symmetry == "none" and len(h_stored) > 1 and h_stored[0] <= 1e-9:
+            # 0 and 360 are one direction: one value (the mean if the file's differ;
+            # the reader warns about that)
+            hs, vals = h_stored, values.copy()
+            seam = 0.5 * (vals[0] + vals[-1])
+            vals[0] = vals[-1] = seam
+        else:
+            hs, vals = h_stored, values
+        grid = _interp_rows(folded, hs, vals)
+        v, grid = _pad(v_stored, grid, 0.0, 180.0, axis=1)
+        return h, v, grid
+    # types A and B
+    hs, vals = h_stored, values
+    if symmetry == "lateral":
+        keep = hs > 1e-9
+        hs = np.concatenate([-hs[keep][::-1], hs])
+        vals = np.concatenate([vals[keep][::-1], vals], axis=0)
+    vs = v_stored
+    if vs[0] >= -1e-9 and vs[-1] > 0:
+        # V 0..90 only: mirrored (the reader has warned)
+        keep = vs > 1e-9
+        vs = np.concatenate([-vs[keep][::-1], vs])
+        vals = np.concatenate([vals[:, keep][:, ::-1], vals], axis=1)
+    h, grid = _pad(hs, vals, -180.0, 180.0, axis=0)
+    v, grid = _pad(vs, grid, -90.0, 90.0, axis=1)
+    return h, v, grid
+
+
+def _bilinear(h_grid, v_grid, grid, h, v):
+    nh, nv = grid.shape
+    if nh == 1:
+        i = np.zeros(np.shape(h), dtype=np.intp)
+        t = np.zeros(np.shape(h))
+    else:
+        i = np.clip(np.searchsorted(h_grid, h, side="left") - 1, 0, nh - 2)
+        dh = h_grid[i + 1] - h_grid[i]
+        t = np.clip(np.where(dh > 0, (h - h_grid[i]) / np.where(dh > 0, dh, 1.0), 0.0), 0, 1)
+    j = np.clip(np.searchsorted(v_grid, v, side="left") - 1, 0, nv - 2)
+    dv = v_grid[j + 1] - v_grid[j]
+    u = np.clip(np.where(dv > 0, (v - v_grid[j]) / np.where(dv > 0, dv, 1.0), 0.0), 0, 1)
+    i1 = np.minimum(i + 1, nh - 1)
+    return ((1 - t) * ((1 - u) * grid[i, j] + u * grid[i, j + 1])
+            + t * ((1 - u) * grid[i1, j] + u * grid[i1, j + 1]))
+
+
+# ---------------------------------------------------------------------------
+# the model
+# ---------------------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class Distribution:
+    """A luminous intensity distribution, as read from a file or built by hand.
+
+    Parameters
+    ----------
+    photometric_type : {"C", "B", "A"}
+    symmetry : str
+        One of ``SYMMETRIES[photometric_type]``.
+    h_stored_deg : (n_h,) float
+        Horizontal angles as stored: C (type C) or H (types A, B), increasing.
+    v_stored_deg : (n_v,) float
+        Vertical angles as stored: gamma (type C) or V (types A, B), increasing.
+    values_stored : (n_h, n_v) float
+        The numbers of the file, one row per horizontal angle.
+    candela_factor : float
+        Stored value -> candela, always applied (IES candela multiplier;
+        EULUMDAT lamp flux / 1000 x conversion factor).
+    operating_factor : float
+        Ballast factor (x ballast-lamp factor for LM-63-1986/1991), applied by
+        default; see :meth:`with_ballast`.
+    scale : float
+        Further scaling (lumen override, tilt factor).
+    meta : Metadata
+    warnings : tuple of ParseWarning
+
+    Examples
+    --------
+    A rotationally symmetric Lambertian source of 100 cd on axis:
+
+    >>> g = np.arange(0.0, 91.0, 5.0)
+    >>> d = Distribution.from_arrays([0.0], g, 100 * np.cos(np.radians(g))[None, :])
+    >>> round(float(d.intensity(123.0, 60.0)), 6)
+    50.0
+    """
+
+    photometric_type: str
+    symmetry: str
+    h_stored_deg: np.ndarray
+    v_stored_deg: np.ndarray
+    values_stored: np.ndarray
+    candela_factor: float = 1.0
+    operating_factor: float = 1.0
+    scale: float = 1.0
+    meta: Metadata = field(default_factory=lambda: Metadata("ies", "LM-63-2002"))
+    warnings: tuple[ParseWarning, ...] = ()
+
+    def __post_init__(self):
+        if self.photometric_type not in SYMMETRIES:
+            raise InputError(f"photometric type must be 'A', 'B' or 'C', found "
+                             f"{self.photometric_type!r}")
+        if self.symmetry not in SYMMETRIES[self.photometric_type]:
+            raise InputError(f"symmetry for type {self.photometric_type} must be one of "
+                             f"{', '.join(SYMMETRIES[self.photometric_type])}; found "
+                             f"{self.symmetry!r}")
+        h = np.asarray(self.h_stored_deg, dtype=float)
+        v = np.asarray(self.v_stored_deg, dtype=float)
+        vals = np.asarray(self.values_stored, dtype=float)
+        if vals.shape != (len(h), len(v)):
+            raise InputError(f"values_stored must have shape ({len(h)}, {len(v)}), found "
+                             f"{vals.shape}")
+        object.__setattr__(self, "h_stored_deg", h)
+        object.__setattr__(self, "v_stored_deg", v)
+        object.__setattr__(self, "values_stored", vals)
+
+    # -- construction -----------------------------------------------------
+    @classmethod
+    def from_arrays(cls, h_deg, v_deg, candela, *, photometric_type: str = "C",
+                    symmetry: str | None = None, meta: Metadata | None = None) -> "Distribution":
+        """A distribution from angle lists and a candela table (n_h, n_v).
+
+        ``symmetry`` defaults to what the horizontal angles imply, as in IES.
+        """
+        h = np.atleast_1d(np.asarray(h_deg, dtype=float))
+        v = np.atleast_1d(np.asarray(v_deg, dtype=float))
+        if symmetry is None:
+            symmetry = infer_symmetry(photometric_type, h)
+        return cls(photometric_type, symmetry, h, v, np.asarray(candela, dtype=float),
+                   meta=meta or Metadata("ies", "LM-63-2002"))
+
+    # -- the expanded model -------------------------------------------------
+    @cached_property
+    def _expanded(self):
+        return expand(self.photometric_type, self.symmetry, self.h_stored_deg,
+                      self.v_stored_deg, self.values_stored)
+
+    @property
+    def h_deg(self) -> np.ndarray:
+        """Expanded horizontal angles: C in [0, 360] or H in [-180, 180]."""
+        return self._expanded[0]
+
+    @property
+    def v_deg(self) -> np.ndarray:
+        """Expanded vertical angles: gamma in [0, 180] or V in [-90, 90]."""
+        return self._expanded[1]
+
+    @property
+    def grid(self) -> np.ndarray:
+        """Expanded stored values (no factors), shape (len(h_deg), len(v_deg))."""
+        return self._expanded[2]
+
+    @property
+    def factor(self) -> float:
+        """Stored value -> operating candela: candela, operating and user factors."""
+        return self.candela_factor * self.operating_factor * self.scale
+
+    @cached_property
+    def intensity_cd(self) -> np.ndarray:
+        """Expanded grid in candela, shape (len(h_deg), len(v_deg))."""
+        return self.grid * self.factor
+
+    @property
+    def stored_cd(self) -> np.ndarray:
+        """Stored values in candela (all factors applied), shape (n_h, n_v)."""
+        return self.values_stored * self.factor
+
+    @property
+    def max_intensity_cd(self) -> float:
+        return float(self.values_stored.max() * self.factor) if self.values_stored.size else 0.0
+
+    @cached_property
+    def _pole_values(self):
+        h = self.h_deg
+        cd = self.intensity_cd
+        if len(h) == 1 or h[-1] == h[0]:
+            return cd[0, 0], cd[0, -1]
+        span = np.zeros(len(h))
+        dh = np.diff(h)
+        span[:-1] += dh / 2
+        span[1:] += dh / 2
+        w = span / span.sum()
+        return float(w @ cd[:, 0]), float(w @ cd[:, -1])
+
+    def intensity_native(self, h_deg, v_deg) -> np.ndarray:
+        """Intensity in cd at angles of the file's own photometric type, broadcast.
+
+        Type C: (C, gamma); types A/B: (H, V). Periodic in the horizontal angle.
+        """
+        h = np.asarray(h_deg, dtype=float)
+        v = np.asarray(v_deg, dtype=float)
+        h, v = np.broadcast_arrays(h, v)
+        if self.photometric_type == "C":
+            hq = np.mod(h, 360.0)
+            v_lo, v_hi = 0.0, 180.0
+        else:
+            hq = np.mod(h + 180.0, 360.0) - 180.0
+            v_lo, v_hi = -90.0, 90.0
+        out = _bilinear(self.h_deg, self.v_deg, self.intensity_cd, hq, v)
+        out = np.where((v < v_lo) | (v > v_hi), np.nan, out)
+        lo, hi = self._pole_values
+        out = np.where(v == v_lo, lo, np.where(v == v_hi, hi, out))
+        return out
+
+    def intensity_at(self, directions) -> np.ndarray:
+        """Intensity in cd towards unit (or any non-zero) vectors (..., 3) of the luminaire frame."""
+        h, v = geometry.angles_from_direction(self.photometric_type, directions)
+        return self.intensity_native(h, v)
+
+    def intensity(self, c_deg, gamma_deg) -> np.ndarray:
+        """Intensity in cd in the type C direction (C, gamma), for any photometric type.
+
+        >>> d = Distribution.from_arrays([0.0], [0.0, 180.0], [[10.0, 10.0]])
+        >>> float(d.intensity(42.0, 77.0))
+        10.0
+        """
+        if self.photometric_type == "C":
+            return self.intensity_native(c_deg, gamma_deg)
+        return self.intensity_at(geometry.direction_from_c_gamma(c_deg, gamma_deg))
+
+    # -- scaling --------------------------------------------------------------
+    @property
+    def is_absolute(self) -> bool:
+        """True for absolute photometry (no rated lamp flux)."""
+        return self.lamp_flux_lm is None
+
+    @property
+    def lamp_flux_lm(self) -> float | None:
+        """Rated lamp flux the values are relative to (first lamp set), None if absolute."""
+        if not self.meta.lamps:
+            return None
+        return self.meta.lamps[0].flux_lm
+
+    def with_ballast(self, apply: bool = True) -> "Distribution":
+        """The same distribution with the ballast factor(s) applied or not."""
+        f = self.meta.ballast_factor * self.meta.ballast_lamp_factor if apply else 1.0
+        return self._derived(operating_factor=f)
+
+    def with_scale(self, scale: float) -> "Distribution":
+        """The same distribution with every candela multiplied by ``scale`` (replaces any earlier)."""
+        s = float(scale)
+        if not np.isfinite(s) or s < 0:
+            raise InputError(f"scale must be a finite number >= 0, found {scale!r}")
+        return self._derived(scale=s)
+
+    def _derived(self, **changes) -> "Distribution":
+        new = replace(self, **changes)
+        # the expansion does not depend on the factors: share it
+        if "_expanded" in self.__dict__:
+            new.__dict__["_expanded"] = self.__dict__["_expanded"]
+        return new
+
+
+def infer_symmetry(photometric_type: str, h_deg: np.ndarray) -> str:
+    """The symmetry implied by a stored horizontal angle set (IES rules).
+
+    >>> infer_symmetry("C", np.array([0.0, 45.0, 90.0]))
+    'quadrant'
+    >>> infer_symmetry("C", np.array([90.0, 180.0, 270.0]))
+    'bilateral-c90'
+    """
+    h = np.asarray(h_deg, dtype=float)
+    first, last = float(h[0]), float(h[-1])
+    if photometric_type == "C":
+        if len(h) == 1:
+            return "rotational"
+        if abs(first) < 1e-6 and abs(last - 90.0) < 1e-6:
+            return "quadrant"
+        if abs(first) < 1e-6 and abs(last - 180.0) < 1e-6:
+            return "bilateral-c0"
+        if abs(first - 180.0) < 1e-6 and abs(last - 360.0) < 1e-6:
+            return "bilateral-c0"
+        if abs(first - 90.0) < 1e-6 and abs(last - 270.0) < 1e-6:
+            return "bilateral-c90"
+        if abs(first + 90.0) < 1e-6 and abs(last - 90.0) < 1e-6:
+            return "bilateral-c90"
+        return "none"
+    if abs(first) < 1e-6 and last > 0:
+        return "lateral"
+    return "none"

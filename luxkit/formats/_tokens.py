@@ -1,0 +1,296 @@
+"""The one token reader every file format shares.
+
+It decodes the bytes, splits the text into lines (CR, LF, CRLF and mixtures),
+and hands the parsers two kinds of access:
+
+- positional lines (:meth:`TextReader.next_line`, :meth:`TextReader.line_number`),
+  as EULUMDAT and the IES header need;
+- a free-format stream of numbers (:meth:`TextReader.numbers`) that ignores line
+  structure, as the IES data block needs. Separators are whitespace and, unless
+  ``decimal_comma`` is set, commas.
+
+Only this module builds :class:`~luxkit.errors.ParseError`: it knows the file,
+line, column and raw text of every token, so parsers never compute positions.
+The number stream is fast: it splits the remaining text once with ``str.split``
+and converts slices of tokens with numpy; positions are computed only when an
+error has to be reported.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import ParseError, ParseWarning
+
+_LINE_SPLIT = re.compile(r"\r\n|\r|\n")
+_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\Z")
+_TOKEN = re.compile(r"[^\s,]+")
+_TOKEN_NO_COMMA = re.compile(r"\S+")
+
+
+def decode(data: bytes) -> tuple[str, str]:
+    """Decode file bytes to text: UTF-8 (BOM stripped), else Windows-1252/Latin-1.
+
+    Returns
+    -------
+    text : str
+    encoding : str
+        ``"utf-8"``, ``"utf-8-sig"``, ``"cp1252"`` or ``"latin-1"``.
+
+    Examples
+    --------
+    >>> decode(b"\\xef\\xbb\\xbfABC")
+    ('ABC', 'utf-8-sig')
+    >>> decode("Leuchte \\u00c4".encode("cp1252"))[1]
+    'cp1252'
+    """
+    if data.startswith(b"\xef\xbb\xbf"):
+        try:
+            return data[3:].decode("utf-8"), "utf-8-sig"
+        except UnicodeDecodeError:
+            data = data[3:]
+    try:
+        return data.decode("utf-8"), "utf-8"
+    except UnicodeDecodeError:
+        pass
+    try:
+        return data.decode("cp1252"), "cp1252"
+    except UnicodeDecodeError:
+        return data.decode("latin-1"), "latin-1"
+
+
+def parse_number(token: str) -> float | None:
+    """A float from one token (``2228.``, ``.5``, ``1E+03``), or None if it is not one.
+
+    ``nan``, ``inf`` and other words are not numbers in photometric files.
+
+    >>> parse_number("2228."), parse_number(".5"), parse_number("abc")
+    (2228.0, 0.5, None)
+    """
+    if _NUMBER.match(token):
+        return float(token)
+    return None
+
+
+class TextReader:
+    """Cursor over the lines of one text, positional and free-format.
+
+    Parameters
+    ----------
+    text : str
+        The decoded text.
+    source : str
+        Name used in error messages (usually the file name).
+    decimal_comma : bool
+        If True, a comma inside a number is a decimal point (EULUMDAT);
+        otherwise commas separate values (IES).
+    strict : bool
+        Strict readers raise on anything irregular; lenient ones call
+        :meth:`warn` and go on.
+    """
+
+    def __init__(self, text: str, source: str = "<string>", *, decimal_comma: bool = False,
+                 strict: bool = True):
+        # A Ctrl-Z (DOS end-of-file) and anything after it is a trailer, not data.
+        cut = text.find("\x1a")
+        if cut >= 0:
+            text = text[:cut]
+        self.source = source
+        self.lines: list[str] = _LINE_SPLIT.split(text)
+        if self.lines and self.lines[-1] == "":
+            self.lines.pop()
+        self.pos = 0  # index of the next unread line
+        self.decimal_comma = decimal_comma
+        self.strict = strict
+        self.warnings: list[ParseWarning] = []
+        self._stream: _NumberStream | None = None
+
+    # -- errors and warnings ---------------------------------------------
+    def error(self, message: str, line_index: int | None = None, column: int = 1) -> ParseError:
+        """A ParseError at 0-based ``line_index`` (default: the last line read)."""
+        if line_index is None:
+            line_index = max(self.pos - 1, 0)
+        if line_index >= len(self.lines):
+            # end of file: point just past the last character
+            line_index = len(self.lines) - 1
+            if line_index < 0:
+                return ParseError(message, self.source, 1, 1, "")
+            column = len(self.lines[line_index]) + 1
+        text = self.lines[line_index]
+        return ParseError(message, self.source, line_index + 1, column, text)
+
+    def warn(self, message: str, line_index: int | None = None, column: int = 1) -> None:
+        """Record a visible warning (a repair in lenient mode, or a notice)."""
+        if line_index is None:
+            self.warnings.append(ParseWarning(message, self.source))
+        else:
+            self.warnings.append(ParseWarning(message, self.source, line_index + 1, column))
+
+    def problem(self, message: str, line_index: int | None = None, column: int = 1,
+                repair: str = "") -> None:
+        """Raise in strict mode; in lenient mode record ``message; repair`` and go on."""
+        if self.strict:
+            raise self.error(message, line_index, column)
+        self.warn(f"{message}; {repair}" if repair else message, line_index, column)
+
+    # -- positional access -------------------------------------------------
+    @property
+    def at_end(self) -> bool:
+        return self.pos >= len(self.lines)
+
+    def next_line(self, what: str) -> str:
+        """The next whole line (without its line end); error names ``what`` at EOF."""
+        if self.pos >= len(self.lines):
+            raise self.error(f"expected {what}, found end of file", len(self.lines))
+        line = self.lines[self.pos]
+        self.pos += 1
+        return line
+
+    def line_number(self, what: str, *, integer: bool = False, default: float | None = None) -> float:
+        """Read the next line as one number (EULUMDAT positional fields).
+
+        A blank line gives ``default`` if one is given (with a warning in lenient
+        mode only), otherwise an error.
+        """
+        index = self.pos
+        line = self.next_line(what)
+        token = line.strip()
+        if self.decimal_comma:
+            token = token.replace(",", ".")
+        value = parse_number(token)
+        if value is None:
+            # a number followed by a unit or comment text: take the leading number
+            first = token.split()[0] if token.split() else ""
+            lead = parse_number(first)
+            col = len(line) - len(line.lstrip()) + 1
+            if lead is not None and not self.strict:
+                self.warn(f"expected {what} alone on the line, found {token!r}; "
+                          f"read {first!r}", index, col)
+                value = lead
+            elif token == "" and default is not None and not self.strict:
+                self.warn(f"expected {what}, found a blank line; used {default:g}", index, col)
+                value = default
+            else:
+                found = "a blank line" if token == "" else repr(token)
+                raise self.error(f"expected {what} (a number), found {found}", index, col)
+        if integer:
+            if value != round(value):
+                col = len(line) - len(line.lstrip()) + 1
+                self.problem(f"expected {what} (a whole number), found {token!r}", index, col,
+                             f"rounded to {round(value)}")
+            value = float(round(value))
+        return value
+
+    # -- free-format numbers ----------------------------------------------
+    def numbers(self, count: int, what: str) -> np.ndarray:
+        """The next ``count`` numbers of the free-format stream, as float64.
+
+        The stream starts at the first unread line when first used; after that,
+        positional access is no longer possible.
+        """
+        if self._stream is None:
+            self._stream = _NumberStream(self, self.pos)
+        return self._stream.take(count, what)
+
+    def number(self, what: str) -> float:
+        return float(self.numbers(1, what)[0])
+
+    def trailing_tokens(self) -> list[str]:
+        """Tokens left in the stream after the last read number."""
+        if self._stream is None:
+            self._stream = _NumberStream(self, self.pos)
+        return self._stream.rest()
+
+    def stream_position(self) -> tuple[int, int]:
+        """0-based (line index, column) of the next unread stream token."""
+        if self._stream is None:
+            return self.pos, 1
+        return self._stream.position(self._stream.cursor)
+
+
+class _NumberStream:
+    """Tokens of the text from one line on, converted to floats in slices."""
+
+    def __init__(self, reader: TextReader, start_line: int):
+        self.reader = reader
+        self.start_line = start_line
+        block = "\n".join(reader.lines[start_line:])
+        if reader.decimal_comma:
+            block = block.replace(",", ".")
+        else:
+            block = block.replace(",", " ")
+        self.tokens = block.split()
+        # numpy (like float()) accepts '1_000'; photometric numbers never hold '_'
+        self.suspicious = "_" in block
+        self.cursor = 0
+        self._positions: list[tuple[int, int]] | None = None
+
+    def position(self, k: int) -> tuple[int, int]:
+        """0-based line index and 1-based column of token ``k`` (EOF if past the end)."""
+        if self._positions is None:
+            pattern = _TOKEN_NO_COMMA if self.reader.decimal_comma else _TOKEN
+            pos = []
+            for i in range(self.start_line, len(self.reader.lines)):
+                for m in pattern.finditer(self.reader.lines[i]):
+                    pos.append((i, m.start() + 1))
+            self._positions = pos
+        if k < len(self._positions):
+            return self._positions[k]
+        return len(self.reader.lines), 1
+
+    def take(self, count: int, what: str) -> np.ndarray:
+        count = int(count)
+        start, stop = self.cursor, self.cursor + count
+        chunk = self.tokens[start:stop]
+        if len(chunk) < count:
+            # report where the data ran out, and how many were found
+            found = len(chunk)
+            bad = self._first_bad(chunk)
+            if bad is not None:
+                raise self._bad_token(start + bad, what)
+            line, _ = self.position(len(self.tokens))
+            raise self.reader.error(
+                f"expected {count} {what}, found {found} before the end of file", line)
+        try:
+            values = np.array(chunk, dtype=np.float64)
+            ok = bool(np.isfinite(values).all())
+        except ValueError:
+            ok = False
+        if not ok or self.suspicious:
+            bad = self._first_bad(chunk)
+            if bad is not None:
+                raise self._bad_token(start + bad, what)
+            values = np.array(chunk, dtype=np.float64)
+        self.cursor = stop
+        return values
+
+    def _first_bad(self, chunk: list[str]) -> int | None:
+        for i, t in enumerate(chunk):
+            if parse_number(t) is None:
+                return i
+        return None
+
+    def _bad_token(self, k: int, what: str) -> ParseError:
+        line, col = self.position(k)
+        return self.reader.error(f"expected {what} (numbers), found {self.tokens[k]!r}", line, col)
+
+    def rest(self) -> list[str]:
+        return self.tokens[self.cursor:]
+
+
+def read_bytes(path: str | Path) -> bytes:
+    """The bytes of ``path``; a missing file is an InputError, not an OSError."""
+    from ..errors import InputError
+
+    p = Path(path)
+    try:
+        return p.read_bytes()
+    except FileNotFoundError:
+        raise InputError(f"{p}: no such file") from None
+    except IsADirectoryError:
+        raise InputError(f"{p}: is a directory, expected a photometric file") from None
+    except OSError as exc:
+        raise InputError(f"{p}: cannot read ({exc.strerror})") from None
