@@ -85,3 +85,9 @@ def _clean(obj):
 
 def stderr_is_tty() -> bool:
     return sys.stderr.isatty()
+
+
+@app.callback()
+def _root() -> None:
+    """Goniometric luminaire toolkit: read IES/EULUMDAT files, compute photometric
+    quantities, convert units and files, and compute illuminance on meshes."""

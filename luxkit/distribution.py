@@ -449,16 +449,27 @@ class Distribution:
 
     @cached_property
     def _pole_values(self):
+        """Span-weighted mean of the pole values over the planes that hold data."""
         h = self.h_deg
         cd = self.intensity_cd
         if len(h) == 1 or h[-1] == h[0]:
             return cd[0, 0], cd[0, -1]
-        span = np.zeros(len(h))
-        dh = np.diff(h)
+        if self.photometric_type == "C":
+            lo, hi = h[0], h[-1]
+        else:
+            hs = self.h_stored_deg
+            lo = -hs[-1] if self.symmetry == "lateral" else hs[0]
+            hi = hs[-1]
+        inside = (h >= lo - 1e-9) & (h <= hi + 1e-9)
+        hh, cc = h[inside], cd[inside]
+        if len(hh) == 1 or hh[-1] == hh[0]:
+            return float(cc[0, 0]), float(cc[0, -1])
+        span = np.zeros(len(hh))
+        dh = np.diff(hh)
         span[:-1] += dh / 2
         span[1:] += dh / 2
         w = span / span.sum()
-        return float(w @ cd[:, 0]), float(w @ cd[:, -1])
+        return float(w @ cc[:, 0]), float(w @ cc[:, -1])
 
     def intensity_native(self, h_deg, v_deg) -> np.ndarray:
         """Intensity in cd at angles of the file's own photometric type, broadcast.

@@ -71,7 +71,9 @@ def parse_number(token: str) -> float | None:
     (2228.0, 0.5, None)
     """
     if _NUMBER.match(token):
-        return float(token)
+        value = float(token)
+        # '1e999' overflows to inf: not a number a photometric file can mean
+        return value if np.isfinite(value) else None
     return None
 
 

@@ -1,0 +1,161 @@
+"""``luxkit info FILE``: what a photometric file holds and what it implies."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+import luxkit
+from cli._app import command, print_json
+
+
+def info_dict(dist: luxkit.Distribution) -> dict:
+    """The JSON object of ``luxkit info --json``."""
+    m = dist.meta
+    lamps = [
+        {"count": lp.count, "flux_lm": lp.flux_lm, "watts": lp.watts, "type": lp.lamp_type,
+         "color": lp.color, "cri": lp.cri}
+        for lp in m.lamps
+    ]
+    opening = None
+    if m.opening is not None:
+        opening = {"shape": m.opening.shape, "length_m": m.opening.length_m,
+                   "width_m": m.opening.width_m, "height_m": m.opening.height_m}
+    out = {
+        "file": m.source,
+        "format": m.format,
+        "version": m.version,
+        "manufacturer": m.manufacturer,
+        "luminaire": m.luminaire,
+        "photometric_type": dist.photometric_type,
+        "symmetry": dist.symmetry,
+        "n_c": int(len(dist.h_stored_deg)),
+        "n_gamma": int(len(dist.v_stored_deg)),
+        "horizontal_angles_deg": [float(dist.h_stored_deg[0]), float(dist.h_stored_deg[-1])],
+        "vertical_angles_deg": [float(dist.v_stored_deg[0]), float(dist.v_stored_deg[-1])],
+        "max_intensity_cd": dist.max_intensity_cd,
+        "lamp_flux_lm": dist.lamp_flux_lm,
+        "absolute_photometry": dist.is_absolute,
+        "lamps": lamps,
+        "candela_multiplier": m.candela_multiplier if m.format == "ies" else None,
+        "ballast_factor": m.ballast_factor if m.format == "ies" else None,
+        "ballast_lamp_factor": m.ballast_lamp_factor if m.format == "ies" else None,
+        "file_generation_type": m.file_generation_type,
+        "input_watts": m.input_watts if m.format == "ies" else (
+            m.lamps[0].watts if m.lamps else None),
+        "luminous_opening": opening,
+        "tilt": m.tilt_spec if m.format == "ies" else None,
+        "declared_lor": (m.lorl_pct / 100.0) if m.lorl_pct is not None else None,
+        "declared_dff": (m.dff_pct / 100.0) if m.dff_pct is not None else None,
+        "keywords": dict(m.keywords),
+        "warnings": [str(w) for w in dist.warnings],
+    }
+    if m.format == "ldt":
+        out["ldt"] = {
+            "company": m.company, "ityp": m.ityp, "isym": m.isym,
+            "measurement_report": m.measurement_report, "luminaire_name": m.luminaire_name,
+            "luminaire_number": m.luminaire_number, "file_name": m.file_name,
+            "date_user": m.date_user, "luminaire_dims_m": m.luminaire_dims_m,
+            "luminous_heights_m": m.luminous_heights_m, "conversion_factor": m.conversion_factor,
+            "measurement_tilt_deg": m.measurement_tilt_deg, "direct_ratios": m.direct_ratios,
+        }
+    out.update(_metrics(dist))
+    return out
+
+
+def _metrics(dist) -> dict:
+    try:
+        from luxkit import photometry
+    except ImportError:  # pragma: no cover - photometry lands with issue 3
+        return {}
+    return photometry.summary(dist)
+
+
+@command("info")
+def info(
+    file: Annotated[Path, typer.Argument(help="An IES (.ies) or EULUMDAT (.ldt) file.")],
+    json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    lenient: Annotated[bool, typer.Option("--lenient",
+                                          help="Read what can be read; list each repair.")] = False,
+    lumens: Annotated[Optional[float], typer.Option(
+        "--lumens", help="Rescale to this luminaire flux (lm) before computing.")] = None,
+) -> None:
+    """Show what a photometric file holds: format, lamps, angles, symmetry, metrics."""
+    dist = luxkit.read(file, strict=not lenient)
+    if lumens is not None:
+        from luxkit import photometry
+
+        dist = photometry.rescale(dist, luminaire_flux_lm=lumens)
+    data = info_dict(dist)
+    if json:
+        print_json(data)
+        return
+    _print_human(data)
+
+
+def _fmt(x, unit: str = "", digits: int = 4) -> str:
+    if x is None:
+        return "-"
+    if isinstance(x, float):
+        text = f"{x:.0f}" if abs(x) >= 10 ** digits else f"{x:.{digits}g}"
+        return f"{text}{(' ' + unit) if unit else ''}"
+    return f"{x}{(' ' + unit) if unit else ''}"
+
+
+def _print_human(d: dict) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    console = Console(highlight=False)
+    t = Table(show_header=False, box=None, pad_edge=False)
+    t.add_column(style="bold")
+    t.add_column()
+    lamps = ", ".join(
+        f"{lp['count']} x {lp['type'] or 'lamp'}"
+        + (f", {lp['flux_lm']:g} lm" if lp["flux_lm"] is not None else ", absolute")
+        + (f", {lp['watts']:g} W" if lp["watts"] else "")
+        for lp in d["lamps"]) or "-"
+    rows = [
+        ("file", d["file"]),
+        ("format", f"{d['format'].upper()} {d['version']}"),
+        ("manufacturer", d["manufacturer"] or "-"),
+        ("luminaire", d["luminaire"] or "-"),
+        ("lamps", lamps),
+        ("photometry", f"type {d['photometric_type']}, "
+                       + ("absolute" if d["absolute_photometry"] else "relative")),
+        ("symmetry", d["symmetry"]),
+        ("angles", f"{d['n_c']} horizontal ({_fmt(d['horizontal_angles_deg'][0])}.."
+                   f"{_fmt(d['horizontal_angles_deg'][1])} deg), {d['n_gamma']} vertical "
+                   f"({_fmt(d['vertical_angles_deg'][0])}..{_fmt(d['vertical_angles_deg'][1])} deg)"),
+        ("max intensity", _fmt(d["max_intensity_cd"], "cd")),
+        ("lamp flux", _fmt(d["lamp_flux_lm"], "lm")),
+    ]
+    op = d["luminous_opening"]
+    if op:
+        rows.append(("luminous opening", f"{op['shape']}, {op['length_m']:.3g} x "
+                                         f"{op['width_m']:.3g} x {op['height_m']:.3g} m"))
+    if d.get("declared_lor") is not None:
+        rows.append(("declared LOR", f"{100 * d['declared_lor']:.1f} %"))
+    if d.get("tilt") and d["tilt"] != "NONE":
+        rows.append(("tilt", d["tilt"]))
+    metric_rows = [
+        ("total flux", _fmt(d.get("total_flux_lm"), "lm")),
+        ("LOR / DLOR / ULOR", " / ".join(
+            "-" if d.get(k) is None else f"{100 * d[k]:.1f} %" for k in ("lor", "dlor", "ulor"))),
+        ("beam / field angle", f"{_fmt(d.get('beam_angle_deg'), 'deg')} / "
+                               f"{_fmt(d.get('field_angle_deg'), 'deg')} (IES, C0-C180)"),
+        ("CIE flux code", d.get("cie_flux_code") or "-"),
+        ("BUG rating", d.get("bug_rating") or "-"),
+        ("efficacy", _fmt(d.get("efficacy_lm_per_w"), "lm/W")),
+    ]
+    if "total_flux_lm" in d:
+        rows += metric_rows
+    for k, v in rows:
+        t.add_row(k, str(v))
+    console.print(t)
+    if d["warnings"]:
+        console.print(f"[yellow]{len(d['warnings'])} warning(s):[/yellow]")
+        for w in d["warnings"]:
+            console.print(f"  {w}", markup=False)

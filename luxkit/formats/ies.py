@@ -1,0 +1,449 @@
+"""IES LM-63 reader: 1986 (no header line), 1991, 1995, 2002 and 2019.
+
+Layout (standards.md section 1)::
+
+    <version line>          absent in LM-63-1986
+    <keyword/label lines>   [KEYWORD] value, [MORE] continues the previous keyword
+    TILT=NONE | INCLUDE | <file>
+    [tilt block]            geometry, n, n angles, n factors (INCLUDE or the file)
+    10 numbers              lamps, lm/lamp, multiplier, nV, nH, type, units, w, l, h
+    3 numbers               ballast factor, 2nd value (see below), input watts
+    nV vertical angles, nH horizontal angles, nH x nV candela values
+
+From the TILT line on the file is free format: values are separated by
+whitespace and/or commas and may wrap anywhere. The second value of the
+3-number line is the ballast-lamp photometric factor in 1986/1991 (applied
+with the ballast factor), "future use" in 1995/2002 (ignored, must be 1) and
+the file-generation type in 2019 (never a factor).
+
+Example
+-------
+>>> text = '''IESNA:LM-63-2002
+... [TEST] demo
+... [MANUFAC] ACME
+... TILT=NONE
+... 1 1000 1 3 1 1 2 0 0 0
+... 1 1 10
+... 0 45 90
+... 0
+... 100 70.7 0'''
+>>> d = parse_ies(text)
+>>> d.meta.version, d.symmetry, float(d.intensity(33.0, 45.0))
+('LM-63-2002', 'rotational', 70.7)
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from ..distribution import Distribution, LampSet, LuminousOpening, Metadata, Tilt, infer_symmetry
+from ._tokens import TextReader, decode
+
+__all__ = ["parse_ies", "VERSIONS"]
+
+#: Versions luxkit reads, by the year in the header line.
+VERSIONS = {"1986": "LM-63-1986", "1991": "LM-63-1991", "1995": "LM-63-1995",
+            "2002": "LM-63-2002", "2019": "LM-63-2019"}
+
+_HEADER = re.compile(r"^\s*IES(?:NA)?\s*[:\s]?\s*(?:LM\s*-?\s*63\s*-?\s*)?(\d{2,4})\s*$", re.I)
+_KEYWORD = re.compile(r"^\s*\[([^\]]*)\]\s?(.*)$")
+_TILT = re.compile(r"^\s*TILT\s*=\s*(.*?)\s*$", re.I)
+_FEET_M = 0.3048
+_TYPES = {1: "C", 2: "B", 3: "A"}
+
+
+def _version(first_line: str) -> str | None:
+    m = _HEADER.match(first_line.lstrip("\ufeff"))
+    if not m:
+        return None
+    year = m.group(1)
+    year = {"86": "1986", "91": "1991", "95": "1995", "02": "2002", "19": "2019"}.get(year, year)
+    return year
+
+
+def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
+              base_dir: str | Path | None = None, encoding: str = "utf-8") -> Distribution:
+    """Parse the text of an IES LM-63 file.
+
+    Parameters
+    ----------
+    text : str
+        The whole file (any line ends).
+    source : str
+        Name for messages.
+    strict : bool
+        Raise ParseError on anything irregular (default); lenient mode reads on
+        and records each repair in ``Distribution.warnings``.
+    base_dir : path, optional
+        Folder where a ``TILT=<file>`` is looked up (default: the current folder).
+
+    Returns
+    -------
+    Distribution
+    """
+    r = TextReader(text.lstrip("\ufeff"), source, strict=strict)
+    if r.at_end or not any(line.strip() for line in r.lines):
+        raise r.error("expected an IES LM-63 file, found an empty file", 0)
+    meta = Metadata("ies", "", source=source, encoding=encoding)
+
+    # -- version line ------------------------------------------------------
+    first = r.lines[0]
+    year = _version(first)
+    if year is None:
+        year = "1986"
+    else:
+        r.next_line("the version line")
+        if year not in VERSIONS:
+            r.problem(f"expected a version of LM-63-1986/1991/1995/2002/2019, found "
+                      f"{first.strip()!r}", 0, 1, "read as LM-63-2002")
+            year = "2002"
+    meta.version = VERSIONS[year]
+
+    # -- keywords and labels up to TILT= -----------------------------------
+    tilt_spec = None
+    last_key = None
+    while not r.at_end:
+        index = r.pos
+        line = r.next_line("a TILT= line")
+        m = _TILT.match(line)
+        if m:
+            tilt_spec = m.group(1)
+            tilt_index = index
+            break
+        if year == "1986":
+            meta.labels.append(line.rstrip())
+            continue
+        km = _KEYWORD.match(line)
+        if km:
+            key = km.group(1).strip().upper()
+            value = km.group(2).strip()
+            if key == "MORE":
+                if last_key is None:
+                    r.problem("expected [MORE] after a keyword line, found it first", index, 1,
+                              "kept as a label")
+                    meta.labels.append(value)
+                    continue
+                meta.keywords[last_key] += "\n" + value
+                k, v = meta.keyword_lines[-1]
+                meta.keyword_lines[-1] = (k, v + "\n" + value)
+                continue
+            if not key:
+                r.problem("expected a keyword name inside [ ], found '[]'", index, 1,
+                          "kept as a label")
+                meta.labels.append(line.rstrip())
+                continue
+            meta.keyword_lines.append((key, value))
+            if key in meta.keywords:
+                meta.keywords[key] += "\n" + value
+            else:
+                meta.keywords[key] = value
+            last_key = key
+        elif line.strip():
+            meta.labels.append(line.rstrip())
+            r.warn(f"expected a [KEYWORD] line in an {meta.version} header, found "
+                   f"{line.strip()[:40]!r}; kept as descriptive text", index, 1)
+    if tilt_spec is None:
+        raise r.error("expected a TILT= line (TILT=NONE, TILT=INCLUDE or TILT=<file>), "
+                      "found end of file", len(r.lines))
+    meta.tilt_spec = tilt_spec
+
+    # -- TILT ------------------------------------------------------------------
+    spec = tilt_spec.upper()
+    if spec == "INCLUDE":
+        meta.tilt = _read_tilt(r, "INCLUDE")
+    elif spec == "NONE":
+        pass
+    elif spec == "":
+        r.problem("expected NONE, INCLUDE or a file name after TILT=, found nothing",
+                  tilt_index, len(r.lines[tilt_index]) + 1, "read as TILT=NONE")
+    else:
+        if year == "2019":
+            r.problem(f"expected TILT=NONE or TILT=INCLUDE (LM-63-2019 has no tilt files), "
+                      f"found TILT={tilt_spec}", tilt_index, 1, "read the tilt file anyway")
+        meta.tilt = _read_tilt_file(r, tilt_spec, tilt_index, base_dir)
+
+    # -- the two number lines ---------------------------------------------
+    line10 = r.numbers(10, "values of the lamp line (lamps, lm/lamp, multiplier, nV, nH, "
+                           "type, units, width, length, height)")
+    n_lamps = _whole(r, line10[0], "the number of lamps", low=0)
+    lumens_per_lamp = float(line10[1])
+    multiplier = float(line10[2])
+    n_v = _whole(r, line10[3], "the number of vertical angles", low=1)
+    n_h = _whole(r, line10[4], "the number of horizontal angles", low=1)
+    ptype_code = _whole(r, line10[5], "the photometric type (1, 2 or 3)", low=1, high=3)
+    units = _whole(r, line10[6], "the units type (1 feet, 2 metres)", low=1, high=2)
+    width, length, height = (float(x) for x in line10[7:10])
+    line11 = r.numbers(3, "values of the ballast line (ballast factor, "
+                          + ("ballast-lamp factor" if year in ("1986", "1991") else
+                             "file-generation type" if year == "2019" else "future use")
+                          + ", input watts)")
+    ballast_factor, second, watts = (float(x) for x in line11)
+
+    if multiplier <= 0:
+        r.problem(f"expected a candela multiplier > 0, found {multiplier:g}",
+                  *r.stream_position(), repair="used it as it is")
+    if ballast_factor <= 0:
+        r.problem(f"expected a ballast factor > 0, found {ballast_factor:g}",
+                  *r.stream_position(), repair="used 1")
+        ballast_factor = 1.0 if ballast_factor <= 0 else ballast_factor
+
+    meta.candela_multiplier = multiplier
+    meta.ballast_factor = ballast_factor
+    meta.input_watts = watts if watts > 0 else None
+    meta.units_type = units
+    meta.lumens_per_lamp = lumens_per_lamp
+    if year in ("1986", "1991"):
+        meta.ballast_lamp_factor = second if second > 0 else 1.0
+    elif year == "2019":
+        meta.file_generation_type = second
+    elif abs(second - 1.0) > 1e-9:
+        r.warn(f"the second value of the ballast line is 'future use' in {meta.version} and "
+               f"must be 1, found {second:g}; not applied")
+    if lumens_per_lamp > 0:
+        flux = n_lamps * lumens_per_lamp if n_lamps > 0 else lumens_per_lamp
+        lamp = LampSet(n_lamps, flux, meta.input_watts, meta.keywords.get("LAMP", ""))
+    else:
+        if lumens_per_lamp != -1:
+            r.warn(f"lumens per lamp is {lumens_per_lamp:g}; read as absolute photometry "
+                   "(LM-63 writes -1 for that)")
+        lamp = LampSet(n_lamps, None, meta.input_watts, meta.keywords.get("LAMP", ""))
+    meta.lamps = [lamp]
+    to_m = _FEET_M if units == 1 else 1.0
+    meta.opening = luminous_opening(width * to_m, length * to_m, height * to_m, year)
+
+    # -- angles and values ---------------------------------------------------
+    ptype = _TYPES[ptype_code]
+    v_line = r.stream_position()[0]
+    v = r.numbers(n_v, "vertical angles")
+    h_line = r.stream_position()[0]
+    h = r.numbers(n_h, "horizontal angles")
+    values_line = r.stream_position()[0]
+    values = r.numbers(n_h * n_v, "candela values").reshape(n_h, n_v)
+    trailing = r.trailing_tokens()
+    if trailing:
+        if len(trailing) == 1 and trailing[0].upper() == "END":
+            pass
+        else:
+            line, col = r.stream_position()
+            r.warn(f"expected the end of the file after {n_h * n_v} candela values, found "
+                   f"{len(trailing)} more token(s) starting {trailing[0]!r}; ignored "
+                   "(luxkit reads the first luminaire data set only)", line, col)
+
+    v, h, values = _check_angles(r, ptype, v, h, values, v_line, h_line)
+    values = _check_values(r, values, values_line)
+    symmetry = infer_symmetry(ptype, h)
+    if ptype == "C" and symmetry == "none" and len(h) > 1:
+        if abs(h[0]) < 1e-9 and abs(h[-1] - 360.0) < 1e-9:
+            diff = np.abs(values[0] - values[-1]).max()
+            if diff > 1e-9 * max(values.max(), 1.0):
+                r.warn(f"the C0 and C360 planes differ by up to {diff:g} (stored units); "
+                       "the model uses their mean for that direction")
+    if ptype in ("A", "B") and v[0] >= 0 and v[-1] > 0:
+        r.warn(f"type {ptype} vertical angles cover only 0..{v[-1]:g}; LM-63 does not say what "
+               "the other half holds: mirrored, I(-V) = I(V)", v_line, 1)
+
+    return Distribution(ptype, symmetry, h, v, values, candela_factor=multiplier,
+                        operating_factor=ballast_factor * meta.ballast_lamp_factor,
+                        meta=meta, warnings=tuple(r.warnings))
+
+
+# ---------------------------------------------------------------------------
+
+def _whole(r: TextReader, value: float, what: str, *, low: int | None = None,
+           high: int | None = None) -> int:
+    line, col = r.stream_position()
+    line = max(line - 1, 0) if col == 1 else line
+    if value != round(value):
+        r.problem(f"expected {what} as a whole number, found {value:g}", line,
+                  repair=f"rounded to {round(value)}")
+    n = int(round(value))
+    if (low is not None and n < low) or (high is not None and n > high):
+        rng = f"{low}..{high}" if high is not None else f">= {low}"
+        raise r.error(f"expected {what} in {rng}, found {value:g}", line)
+    return n
+
+
+def _check_angles(r: TextReader, ptype: str, v, h, values, v_line: int, h_line: int):
+    for name, a, line, axis in (("vertical", v, v_line, 1), ("horizontal", h, h_line, 0)):
+        d = np.diff(a)
+        if (d <= 0).any():
+            k = int(np.argmax(d <= 0)) + 1
+            r.problem(f"expected increasing {name} angles, found {a[k]:g} after {a[k - 1]:g}",
+                      line, repair="sorted them and dropped repeats")
+            a2, idx = np.unique(a, return_index=True)
+            if axis == 1:
+                values = values[:, idx]
+                v = a2
+            else:
+                values = values[idx]
+                h = a2
+    if ptype == "C":
+        if v[0] < -1e-9 or v[-1] > 180 + 1e-9:
+            raise r.error(f"expected type C vertical angles within 0..180, found "
+                          f"{v[0]:g}..{v[-1]:g}", v_line)
+        if not (_near(v[0], 0) or _near(v[0], 90)) or not (_near(v[-1], 90) or _near(v[-1], 180)):
+            if not (len(v) == 1):
+                r.problem(f"expected type C vertical angles 0..90, 90..180 or 0..180, found "
+                          f"{v[0]:g}..{v[-1]:g}", v_line,
+                          repair="no light outside that range")
+        first, last = h[0], h[-1]
+        if h[0] < -1e-9 or h[-1] > 360 + 1e-9:
+            raise r.error(f"expected type C horizontal angles within 0..360, found "
+                          f"{first:g}..{last:g}", h_line)
+        legal = (len(h) == 1 or _near(first, 0) and (_near(last, 90) or _near(last, 180)
+                                                     or 180 < last <= 360 + 1e-9)
+                 or _near(first, 90) and _near(last, 270)
+                 or _near(first, 180) and _near(last, 360))
+        if not legal:
+            r.problem(f"expected type C horizontal angles 0, 0..90, 0..180, 0..(180-360], "
+                      f"90..270 or 180..360, found {first:g}..{last:g}", h_line,
+                      repair="read as a full set, periodic across 0/360")
+            if not _near(first, 0):
+                # shift nothing: the model is periodic in C; the stored range is kept
+                pass
+        if len(h) == 1 and not _near(h[0], 0):
+            r.warn(f"a single horizontal angle should be 0, found {h[0]:g}; read as rotationally "
+                   "symmetric", h_line)
+    else:
+        if v[0] < -90 - 1e-9 or v[-1] > 90 + 1e-9:
+            raise r.error(f"expected type {ptype} vertical angles within -90..90, found "
+                          f"{v[0]:g}..{v[-1]:g}", v_line)
+        if h[0] < -180 - 1e-9 or h[-1] > 180 + 1e-9:
+            raise r.error(f"expected type {ptype} horizontal angles within -180..180, found "
+                          f"{h[0]:g}..{h[-1]:g}", h_line)
+        if h[0] > 1e-9 or (h[0] < -1e-9 and h[-1] < -1e-9):
+            r.problem(f"expected type {ptype} horizontal angles -90..90 or 0..90, found "
+                      f"{h[0]:g}..{h[-1]:g}", h_line, repair="no light outside that range")
+    return v, h, values
+
+
+def _check_values(r: TextReader, values: np.ndarray, line: int) -> np.ndarray:
+    if values.size == 0:
+        return values
+    vmin = float(values.min())
+    scale = max(float(np.abs(values).max()), 1e-30)
+    if vmin < 0:
+        if vmin < -1e-6 * scale:
+            r.problem(f"expected candela values >= 0, found {vmin:g}", line,
+                      repair="negative values set to 0")
+            values = np.maximum(values, 0.0)
+        else:
+            values = np.maximum(values, 0.0)  # -0 and rounding noise
+    return values
+
+
+def _near(a: float, b: float, tol: float = 1e-6) -> bool:
+    return abs(a - b) <= tol
+
+
+def _read_tilt(r: TextReader, source: str) -> Tilt:
+    geometry = _whole(r, r.number("the TILT lamp-to-luminaire geometry (1, 2 or 3)"),
+                      "the TILT lamp-to-luminaire geometry", low=1, high=3)
+    n = _whole(r, r.number("the number of TILT angles"), "the number of TILT angles", low=1)
+    angles = r.numbers(n, "TILT angles")
+    factors = r.numbers(n, "TILT multiplying factors")
+    if (np.diff(angles) <= 0).any():
+        r.problem("expected increasing TILT angles", *r.stream_position(),
+                  repair="sorted them")
+        order = np.argsort(angles, kind="stable")
+        angles, factors = angles[order], factors[order]
+    return Tilt(geometry, angles, factors, source)
+
+
+def _read_tilt_file(r: TextReader, name: str, line: int, base_dir) -> Tilt | None:
+    base = Path(base_dir) if base_dir is not None else Path(".")
+    path = base / name
+    if not path.is_file():
+        r.problem(f"expected the tilt file {name!r} next to the IES file (in {base}), found no "
+                  "such file", line, len(r.lines[line]) - len(name) + 1,
+                  repair="read without tilt data")
+        return None
+    data, _ = decode(path.read_bytes())
+    tr = TextReader(data, str(path), strict=r.strict)
+    tilt = _read_tilt(tr, str(path))
+    r.warnings.extend(tr.warnings)
+    return tilt
+
+
+# ---------------------------------------------------------------------------
+# luminous opening shapes (standards.md 1.5)
+# ---------------------------------------------------------------------------
+
+def _sign(x: float, tol: float = 1e-9) -> int:
+    return 0 if abs(x) <= tol else (1 if x > 0 else -1)
+
+
+def _eq(a: float, b: float) -> bool:
+    return abs(abs(a) - abs(b)) <= 1e-6 * max(abs(a), abs(b), 1e-12)
+
+
+def luminous_opening(width_m: float, length_m: float, height_m: float,
+                     year: str = "2002") -> LuminousOpening:
+    """Shape and size of the luminous opening from the signed LM-63 dimensions.
+
+    ``width`` is along y (C90-C270), ``length`` along x (C0-C180), ``height``
+    along z; a negative value is a diameter. The sign patterns changed between
+    versions; 1986/1991 and 1995 patterns are tried first for those versions,
+    then the 2002/2019 table.
+
+    >>> luminous_opening(-0.2, -0.2, 0.0).shape
+    'circular'
+    >>> luminous_opening(-0.1, 0.0, 0.0, "1991").shape
+    'circular'
+    """
+    w, l, h = width_m, length_m, height_m
+    sw, sl, sh = _sign(w), _sign(l), _sign(h)
+    W, L, H = abs(w), abs(l), abs(h)
+    pattern = (sl, sw, sh)
+    shape = None
+    if year in ("1986", "1991"):
+        shape = {(0, -1, 0): "circular", (0, -1, 1): "vertical cylinder",
+                 (1, -1, 0): "ellipse", (1, -1, 1): "ellipsoidal spheroid"}.get(pattern)
+        if shape in ("circular", "vertical cylinder"):
+            L = W
+    elif year == "1995":
+        shape = {(0, -1, 0): "circular", (0, -1, -1): "sphere", (0, -1, 1): "vertical cylinder",
+                 (1, 0, -1): "horizontal cylinder along x",
+                 (0, 1, -1): "horizontal cylinder along y",
+                 (-1, 1, 1): "vertical ellipsoidal cylinder",
+                 (1, -1, 1): "vertical ellipsoidal cylinder",
+                 (-1, 1, -1): "ellipsoidal spheroid",
+                 (1, -1, -1): "ellipsoidal spheroid"}.get(pattern)
+        if shape in ("circular", "sphere", "vertical cylinder"):
+            L = W
+        if shape == "horizontal cylinder along x":
+            W = H
+        if shape == "horizontal cylinder along y":
+            L = H
+        if shape == "sphere":
+            H = W
+    if shape is None:
+        if sw >= 0 and sl >= 0 and sh >= 0:
+            if sw == sl == sh == 0:
+                shape = "point"
+            elif sh == 0:
+                shape = "rectangular"
+            else:
+                shape = "box"
+        elif sw < 0 and sl < 0 and sh == 0:
+            shape = "circular" if _eq(w, l) else "ellipse"
+        elif sw < 0 and sl < 0 and sh > 0:
+            shape = "vertical cylinder" if _eq(w, l) else "vertical ellipsoidal cylinder"
+        elif sw < 0 and sl < 0 and sh < 0:
+            shape = "sphere" if _eq(w, l) and _eq(l, h) else "ellipsoidal spheroid"
+        elif sw < 0 and sl > 0 and sh < 0:
+            shape = ("horizontal cylinder along x" if _eq(w, h)
+                     else "horizontal ellipsoidal cylinder along x")
+        elif sw > 0 and sl < 0 and sh < 0:
+            shape = ("horizontal cylinder along y" if _eq(l, h)
+                     else "horizontal ellipsoidal cylinder along y")
+        elif sw < 0 and sl == 0 and sh < 0:
+            shape = "vertical circle facing x" if _eq(w, h) else "vertical ellipse facing x"
+        elif sw < 0 and sl == 0 and sh == 0:
+            shape, L = "circular", W
+        else:
+            shape = "box" if sh else "rectangular"
+    return LuminousOpening(shape, L, W, H)
