@@ -18,6 +18,7 @@ error has to be reported.
 
 from __future__ import annotations
 
+import bisect
 import re
 from pathlib import Path
 
@@ -228,20 +229,32 @@ class _NumberStream:
         # numpy (like float()) accepts '1_000'; photometric numbers never hold '_'
         self.suspicious = "_" in block
         self.cursor = 0
-        self._positions: list[tuple[int, int]] | None = None
+        self._line_counts: list[int] = []
+        self._scanned = start_line
 
     def position(self, k: int) -> tuple[int, int]:
-        """0-based line index and 1-based column of token ``k`` (EOF if past the end)."""
-        if self._positions is None:
-            pattern = _TOKEN_NO_COMMA if self.reader.decimal_comma else _TOKEN
-            pos = []
-            for i in range(self.start_line, len(self.reader.lines)):
-                for m in pattern.finditer(self.reader.lines[i]):
-                    pos.append((i, m.start() + 1))
-            self._positions = pos
-        if k < len(self._positions):
-            return self._positions[k]
-        return len(self.reader.lines), 1
+        """0-based line index and 1-based column of token ``k`` (EOF if past the end).
+
+        Lines are scanned lazily, only as far as token ``k``.
+        """
+        lines = self.reader.lines
+        counts = self._line_counts  # cumulative token count after each scanned line
+        while (not counts or counts[-1] <= k) and self._scanned < len(lines):
+            line = lines[self._scanned]
+            if not self.reader.decimal_comma:
+                line = line.replace(",", " ")
+            counts.append((counts[-1] if counts else 0) + len(line.split()))
+            self._scanned += 1
+        if not counts or counts[-1] <= k:
+            return len(lines), 1
+        i = bisect.bisect_right(counts, k)
+        before = counts[i - 1] if i > 0 else 0
+        pattern = _TOKEN_NO_COMMA if self.reader.decimal_comma else _TOKEN
+        line_index = self.start_line + i
+        for n, m in enumerate(pattern.finditer(lines[line_index])):
+            if n == k - before:
+                return line_index, m.start() + 1
+        return line_index, 1
 
     def take(self, count: int, what: str) -> np.ndarray:
         count = int(count)
