@@ -136,6 +136,9 @@ def _print_human(d: dict) -> None:
     if op:
         rows.append(("luminous opening", f"{op['shape']}, {op['length_m']:.3g} x "
                                          f"{op['width_m']:.3g} x {op['height_m']:.3g} m"))
+    dims = (d.get("ldt") or {}).get("luminaire_dims_m")
+    if dims:
+        rows.append(("luminaire size", f"{dims[0]:.3g} x {dims[1]:.3g} x {dims[2]:.3g} m"))
     if d.get("declared_lor") is not None:
         rows.append(("declared LOR", f"{100 * d['declared_lor']:.1f} %"))
     if d.get("tilt") and d["tilt"] != "NONE":
