@@ -145,6 +145,8 @@ class Metadata:
     opening: LuminousOpening | None = None
     tilt: Tilt | None = None
     tilt_spec: str = "NONE"
+    #: luminaire flux the file declares for absolute photometry (EULUMDAT 26c with 26a < 0)
+    luminaire_flux_lm: float | None = None
     # EULUMDAT
     company: str | None = None
     ityp: int | None = None

@@ -149,9 +149,9 @@ def _lamp_sets(p: _LdtReader, n: int) -> tuple[list[tuple[int, str, float, str, 
         if chosen is None and field_major is not None:
             chosen, layout = field_major, "field-major"
         elif chosen is not None and field_major is not None and chosen != field_major:
-            r.warn(f"the order of the {n} lamp sets is ambiguous: both six lines per set and "
-                   f"six groups of {n} lines read as numbers; used six lines per set",
-                   start)
+            r.warn(f"expected one reading of the {n} lamp sets (lines 26a-26f), found two: "
+                   f"the order is ambiguous, as both six lines per set and six groups of {n} "
+                   f"lines read as numbers; used six lines per set", start)
     if chosen is None:
         # neither layout reads cleanly: read set-major field by field, so the reader
         # reports (strict) or repairs (lenient) the first bad line with its position
@@ -266,8 +266,8 @@ def parse_ldt(text: str, *, source: str = "<string>", strict: bool = True,
                   cfli_line, _column(r.lines[cfli_line]), "used 1")
         cfli = 1.0
     elif cfli != 1.0:
-        r.warn(f"conversion factor CFLI (line 24) is {_fmt(cfli)}, not 1; applied it to "
-               f"every intensity", cfli_line)
+        r.warn(f"expected a conversion factor CFLI (line 24) of 1, found {_fmt(cfli)}; "
+               f"applied it to every intensity", cfli_line)
 
     if area_width == 0.0:
         opening = LuminousOpening("circular", area_length, area_length, max(heights))
@@ -335,7 +335,9 @@ def parse_ldt(text: str, *, source: str = "<string>", strict: bool = True,
     symmetry = ISYM_SYMMETRY[isym]
     if symmetry == "none" and len(c_stored) > 1 and abs(c_stored[-1] - 360.0) < _ANGLE_TOL:
         if not np.allclose(values[0], values[-1]):
-            r.warn("the C0 and C360 planes differ; the model uses their mean", *i_at)
+            diff = float(np.abs(values[0] - values[-1]).max())
+            r.warn(f"expected equal C0 and C360 planes, found differences up to {_fmt(diff)}; "
+                   f"the model uses their mean", *i_at)
 
     meta = Metadata(
         format="ldt", version="EULUMDAT", source=source, encoding=encoding,
@@ -343,6 +345,7 @@ def parse_ldt(text: str, *, source: str = "<string>", strict: bool = True,
         measurement_report=report, luminaire_name=name, luminaire_number=number,
         file_name=file_name, date_user=date_user, luminaire_dims_m=dims,
         luminous_heights_m=heights, dff_pct=dff, lorl_pct=lorl, conversion_factor=cfli,
+        luminaire_flux_lm=flux1 if absolute else None,
         measurement_tilt_deg=tilt, direct_ratios=tuple(float(x) for x in ratios),
     )
     return Distribution("C", symmetry, c_stored, gamma, values, candela_factor=candela_factor,
