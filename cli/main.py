@@ -4,6 +4,9 @@ from __future__ import annotations
 
 from cli._app import app
 from cli import info  # noqa: F401  (registers `luxkit info`)
+from cli import plot  # noqa: F401  (registers `luxkit plot` and `luxkit render`)
+from cli import units  # noqa: F401  (registers `luxkit units`)
+from cli import convert  # noqa: F401  (registers `luxkit convert`)
 
 
 def main() -> None:
