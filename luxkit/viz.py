@@ -62,6 +62,7 @@ __all__ = [
     "plot",
     "save",
     "show",
+    "check_output_path",
 ]
 
 #: Units the intensity pictures can be labelled in.
@@ -259,6 +260,25 @@ def _plane_curve(dist, c: float, factor: float, step_deg: float):
     return signed, values
 
 
+def _ring_label_angle(curves, rmax: float) -> float:
+    """Polar angle (plot degrees, 0 = nadir, counterclockwise) for the ring labels.
+
+    The candidate nearest the top whose neighbourhood the curves leave emptiest.
+    """
+    candidates = (172.0, 188.0, 157.0, 203.0, 142.0, 218.0)
+    best, best_load = candidates[0], np.inf
+    for cand in candidates:
+        signed = cand if cand <= 180.0 else cand - 360.0
+        load = 0.0
+        for s, vals in curves:
+            near = np.abs(((s - signed) + 180.0) % 360.0 - 180.0) <= 10.0
+            if near.any():
+                load = max(load, float(vals[near].max()))
+        if load < best_load - 0.1 * rmax:
+            best, best_load = cand, load
+    return best
+
+
 def polar_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050, 1200),
                 dpi: float = _DEFAULT_DPI, title: str | None = None, step_deg: float = 0.5):
     """Polar intensity curves of plane pairs, as on a datasheet.
@@ -306,21 +326,32 @@ def polar_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050
 
     vmax = 0.0
     handles = []
+    curves = []
     for k, c in enumerate(pairs):
         signed, values = _plane_curve(dist, c, factor, step_deg)
         colour, style = _PLANE_STYLES[k]
         (line,) = ax.plot(np.radians(signed), values, color=colour, linestyle=style,
-                          linewidth=2.0, label=_pair_label(c), zorder=3 + k)
+                          linewidth=2.0, label=_pair_label(c), zorder=3 + k, clip_on=False)
         handles.append(line)
+        curves.append((signed, values))
         vmax = max(vmax, float(np.max(values)))
 
     ticks = _nice_ticks(vmax)
+    if vmax > 0.97 * ticks[-1]:  # keep the curve off the frame: one more ring
+        ticks = np.append(ticks, ticks[-1] + (ticks[1] - ticks[0]))
     rmax = float(ticks[-1])
     ax.set_ylim(0.0, rmax)
     rings = ticks[1:]
     ax.set_yticks(rings)
-    ax.set_yticklabels([_tick_label(r) for r in rings], fontsize=7.5, color="#333333")
-    ax.set_rlabel_position(172.0)  # just right of the top, where downlights leave room
+    ax.set_yticklabels([])
+    label_deg = _ring_label_angle(curves, rmax)
+    # ring labels as texts above the curves, on a white ground so a curve never hides one
+    ring_labels = [
+        ax.text(np.radians(label_deg), r, _tick_label(r), fontsize=7.5, color="#333333",
+                ha="center", va="center", zorder=20,
+                bbox=dict(facecolor="white", edgecolor="none", alpha=0.85, pad=0.8))
+        for r in rings
+    ]
     angles = np.arange(0, 360, 30)
     ax.set_thetagrids(angles, [f"{a if a <= 180 else 360 - a}\u00b0" for a in angles],
                       fontsize=8.5)
@@ -328,7 +359,7 @@ def polar_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050
     ax.grid(True, color="#bbbbbb", linewidth=0.6)
     ax.spines["polar"].set_color("#888888")
     # the unit sits next to the ring labels, outside the outer ring
-    ax.text(np.radians(172.0), rmax * 1.13, unit, ha="center", va="center", fontsize=8.5,
+    ax.text(np.radians(label_deg), rmax * 1.13, unit, ha="center", va="center", fontsize=8.5,
             fontweight="bold", color="#333333")
     fig.suptitle(title if title is not None else
                  _title(dist, f"Luminous intensity ({unit})"), fontsize=10)
@@ -336,7 +367,7 @@ def polar_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050
                fontsize=9, frameon=False, title=f"planes (\u03b3 = 0 at nadir, rings in {unit})",
                title_fontsize=8.5)
     fig.luxkit_info = {"kind": "polar", "unit": unit, "rmax": rmax, "axes": ax,
-                       "max_value": vmax}
+                       "max_value": vmax, "ring_labels": ring_labels}
     return fig
 
 
@@ -357,8 +388,8 @@ def cartesian_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(
     >>> from luxkit import Distribution
     >>> d = Distribution.from_arrays([0.0], [0.0, 90.0], [[100.0, 0.0]])
     >>> fig = cartesian_curve(d, planes_deg=[0])
-    >>> fig.axes[0].get_xlim()
-    (-90.0, 90.0)
+    >>> [float(x) for x in fig.axes[0].get_xlim()]
+    [-90.0, 90.0]
     """
     pairs = _plane_pairs(planes_deg)
     factor = intensity_unit_factor(dist, unit)
@@ -427,8 +458,9 @@ def _auto_extent(dist, h: float, floor_fraction: float) -> float:
         return h
     lit = e >= floor_fraction * emax
     r = max(float(np.abs(xx[lit]).max()), float(np.abs(yy[lit]).max()))
-    r = max(r * 1.15, 0.5 * h)
-    return float(_nice_ticks(r, nbins=4)[-1]) if r > 0 else h
+    r = max(r * 1.1, 0.5 * h)
+    step = float(_nice_ticks(r, nbins=8)[1])
+    return float(np.ceil(r / step) * step)
 
 
 def isolux_grid(dist, *, height_m: float, extent_m: float | None = None,
@@ -445,7 +477,7 @@ def isolux_grid(dist, *, height_m: float, extent_m: float | None = None,
         Mounting height above the plane, metres (> 0).
     extent_m : float, optional
         Half width of the square. By default large enough to hold everything
-        brighter than 1 % of the maximum.
+        brighter than 2 % of the maximum.
     n : int
         Points per side (>= 3).
 
@@ -465,7 +497,7 @@ def isolux_grid(dist, *, height_m: float, extent_m: float | None = None,
     """
     h = _check_height(height_m)
     if extent_m is None:
-        extent = _auto_extent(dist, h, 0.01)
+        extent = _auto_extent(dist, h, 0.02)
     else:
         try:
             extent = float(extent_m)
@@ -482,11 +514,17 @@ def isolux_grid(dist, *, height_m: float, extent_m: float | None = None,
     return IsoluxGrid(s, s.copy(), _plane_lux(dist, xx, yy, h), h)
 
 
+def _round_sig(v: float, digits: int) -> float:
+    if not (np.isfinite(v) and v != 0):
+        return float(v)
+    return float(round(v, digits - 1 - int(np.floor(np.log10(abs(v))))))
+
+
 def _isolux_levels(emax: float) -> np.ndarray:
-    """1-2-5 levels from about 1 % of E_max up to below E_max (at most 9 of them)."""
+    """1-2-5 levels from about 2 % of E_max up to below E_max (at most 9 of them)."""
     if not emax > 0:
         return np.array([1.0])
-    lo = emax * 0.01
+    lo = emax * 0.02
     k0 = int(np.floor(np.log10(lo)))
     levels = []
     for k in range(k0, k0 + 4):
@@ -537,7 +575,7 @@ def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
     extent_m : float, optional
         Half width of the plotted square (default: automatic).
     levels_lx : sequence of float, optional
-        Contour levels in lx (default: a 1-2-5 series from about 1 % of E_max).
+        Contour levels in lx (default: a 1-2-5 series from about 2 % of E_max).
     size_px, dpi, title :
         As for :func:`polar_curve`.
     n : int
@@ -582,8 +620,9 @@ def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
                        linewidths=0.8)
     ax.clabel(lines, fmt=lambda v: f"{_tick_label(v)} lx", fontsize=7.5, inline=True,
               inline_spacing=3)
-    cbar = fig.colorbar(filled, ax=ax, ticks=bounds[1:-1], shrink=0.92, pad=0.02)
-    cbar.ax.set_yticklabels([_tick_label(v) for v in bounds[1:-1]], fontsize=8)
+    cbar = fig.colorbar(filled, ax=ax, ticks=bounds[1:], shrink=0.92, pad=0.02)
+    cbar.ax.set_yticklabels([_tick_label(v) for v in bounds[1:-1]]
+                            + [f"{_tick_label(_round_sig(emax, 3))} (max)"], fontsize=8)
     cbar.set_label("Illuminance (lx)", fontsize=9)
     # the luminaire
     outline = _outline(dist)
@@ -602,8 +641,7 @@ def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
     ax.tick_params(labelsize=8.5)
     ax.grid(True, color="#ffffff", linewidth=0.4, alpha=0.6)
     ax.legend(loc="upper left", fontsize=8, framealpha=0.85,
-              title=f"E max = {_tick_label(round(emax, 3 - int(np.floor(np.log10(emax))) if emax > 0 else 0))} lx"
-              if emax > 0 else None, title_fontsize=8)
+              title=f"E max = {_tick_label(_round_sig(emax, 3))} lx", title_fontsize=8)
     what = f"Isolux diagram: horizontal plane {height_m:g} m below the luminaire"
     fig.suptitle(title if title is not None else _title(dist, what), fontsize=10)
     fig.luxkit_info = {"kind": "isolux", "axes": ax, "grid": grid, "levels_lx": levels,
@@ -629,14 +667,30 @@ def _pyvista():
     return pyvista
 
 
+def _prefer_egl() -> None:
+    """Without an X display, let VTK open EGL directly (not X first, with a warning).
+
+    Only when ``libEGL`` is present and the user has not chosen a window class.
+    """
+    if _has_display() or not sys.platform.startswith("linux"):
+        return
+    if "VTK_DEFAULT_OPENGL_WINDOW" in os.environ:
+        return
+    import ctypes.util
+
+    if ctypes.util.find_library("EGL"):
+        os.environ["VTK_DEFAULT_OPENGL_WINDOW"] = "vtkEGLRenderWindow"
+
+
 def _plotter(size_px, off_screen):
-    pv = _pyvista()
     w, h, _ = _check_size(size_px, 100)
     if off_screen is None:
         off_screen = True
     if not off_screen and not _has_display():
         raise InputError("an interactive window needs a display (DISPLAY is not set); write "
                          "a picture with -o instead")
+    _prefer_egl()
+    pv = _pyvista()
     plotter = pv.Plotter(off_screen=bool(off_screen), window_size=(w, h))
     plotter.set_background("white")
     return plotter
@@ -652,23 +706,71 @@ def _attach(plotter, info: dict) -> None:
         plotter.luxkit_info = info
 
 
+def _fit_camera(plotter, points, *, view, up, window=(0.0, 0.0, 1.0, 1.0),
+                margin: float = 1.08) -> None:
+    """Look along ``-view`` at ``points`` so they fill ``window`` of the picture.
+
+    ``window`` is (left, bottom, right, top) in fractions of the picture; the
+    rest is left to titles and colour bars. The fit is computed in the camera's
+    own axes (tighter than VTK's bounding sphere) with a margin for perspective.
+    """
+    cam = plotter.camera
+    back = np.asarray(view, dtype=float)
+    back /= np.linalg.norm(back)
+    up = np.asarray(up, dtype=float)
+    up = up - np.dot(up, back) * back
+    up /= np.linalg.norm(up)
+    right = np.cross(up, back)
+    pts = np.asarray(points, dtype=float)
+    u, v, w = pts @ right, pts @ up, pts @ back
+    win_w, win_h = window[2] - window[0], window[3] - window[1]
+    width, height = plotter.window_size
+    aspect = width / height
+    t = np.tan(np.radians(cam.view_angle / 2.0))
+    # start from the orthographic fit, then correct for perspective a few times
+    cu, cv, cw = 0.5 * (u.max() + u.min()), 0.5 * (v.max() + v.min()), 0.5 * (w.max() + w.min())
+    half = max(0.5 * (v.max() - v.min()) / win_h, 0.5 * (u.max() - u.min()) / win_w / aspect,
+               1e-12) * margin
+    distance = half / t + (w.max() - cw)
+    for _ in range(8):
+        depth = np.maximum(distance - (w - cw), 1e-9 * distance)
+        # normalised picture coordinates: vertical -1..1, horizontal -aspect..aspect
+        pu = (u - cu) / (depth * t)
+        pv = (v - cv) / (depth * t)
+        need_v = (pv.max() - pv.min()) / (2.0 * win_h)
+        need_u = (pu.max() - pu.min()) / (2.0 * win_w * aspect)
+        scale = max(need_v, need_u, 1e-12) * margin
+        # shift so the points' picture box sits in the window
+        target_u = (0.5 * (window[0] + window[2]) - 0.5) * 2.0 * aspect
+        target_v = (0.5 * (window[1] + window[3]) - 0.5) * 2.0
+        cu += (0.5 * (pu.max() + pu.min()) - target_u * scale) * distance * t
+        cv += (0.5 * (pv.max() + pv.min()) - target_v * scale) * distance * t
+        distance *= scale
+    focal = cu * right + cv * up + cw * back
+    cam.focal_point = tuple(focal)
+    cam.position = tuple(focal + distance * back)
+    cam.up = tuple(up)
+    plotter.reset_camera_clipping_range()
+
+
 def _scalar_bar_args(title: str, **extra) -> dict:
-    args = dict(title=title, color="black", vertical=True, position_x=0.84, position_y=0.12,
-                width=0.07, height=0.72, title_font_size=15, label_font_size=13,
-                n_labels=6, fmt="%.4g", shadow=False, font_family="arial")
+    args = dict(title=title, color="black", vertical=False, position_x=0.2, position_y=0.03,
+                width=0.6, height=0.07, title_font_size=16, label_font_size=14,
+                n_labels=6, fmt="%.5g", shadow=False, font_family="arial")
     args.update(extra)
     return args
 
 
 def photometric_solid(dist, *, unit: str = "cd", size_px=(1200, 1000),
                       off_screen: bool | None = True, step_deg: float = 2.5,
-                      title: str | None = None, cmap: str = "plasma"):
+                      title: str | None = None, cmap: str = "plasma",
+                      view=(0.5, -2.5, 1.2)):
     """The photometric solid: the surface r = I(direction), coloured by intensity.
 
     The surface is drawn in the luminaire frame (x along C0, y along C90,
     nadir along -z), with labelled arrows for C0, C90 and nadir and a colour
-    bar in ``unit``. The camera looks from the -y side, slightly from above,
-    so C0 points right and nadir down.
+    bar in ``unit``. By default the camera looks from the -y side and from
+    above, so C0 points right and nadir down.
 
     Parameters
     ----------
@@ -684,6 +786,10 @@ def photometric_solid(dist, *, unit: str = "cd", size_px=(1200, 1000),
     title : str, optional
     cmap : str
         A matplotlib colour map name.
+    view : (3,) float
+        Direction from the luminaire towards the camera, in the luminaire
+        frame (default: from the -y side, a little from +x, above; keep a
+        negative y part so C0 stays on the right).
 
     Returns
     -------
@@ -720,33 +826,36 @@ def photometric_solid(dist, *, unit: str = "cd", size_px=(1200, 1000),
     label = f"Luminous intensity ({unit})"
     surface.point_data[label] = values.ravel(order="F")
 
+    ticks = _nice_ticks(vmax, nbins=8)
+    clim = (0.0, float(ticks[-1]))
     plotter = _plotter(size_px, off_screen)
-    plotter.add_mesh(surface, scalars=label, cmap=cmap, clim=(0.0, vmax), smooth_shading=True,
-                     ambient=0.35, diffuse=0.7, specular=0.0,
-                     scalar_bar_args=_scalar_bar_args(label))
-    # axes: C0 (+x), C90 (+y), nadir (-z), one length for all
-    length = 1.25 * vmax
-    arrows = [((1, 0, 0), "C0", "#c8102e"), ((0, 1, 0), "C90", "#1f4e9c"),
-              ((0, 0, -1), "nadir (\u03b3 = 0)", "#222222")]
-    for direction, text, colour in arrows:
+    plotter.add_mesh(surface, scalars=label, cmap=cmap, clim=clim, smooth_shading=True,
+                     ambient=0.5, diffuse=0.55, specular=0.0,
+                     scalar_bar_args=_scalar_bar_args(label, n_labels=len(ticks)))
+    # axes: C0 (+x), C90 (+y), nadir (-z); each a little longer than the solid that way
+    reach = {"x": max(x.max(), 0.0), "y": max(y.max(), 0.0), "z": max(-z.min(), 0.0)}
+    arrows = [((1, 0, 0), "C0", "#c8102e", "x"), ((0, 1, 0), "C90", "#1f4e9c", "y"),
+              ((0, 0, -1), "nadir", "#222222", "z")]
+    tips = []
+    for direction, text, colour, key in arrows:
         d = np.asarray(direction, dtype=float)
-        arrow = pv.Arrow(start=(0.0, 0.0, 0.0), direction=d, scale=length, tip_length=0.08,
-                         tip_radius=0.025, shaft_radius=0.007)
+        length = max(reach[key] * 1.2, 0.35 * vmax)
+        tips.append(d * length * 1.15)
+        arrow = pv.Arrow(start=(0.0, 0.0, 0.0), direction=d, scale=length, tip_length=0.1,
+                         tip_radius=0.03, shaft_radius=0.01)
         plotter.add_mesh(arrow, color=colour, lighting=False)
-        plotter.add_point_labels(np.array([d * length * 1.06]), [text], font_size=17,
+        plotter.add_point_labels(np.array([d * length * 1.08]), [text], font_size=18,
                                  text_color=colour, shape=None, show_points=False,
                                  always_visible=True, bold=True)
+    tips = np.array(tips)
     plotter.add_text(title if title is not None else _title(dist, "Photometric solid"),
                      position="upper_left", font_size=12, color="black")
-    # camera: from -y and a little above, so +x is right and -z is down
-    centre = np.array([0.0, 0.0, 0.5 * (min(z.min(), -length) + max(z.max(), 0.0))])
-    plotter.camera.focal_point = tuple(centre)
-    plotter.camera.position = tuple(centre + np.array([0.35, -3.2, 0.9]) * length)
-    plotter.camera.up = (0.0, 0.0, 1.0)
-    plotter.reset_camera_clipping_range()
-    plotter.camera.zoom(1.15)
+    # camera: from -y, a little from +x and above, so C0 is right and nadir down
+    pts = np.concatenate([np.column_stack([x.ravel(), y.ravel(), z.ravel()]), tips])
+    _fit_camera(plotter, pts, view=view, up=(0.0, 0.0, 1.0),
+                window=(0.04, 0.16, 0.96, 0.9))
     _attach(plotter, {"kind": "solid", "unit": unit, "max_value": vmax, "cmap": cmap,
-                      "clim": (0.0, vmax)})
+                      "clim": clim})
     return plotter
 
 
@@ -754,13 +863,152 @@ def photometric_solid(dist, *, unit: str = "cd", size_px=(1200, 1000),
 # 3-D: scene in false colour
 # ---------------------------------------------------------------------------
 
+def _load_scene(scene):
+    from .scene import Scene, load_scene
+
+    if isinstance(scene, Scene):
+        return scene
+    if isinstance(scene, (str, os.PathLike)):
+        return load_scene(scene)
+    raise InputError(f"scene must be a luxkit Scene or the path of a scene file, found "
+                     f"{type(scene).__name__}")
+
+
+def _scene_faces(scene, max_edge_m):
+    """(name, MeshSurface) per scene mesh, subdivided for a smooth false colour."""
+    from .surfaces import MeshSurface
+
+    meshes = list(scene.meshes.items())
+    if not meshes:
+        raise InputError(f"{scene.source}: the scene has no meshes to render")
+    if max_edge_m is None:
+        lo = np.min([m.bounds[0] for _, m in meshes], axis=0)
+        hi = np.max([m.bounds[1] for _, m in meshes], axis=0)
+        diag = float(np.linalg.norm(hi - lo))
+        max_edge_m = float(np.clip(diag / 60.0, 0.02, 1.0))
+    return [(name, MeshSurface(mesh, at="faces", max_edge_m=max_edge_m, name=name))
+            for name, mesh in meshes]
+
+
 def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
-                 cmap: str = "inferno", clim_lx=None, title: str | None = None):
+                 cmap: str = "inferno", clim_lx=None, max_edge_m: float | None = None,
+                 shadows: bool = True, title: str | None = None,
+                 view=(0.45, -1.0, 0.95)):
     """A scene's meshes in false colour by illuminance, with luminaire glyphs.
 
-    Not available until the scene loader lands; see :mod:`luxkit.scene`.
+    Each mesh is subdivided (faces no longer than ``max_edge_m``) and every
+    face is coloured by the direct illuminance at its centre on its own side
+    (the side its normal faces), with shadows from the scene's shadow-casting
+    meshes. Faces turned away from the camera are not drawn, so a room whose
+    surfaces face inwards opens like a doll's house towards the viewer. Each
+    luminaire is a sphere with an arrow along its photometric axis; the colour
+    bar is in lx.
+
+    Parameters
+    ----------
+    scene : luxkit.scene.Scene or path
+        A loaded scene, or a scene file (TOML) for :func:`luxkit.scene.load_scene`.
+    size_px : (int, int)
+        Window size in pixels.
+    off_screen : bool
+        Render off screen (default); False opens a window on :meth:`show`.
+    cmap : str
+        A matplotlib colour map name.
+    clim_lx : (float, float), optional
+        Colour range in lx (default 0 to a round number above the maximum).
+    max_edge_m : float, optional
+        Longest face edge after subdivision (default: the scene's diagonal / 60).
+    shadows : bool
+        Let the scene's shadow-casting meshes block light.
+    title : str, optional
+    view : (3,) float
+        Direction from the scene towards the camera (default: from the -y side,
+        a little from +x, above).
+
+    Returns
+    -------
+    pyvista.Plotter
+        ``plotter.luxkit_info["lux"]`` holds the face illuminances per mesh.
+
+    Examples
+    --------
+    >>> p = scene_render("data/scenes/office.toml")  # doctest: +SKIP
+    >>> save(p, "office.png")                        # doctest: +SKIP
     """
-    raise InputError("scene rendering needs luxkit.scene, which is not available yet")
+    from .illuminance import Occluder, illuminance
+
+    sc = _load_scene(scene)
+    if not sc.luminaires:
+        raise InputError(f"{sc.source}: the scene has no luminaires")
+    clim = None
+    if clim_lx is not None:
+        try:
+            clim = tuple(float(x) for x in clim_lx)
+        except (TypeError, ValueError):
+            raise InputError(f"clim_lx must be two illuminances in lx, found {clim_lx!r}") \
+                from None
+        if len(clim) != 2 or not all(np.isfinite(clim)) or not clim[1] > clim[0] >= 0:
+            raise InputError(f"clim_lx must be (low, high) in lx with 0 <= low < high, found "
+                             f"{clim_lx!r}")
+    pieces = _scene_faces(sc, max_edge_m)
+    occ = Occluder(sc.occluders) if (shadows and sc.occluders) else None
+    lux = [illuminance(s.points, s.normals, sc.luminaires, occ) for _, s in pieces]
+    emax = max(float(np.max(e)) for e in lux)
+    if clim is None:
+        top = float(_nice_ticks(emax, nbins=8)[-1]) if emax > 0 else 1.0
+        clim = (0.0, top)
+
+    pv = _pyvista()
+    plotter = _plotter(size_px, off_screen)
+    label = "Illuminance (lx)"
+    all_points = []
+    first = True
+    for (name, surf), e in zip(pieces, lux):
+        m = surf.mesh
+        faces = np.column_stack([np.full(len(m.faces), 3), m.faces]).ravel()
+        poly = pv.PolyData(np.asarray(m.vertices, dtype=float), faces)
+        poly.cell_data[label] = e
+        plotter.add_mesh(poly, scalars=label, cmap=cmap, clim=clim, lighting=False,
+                         culling="back", show_scalar_bar=first,
+                         scalar_bar_args=_scalar_bar_args(label, n_labels=6, fmt="%.4g"))
+        first = False
+        edges = pv.PolyData(np.asarray(sc.meshes[name].vertices, dtype=float),
+                            np.column_stack([np.full(len(sc.meshes[name].faces), 3),
+                                             sc.meshes[name].faces]).ravel())
+        feature = edges.extract_feature_edges(boundary_edges=True, feature_edges=True,
+                                              manifold_edges=False, non_manifold_edges=True,
+                                              feature_angle=30.0)
+        if feature.n_points:
+            plotter.add_mesh(feature, color="#9a9a9a", line_width=1.0, lighting=False)
+        all_points.append(np.asarray(m.vertices, dtype=float))
+    pts = np.concatenate(all_points)
+    diag = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
+    glyph = "#18a0d8"
+    for lum in sc.luminaires:
+        p = np.asarray(lum.position, dtype=float)
+        d = np.asarray(lum.aim_direction, dtype=float)
+        plotter.add_mesh(pv.Sphere(radius=0.012 * diag, center=p), color=glyph,
+                         lighting=False)
+        plotter.add_mesh(pv.Arrow(start=p, direction=d, scale=0.1 * diag, tip_length=0.3,
+                                  tip_radius=0.12, shaft_radius=0.04), color=glyph,
+                         lighting=False)
+        all_points.append(np.array([p, p + 0.1 * d * diag]))
+    text = title if title is not None else (
+        f"{Path(sc.source).name}\ndirect illuminance{' with shadows' if occ is not None else ''}"
+        f", max {_tick_label(_round_sig(emax, 3))} lx")
+    plotter.add_text(text, position="upper_left", font_size=12, color="black")
+    # the legend, under the title: what the glyphs are (VTK's legend box clips its text)
+    lines = text.count("\n") + 1
+    height = plotter.window_size[1]
+    plotter.add_text(f"blue sphere + arrow: luminaire and its aim ({len(sc.luminaires)})",
+                     position=(6, height - 12 - 26 * lines - 16), font_size=10,
+                     color=glyph)
+    _fit_camera(plotter, np.concatenate(all_points), view=view, up=(0.0, 0.0, 1.0),
+                window=(0.03, 0.15, 0.97, 0.9))
+    _attach(plotter, {"kind": "render", "clim": clim, "cmap": cmap, "max_lx": emax,
+                      "lux": {name: e for (name, _), e in zip(pieces, lux)},
+                      "surfaces": {name: s for name, s in pieces}})
+    return plotter
 
 
 # ---------------------------------------------------------------------------
@@ -798,6 +1046,34 @@ def _is_plotter(picture) -> bool:
     return hasattr(picture, "screenshot") and hasattr(picture, "render")
 
 
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def check_output_path(path, *, three_d: bool) -> str:
+    """The format (``"png"``, ``"svg"``, ``"pdf"``) of an output path, or InputError.
+
+    3-D pictures (plotters) are PNG only; figures may be PNG, SVG or PDF.
+
+    >>> check_output_path("polar.SVG", three_d=False)
+    'svg'
+    """
+    path = Path(path)
+    fmt = path.suffix.lower().lstrip(".")
+    allowed = _PLOTTER_FORMATS if three_d else _FIGURE_FORMATS
+    if fmt not in allowed:
+        what = "3-D pictures" if three_d else "figures"
+        raise InputError(f"{path.name}: {what} can be written as "
+                         f"{', '.join('.' + a for a in allowed)}; found "
+                         f"{'.' + fmt if fmt else 'no suffix'}")
+    folder = path.parent if str(path.parent) else Path(".")
+    if not folder.is_dir():
+        raise InputError(f"{path}: folder {folder} does not exist")
+    return fmt
+
+
 def save(picture, path, *, close: bool = True) -> Path:
     """Write a picture atomically (temporary file, then rename).
 
@@ -816,17 +1092,9 @@ def save(picture, path, *, close: bool = True) -> Path:
         The path written.
     """
     path = Path(path)
-    fmt = path.suffix.lower().lstrip(".")
     plotter = _is_plotter(picture)
-    allowed = _PLOTTER_FORMATS if plotter else _FIGURE_FORMATS
-    if fmt not in allowed:
-        what = "3-D pictures" if plotter else "figures"
-        raise InputError(f"{path.name}: {what} can be written as "
-                         f"{', '.join('.' + a for a in allowed)}; found "
-                         f"{'.' + fmt if fmt else 'no suffix'}")
+    fmt = check_output_path(path, three_d=plotter)
     folder = path.parent if str(path.parent) else Path(".")
-    if not folder.is_dir():
-        raise InputError(f"{path}: folder {folder} does not exist")
     fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".{fmt}", dir=folder)
     os.close(fd)
     try:
@@ -837,6 +1105,7 @@ def save(picture, path, *, close: bool = True) -> Path:
         else:
             picture.savefig(tmp, format=fmt, dpi=picture.dpi,
                             metadata={"Software": None} if fmt == "png" else None)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the usual mode
         os.replace(tmp, path)
     except BaseException:
         try:
