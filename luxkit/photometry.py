@@ -1,0 +1,899 @@
+"""Luminous flux, zonal lumens, output ratios, beam and field angles, scaling.
+
+Everything here integrates or searches **the interpolation model** of
+:class:`~luxkit.distribution.Distribution` (bilinear in the file's own angles on
+the expanded whole-sphere grid, zero where the file has no data), so results
+do not depend on how the file happens to be sampled beyond what the model
+itself says.
+
+Total flux (standards.md 4.1)
+    For each expanded cell the model is bilinear, so the integral over the
+    horizontal angle is ``(dh/2) (ring(left plane) + ring(right plane))`` and the
+    ring integral of a piecewise-linear ``I(v)`` times ``sin(gamma)`` (type C)
+    or ``cos(V)`` (types A/B, V is a latitude) has a closed form per cell. The
+    whole integral is ``w_h @ I @ w_v`` with per-sample weights: exact for the
+    model, right for non-equidistant angles, partial ranges (data ending at 90
+    emit nothing above) and every symmetry. ``method="zonal"`` is the IES
+    10-degree zonal-lumen method instead (zone midpoint intensity times zone
+    solid angle).
+
+Flux per gamma zone (zonal lumens, DLOR/ULOR, flux code, BUG)
+    Type C: exact, with the same closed forms restricted to each zone (and to
+    forward/back half spaces in C). Type A: the up/down split (V = 0) is exact.
+    Type B: the up/down split (H = +-90) is exact. Finer zones for types A/B
+    come from a Gauss-Legendre (gamma) x midpoint (C) quadrature of the model
+    in the luminaire frame (0.5 deg in C, 10 nodes per 10 deg zone), rescaled so
+    each hemisphere adds up to its exact flux; on a smooth 1-deg type B grid the
+    zone fluxes agree with the closed forms within 1e-4 relative.
+
+Scaling (standards.md 1.11, 2.4 and 7 items 4-5)
+    ``dist.intensity_cd`` = stored value x ``candela_factor`` x
+    ``operating_factor`` x ``scale``:
+
+    - the candela multiplier (IES) or lamp flux / 1000 x CFLI (EULUMDAT) is
+      ``candela_factor`` and always applies;
+    - the ballast factor, and for LM-63-1986/1991 the ballast-lamp factor, are
+      ``operating_factor``: applied by default, as Radiance's ies2rad does;
+      ``dist.with_ballast(False)`` switches them off. The LM-63-2019
+      file-generation type is never a factor;
+    - :func:`rescale` (a lumen override to a luminaire or lamp flux) and
+      :func:`tilted` (the TILT factor at an installed tilt) set ``scale``.
+
+    Relative photometry (a rated lamp flux ``dist.lamp_flux_lm``) gives LOR =
+    flux / lamp flux; absolute photometry (``dist.is_absolute``) has no LOR
+    (None). Efficacy is the integrated (operating) flux over input watts.
+
+References
+----------
+IES LM-63-2002; IES TM-15-11 Addendum A; CIE 121:1996; CIE S 017 (ILV
+17-27-077); ``/work/shared/docs/standards.md`` sections 1.11, 2.4, 4.1-4.3, 4.11.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from functools import lru_cache
+
+import numpy as np
+
+from .errors import InputError
+
+__all__ = [
+    "FLUX_METHODS",
+    "BEAM_DEFINITIONS",
+    "ZONE_EDGES_DEG",
+    "luminous_flux",
+    "zonal_lumens",
+    "OutputRatios",
+    "output_ratios",
+    "BeamAngles",
+    "beam_angles",
+    "efficacy_lm_per_w",
+    "rescale",
+    "tilted",
+    "summary",
+]
+
+#: The 10-degree zone edges of the IES zonal-lumen summary, degrees from nadir.
+ZONE_EDGES_DEG = tuple(float(x) for x in range(0, 181, 10))
+
+#: The cumulative ranges reported besides the 10-degree zones.
+ZONE_RANGES_DEG = ((0, 30), (0, 40), (0, 60), (0, 90), (90, 120), (90, 130), (90, 150),
+                   (90, 180), (0, 180))
+
+#: CIE flux-code cone edges: cumulative solid angles pi/2, pi, 3 pi/2, 2 pi.
+FLUX_CODE_EDGES_DEG = (float(np.degrees(np.arccos(0.75))), 60.0,
+                       float(np.degrees(np.arccos(0.25))), 90.0)
+
+# every gamma edge any metric needs; one integration serves them all
+_ALL_EDGES_DEG = tuple(sorted(set(ZONE_EDGES_DEG) | set(FLUX_CODE_EDGES_DEG)))
+
+_TWO_PI = 2.0 * np.pi
+
+
+# ---------------------------------------------------------------------------
+# exact weights of piecewise-linear functions
+# ---------------------------------------------------------------------------
+
+def _antiderivatives(x: np.ndarray, measure: str):
+    """(F0, F1) with F0' = m(x), F1' = x m(x) for the measure m."""
+    if measure == "sin":
+        return -np.cos(x), np.sin(x) - x * np.cos(x)
+    if measure == "cos":
+        return np.sin(x), np.cos(x) + x * np.sin(x)
+    return x, 0.5 * x * x
+
+
+_GL4_NODES, _GL4_WEIGHTS = np.polynomial.legendre.leggauss(4)
+
+
+@lru_cache(maxsize=64)
+def _linear_weights_cached(x_bytes: bytes, los: tuple, his: tuple, measure: str) -> np.ndarray:
+    x = np.radians(np.frombuffer(x_bytes, dtype=float))
+    n = len(x)
+    lo = np.radians(np.asarray(los, dtype=float))[None, :]
+    hi = np.radians(np.asarray(his, dtype=float))[None, :]
+    w = np.zeros((n, lo.shape[1]))
+    if n < 2:
+        return w
+    a = x[:-1, None]
+    b = x[1:, None]
+    p = np.minimum(np.maximum(lo, a), b)
+    q = np.minimum(np.maximum(hi, a), b)
+    width = b - a
+    ok = (width > 0) & (q > p)
+    safe = np.where(width > 0, width, 1.0)
+    # closed form (standards.md 4.1); it loses ~eps/h^2 to cancellation, so
+    # narrow pieces (< 0.05 rad) use 4-point Gauss-Legendre instead (exact for
+    # degree-7 polynomials; relative error < 1e-15 on such pieces). The linear
+    # measure (horizontal angles) is written in cell-local form, exact always.
+    f0p, f1p = _antiderivatives(p, measure)
+    f0q, f1q = _antiderivatives(q, measure)
+    i0 = f0q - f0p  # integral of m over [p, q]
+    i1 = f1q - f1p  # integral of x m over [p, q]
+    wa = (b * i0 - i1) / safe  # weight of the cell's left sample
+    wb = (i1 - a * i0) / safe  # weight of its right sample
+    if measure == "lin":
+        wa = ((b - p) ** 2 - (b - q) ** 2) / (2.0 * safe)
+        wb = ((q - a) ** 2 - (p - a) ** 2) / (2.0 * safe)
+    narrow = ok & (q - p < 0.05)
+    if measure != "lin" and narrow.any():
+        half = 0.5 * (q - p)
+        mid = 0.5 * (q + p)
+        ga = np.zeros_like(wa)
+        gb = np.zeros_like(wb)
+        m_fn = np.sin if measure == "sin" else np.cos
+        for t, wt in zip(_GL4_NODES, _GL4_WEIGHTS):
+            xk = mid + half * t
+            mk = wt * half * m_fn(xk)
+            ga += mk * (b - xk) / safe
+            gb += mk * (xk - a) / safe
+        wa = np.where(narrow, ga, wa)
+        wb = np.where(narrow, gb, wb)
+    wa = np.where(ok, wa, 0.0)
+    wb = np.where(ok, wb, 0.0)
+    w[:-1] += wa
+    w[1:] += wb
+    w.setflags(write=False)
+    return w
+
+
+def _linear_weights(x_deg: np.ndarray, los, his, measure: str) -> np.ndarray:
+    """Weights (n, k): integral over [lo_k, hi_k] of the piecewise-linear interpolant.
+
+    ``w[:, k] @ f`` is the exact integral of ``f_interp(x) m(x) dx`` (x in
+    radians) over ``[lo_k, hi_k]`` (degrees) for samples ``f`` at ``x_deg``
+    (non-decreasing; a repeated angle is a step).
+    """
+    x = np.ascontiguousarray(x_deg, dtype=float)
+    return _linear_weights_cached(x.tobytes(), tuple(float(v) for v in np.atleast_1d(los)),
+                                  tuple(float(v) for v in np.atleast_1d(his)), measure)
+
+
+def _h_weights(dist, ranges_deg) -> np.ndarray:
+    """Horizontal weights (n_h, k) for ranges of the horizontal angle (wrapped, radians)."""
+    h = dist.h_deg
+    if len(h) == 1 or h[-1] == h[0]:
+        # a single plane stands for every horizontal angle
+        w = np.array([[(hi - lo) for lo, hi in ranges_deg]]) * np.pi / 180.0
+        return np.repeat(w / len(h), len(h), axis=0)
+    lo_h, hi_h = float(h[0]), float(h[-1])
+    period = hi_h - lo_h
+    los, his, owner = [], [], []
+    for k, (lo, hi) in enumerate(ranges_deg):
+        for shift in (-period, 0.0, period):
+            a, b = max(lo + shift, lo_h), min(hi + shift, hi_h)
+            if b > a:
+                los.append(a)
+                his.append(b)
+                owner.append(k)
+    w = np.zeros((len(h), len(ranges_deg)))
+    if los:
+        parts = _linear_weights(h, los, his, "lin")
+        np.add.at(w.T, np.asarray(owner), parts.T)
+    return w
+
+
+def _v_measure(dist) -> str:
+    return "sin" if dist.photometric_type == "C" else "cos"
+
+
+def _full_range(dist) -> tuple[float, float]:
+    return (0.0, 360.0) if dist.photometric_type == "C" else (-180.0, 180.0)
+
+
+def _exact_total(dist) -> float:
+    v_lo, v_hi = (0.0, 180.0) if dist.photometric_type == "C" else (-90.0, 90.0)
+    wv = _linear_weights(dist.v_deg, (v_lo,), (v_hi,), _v_measure(dist))[:, 0]
+    wh = _h_weights(dist, [_full_range(dist)])[:, 0]
+    return float(wh @ dist.intensity_cd @ wv)
+
+
+def _exact_down_up(dist) -> tuple[float, float]:
+    """Flux below and above the horizontal (gamma < 90, > 90), exact for every type."""
+    cd = dist.intensity_cd
+    t = dist.photometric_type
+    if t == "C":
+        wv = _linear_weights(dist.v_deg, (0.0, 90.0), (90.0, 180.0), "sin")
+        wh = _h_weights(dist, [(0.0, 360.0)])[:, 0]
+        down, up = wh @ cd @ wv
+    elif t == "A":
+        # d_z = sin V: below the horizontal is V < 0
+        wv = _linear_weights(dist.v_deg, (-90.0, 0.0), (0.0, 90.0), "cos")
+        wh = _h_weights(dist, [(-180.0, 180.0)])[:, 0]
+        down, up = wh @ cd @ wv
+    else:
+        # type B: d_z = -cos V cos H: below the horizontal is |H| < 90
+        wv = _linear_weights(dist.v_deg, (-90.0,), (90.0,), "cos")[:, 0]
+        wh = _h_weights(dist, [(-90.0, 90.0), (90.0, 270.0)])
+        down, up = wh.T @ cd @ wv
+    return float(down), float(up)
+
+
+# ---------------------------------------------------------------------------
+# flux in C sectors x gamma zones
+# ---------------------------------------------------------------------------
+
+def _sector_zone_flux(dist, c_ranges_deg, edges_deg) -> np.ndarray:
+    """Flux (n_sectors, n_zones) in lm: C sectors (wrapped, degrees) x gamma zones.
+
+    Exact for type C; a quadrature in the luminaire frame for types A/B,
+    rescaled to the exact flux of each hemisphere.
+    """
+    edges = np.asarray(edges_deg, dtype=float)
+    if dist.photometric_type == "C":
+        wv = _linear_weights(dist.v_deg, edges[:-1], edges[1:], "sin")
+        wh = _h_weights(dist, c_ranges_deg)
+        out = wh.T @ dist.intensity_cd @ wv
+    else:
+        out = _sector_zone_flux_quadrature(dist, c_ranges_deg, edges)
+    # round-off residue (1e-40 lm in a dark zone) would read as light: drop it
+    scale = np.abs(out).sum()
+    out[np.abs(out) < 1e-14 * scale] = 0.0
+    return out
+
+
+_GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(10)
+_C_STEP_DEG = 0.5
+
+
+def _sector_zone_flux_quadrature(dist, c_ranges_deg, edges) -> np.ndarray:
+    # gamma: 10 Gauss-Legendre nodes per 10 degrees of each zone
+    g_nodes, g_w, g_zone = [], [], []
+    for k in range(len(edges) - 1):
+        a, b = np.radians(edges[k]), np.radians(edges[k + 1])
+        m = max(1, int(np.ceil((edges[k + 1] - edges[k]) / 10.0 - 1e-9)))
+        sub = np.linspace(a, b, m + 1)
+        for s0, s1 in zip(sub[:-1], sub[1:]):
+            x = 0.5 * (s1 - s0) * _GL_NODES + 0.5 * (s1 + s0)
+            g_nodes.append(x)
+            g_w.append(0.5 * (s1 - s0) * _GL_WEIGHTS * np.sin(x))
+            g_zone.append(np.full(len(x), k))
+    g = np.concatenate(g_nodes)
+    gw = np.concatenate(g_w)
+    gz = np.concatenate(g_zone)
+    out = np.zeros((len(c_ranges_deg), len(edges) - 1))
+    for s, (lo, hi) in enumerate(c_ranges_deg):
+        n = max(1, int(np.ceil((hi - lo) / _C_STEP_DEG - 1e-9)))
+        c = lo + (np.arange(n) + 0.5) * (hi - lo) / n
+        cw = np.radians(hi - lo) / n
+        vals = dist.intensity(c[:, None], np.degrees(g)[None, :])
+        per_node = cw * vals.sum(axis=0) * gw
+        out[s] = np.bincount(gz, weights=per_node, minlength=len(edges) - 1)
+    # make the hemispheres add up to their exact flux
+    down, up = _exact_down_up(dist)
+    mid = 0.5 * (edges[:-1] + edges[1:])
+    for mask, exact in ((mid < 90.0, down), (mid > 90.0, up)):
+        # only zones fully on one side take part (all edges given here include 90)
+        got = out[:, mask].sum()
+        if got > 0 and abs(edges[0]) < 1e-12 and abs(edges[-1] - 180.0) < 1e-12:
+            out[:, mask] *= exact / got
+    return out
+
+
+def _zone_table(dist):
+    """Flux per gamma zone (all metric edges) in the forward and back half spaces."""
+    return _sector_zone_flux(dist, [(-90.0, 90.0), (90.0, 270.0)], _ALL_EDGES_DEG)
+
+
+_EDGE_INDEX = {round(e, 6): i for i, e in enumerate(_ALL_EDGES_DEG)}
+
+
+def _cumulative(edges, flux, lo, hi) -> float:
+    """Sum of zone fluxes between two edges of ``_ALL_EDGES_DEG``."""
+    if edges is _ALL_EDGES_DEG:
+        i, j = _EDGE_INDEX[round(lo, 6)], _EDGE_INDEX[round(hi, 6)]
+    else:
+        e = np.asarray(edges)
+        i = int(np.argmin(np.abs(e - lo)))
+        j = int(np.argmin(np.abs(e - hi)))
+    return float(sum(flux[i:j].tolist()))
+
+
+# ---------------------------------------------------------------------------
+# total flux
+# ---------------------------------------------------------------------------
+
+def _flux_exact(dist) -> float:
+    return _exact_total(dist)
+
+
+def _zone_mean_intensity(dist, gamma_deg: np.ndarray) -> np.ndarray:
+    """Spacing-weighted mean over the horizontal angle of I at given gammas (type C frame)."""
+    if dist.photometric_type == "C":
+        h = dist.h_deg
+        wh = _h_weights(dist, [(0.0, 360.0)])[:, 0]
+        # each expanded plane with its span (the model's own weights)
+        prof = dist.intensity_native(h[:, None], gamma_deg[None, :])
+        return (wh @ prof) / _TWO_PI
+    c = np.arange(0.0, 360.0, 5.0)
+    return dist.intensity(c[:, None], gamma_deg[None, :]).mean(axis=0)
+
+
+def _flux_zonal(dist) -> float:
+    edges = np.radians(np.asarray(ZONE_EDGES_DEG))
+    omega = _TWO_PI * (np.cos(edges[:-1]) - np.cos(edges[1:]))
+    mid = np.asarray(ZONE_EDGES_DEG[:-1]) + 5.0
+    return float(_zone_mean_intensity(dist, mid) @ omega)
+
+
+#: Methods of :func:`luminous_flux`.
+FLUX_METHODS = {
+    "exact": _flux_exact,
+    "zonal": _flux_zonal,
+}
+
+
+def _angles(x, what: str) -> np.ndarray:
+    """A 1-d array of finite angles, or an InputError naming the argument."""
+    try:
+        a = np.atleast_1d(np.asarray(x, dtype=float))
+    except (TypeError, ValueError):
+        raise InputError(f"{what} must be numbers in degrees, found {x!r}") from None
+    if a.ndim != 1 or not np.all(np.isfinite(a)):
+        raise InputError(f"{what} must be a list of finite angles in degrees, found {x!r}")
+    return a
+
+
+def _check_dist(dist):
+    if not hasattr(dist, "intensity_cd") or not hasattr(dist, "photometric_type"):
+        raise InputError(f"expected a luxkit Distribution, found {type(dist).__name__}")
+
+
+def luminous_flux(dist, *, method: str = "exact") -> float:
+    """Total luminous flux in lumens.
+
+    Parameters
+    ----------
+    dist : Distribution
+    method : {"exact", "zonal"}
+        ``"exact"`` (default): the exact integral of the interpolation model over
+        the sphere (standards.md 4.1). ``"zonal"``: the IES 10-degree zonal-lumen
+        method, sum over zones of the horizontally averaged intensity at the zone
+        midpoint times the zone solid angle ``2 pi (cos g1 - cos g2)``.
+
+    Returns
+    -------
+    float
+        Flux in lm, with every factor of the distribution applied.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution
+    >>> iso = Distribution.from_arrays([0.0], [0.0, 90.0, 180.0], [[1.0, 1.0, 1.0]])
+    >>> round(luminous_flux(iso) / np.pi, 12)
+    4.0
+    """
+    _check_dist(dist)
+    try:
+        fn = FLUX_METHODS[method]
+    except (KeyError, TypeError):
+        raise InputError(f"method must be one of {', '.join(map(repr, FLUX_METHODS))}; "
+                         f"found {method!r}") from None
+    return fn(dist)
+
+
+def zonal_lumens(dist) -> dict[str, float]:
+    """Flux in lumens per 10-degree gamma zone and over the usual cumulative ranges.
+
+    Gamma is measured from nadir in the luminaire frame, whatever the file's
+    photometric type. Exact for type C (see the module docstring for A/B).
+
+    Returns
+    -------
+    dict
+        ``"0-10"``, ``"10-20"``, ... ``"170-180"``, then ``"0-30"``, ``"0-40"``,
+        ``"0-60"``, ``"0-90"``, ``"90-120"``, ``"90-130"``, ``"90-150"``,
+        ``"90-180"``, ``"0-180"``; values in lm.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution
+    >>> iso = Distribution.from_arrays([0.0], [0.0, 180.0], [[1.0, 1.0]])
+    >>> round(zonal_lumens(iso)["0-90"] / np.pi, 12)
+    2.0
+    """
+    _check_dist(dist)
+    return _zonal_from_table(_zone_table(dist))
+
+
+def _zonal_from_table(table) -> dict[str, float]:
+    per = table.sum(axis=0)
+    edges = _ALL_EDGES_DEG
+    out = {}
+    for lo, hi in zip(ZONE_EDGES_DEG[:-1], ZONE_EDGES_DEG[1:]):
+        out[f"{lo:g}-{hi:g}"] = _cumulative(edges, per, lo, hi)
+    for lo, hi in ZONE_RANGES_DEG:
+        out[f"{lo:g}-{hi:g}"] = _cumulative(edges, per, lo, hi)
+    return out
+
+
+# ---------------------------------------------------------------------------
+# output ratios
+# ---------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class OutputRatios:
+    """Light output ratios (fractions, not percent) and the fluxes behind them.
+
+    Attributes
+    ----------
+    lor, dlor, ulor : float or None
+        Luminaire flux, downward flux (gamma < 90) and upward flux over the
+        rated lamp flux; None for absolute photometry.
+    dff : float or None
+        Downward flux fraction, downward flux / luminaire flux (None if no flux).
+    flux_lm, down_lm, up_lm : float
+        Luminaire, downward and upward flux in lm.
+    lamp_flux_lm : float or None
+        The rated lamp flux (None for absolute photometry).
+    """
+
+    lor: float | None
+    dlor: float | None
+    ulor: float | None
+    dff: float | None
+    flux_lm: float
+    down_lm: float
+    up_lm: float
+    lamp_flux_lm: float | None
+
+
+def output_ratios(dist) -> OutputRatios:
+    """LOR, DLOR, ULOR and DFF (standards.md 4.2), exact for every photometric type.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution, LampSet, Metadata
+    >>> g = np.arange(0.0, 91.0, 1.0)
+    >>> meta = Metadata("ies", "LM-63-2002", lamps=[LampSet(1, 1000 * np.pi)])
+    >>> d = Distribution.from_arrays([0.0], g, [500 * np.cos(np.radians(g))], meta=meta)
+    >>> r = output_ratios(d)
+    >>> round(r.lor, 4), round(r.dff, 4), r.ulor
+    (0.5, 1.0, 0.0)
+    """
+    _check_dist(dist)
+    down, up = _exact_down_up(dist)
+    return _ratios(dist, down, up)
+
+
+def _ratios(dist, down: float, up: float) -> OutputRatios:
+    total = down + up
+    lamp = dist.lamp_flux_lm
+    dff = down / total if total > 0 else None
+    if lamp is None or not lamp > 0:
+        return OutputRatios(None, None, None, dff, total, down, up, None)
+    return OutputRatios(total / lamp, down / lamp, up / lamp, dff, total, down, up, float(lamp))
+
+
+# ---------------------------------------------------------------------------
+# beam and field angles
+# ---------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class BeamAngles:
+    """Beam and field angles (full angles, degrees) per plane through the beam axis.
+
+    Attributes
+    ----------
+    planes : tuple of str
+        Plane names, e.g. ``"C0-C180"`` (type C and B) or ``"H=0"``/``"V=0"``
+        (type A, whose axis is +x).
+    beam_deg, field_deg : (n,) float
+        Full angles between the crossings of 50 % and 10 % of the reference
+        intensity (NaN where the plane has no light).
+    definition : str
+        ``"IES"`` (reference = maximum in the plane; the search starts at that
+        maximum) or ``"CIE"`` (reference = centre-beam intensity on the axis).
+    """
+
+    planes: tuple[str, ...]
+    beam_deg: np.ndarray
+    field_deg: np.ndarray
+    definition: str
+
+    def as_dict(self) -> dict[str, dict[str, float | None]]:
+        """``{plane: {"beam_deg": ..., "field_deg": ...}}`` with None for NaN."""
+        b = np.where(np.isfinite(self.beam_deg), self.beam_deg, np.nan).tolist()
+        f = np.where(np.isfinite(self.field_deg), self.field_deg, np.nan).tolist()
+        return {p: {"beam_deg": None if x != x else x, "field_deg": None if y != y else y}
+                for p, x, y in zip(self.planes, b, f)}
+
+
+#: Definitions of :func:`beam_angles`: reference intensity ("max" or "centre").
+BEAM_DEFINITIONS = {"IES": "max", "CIE": "centre"}
+
+
+def _crossings(theta: np.ndarray, prof: np.ndarray, start: np.ndarray, thr: np.ndarray):
+    """Full angle between the first drops below ``thr`` walking out from ``start``.
+
+    theta (m,) non-decreasing; prof (n, m); start (n,) int; thr (n,). The
+    samples below the threshold are found once (flat indices, sorted); the
+    nearest on each side of each row's start is a binary search.
+    """
+    n, m = prof.shape
+    rows = np.arange(n)
+    flat = np.flatnonzero(prof < thr[:, None])
+    key = rows * m + start
+    # towards +theta: the first sample below after the start, in the same row
+    pos = np.searchsorted(flat, key, side="right")
+    cand = flat[np.minimum(pos, len(flat) - 1)] if len(flat) else np.zeros(n, dtype=np.intp)
+    has = (pos < len(flat)) & (cand < (rows + 1) * m)
+    k = np.where(has, cand - rows * m, m - 1)
+    k0 = np.maximum(k - 1, 0)
+    p0, p1 = prof[rows, k0], prof[rows, k]
+    den = p0 - p1
+    t = np.clip(np.where(den > 0, (p0 - thr) / np.where(den > 0, den, 1.0), 0.0), 0.0, 1.0)
+    hi = np.where(has, theta[k0] + t * (theta[k] - theta[k0]), theta[-1])
+    # towards -theta: the last sample below before the start, in the same row
+    pos = np.searchsorted(flat, key, side="left") - 1
+    cand = flat[np.maximum(pos, 0)] if len(flat) else np.zeros(n, dtype=np.intp)
+    has = (pos >= 0) & (cand >= rows * m)
+    k = np.where(has, cand - rows * m, 0)
+    k1 = np.minimum(k + 1, m - 1)
+    p1, p0 = prof[rows, k1], prof[rows, k]
+    den = p1 - p0
+    t = np.clip(np.where(den > 0, (p1 - thr) / np.where(den > 0, den, 1.0), 0.0), 0.0, 1.0)
+    lo = np.where(has, theta[k1] - t * (theta[k1] - theta[k]), theta[0])
+    return hi - lo
+
+
+def _plane_profiles(dist, planes_deg=None):
+    """(names, theta (m,), profiles (n, m), centre index, centre intensity)."""
+    t = dist.photometric_type
+    if t == "C":
+        if planes_deg is None:
+            planes = np.unique(np.round(np.mod(dist.h_stored_deg, 180.0), 9))
+            if dist.symmetry == "rotational":
+                planes = np.array([0.0])
+            else:
+                planes = np.unique(np.concatenate([planes, [0.0, 90.0]]))
+        else:
+            planes = np.mod(_angles(planes_deg, "planes_deg"), 180.0)
+        v = dist.v_deg
+        h = dist.h_deg
+        cd = dist.intensity_cd
+        right = _rows_at(dist, h, cd, planes, v)
+        left = _rows_at(dist, h, cd, planes + 180.0, v)
+        theta = np.concatenate([-v[::-1], v])
+        prof = np.concatenate([left[:, ::-1], right], axis=1)
+        names = _plane_names(tuple(planes.tolist()))
+        centre = float(dist.intensity(0.0, 0.0))
+        return names, theta, prof, len(v), centre
+    # types A and B: the two principal planes through the axis (B: -z, A: +x)
+    nodes = np.concatenate([dist.v_deg, dist.h_deg, 180.0 - dist.v_deg, -180.0 - dist.v_deg])
+    # a node on each side of every native angle keeps the model's steps (where the
+    # data stop) sharp; between them the profile is sampled every 0.25 deg
+    grid = np.concatenate([nodes - 1e-7, nodes + 1e-7, np.arange(-180.0, 180.25, 0.25)])
+    theta = np.unique(np.round(grid[(grid >= -180.0) & (grid <= 180.0)], 9))
+    r = np.radians(theta)
+    s, c, z = np.sin(r), np.cos(r), np.zeros_like(r)
+    if t == "B":
+        dirs = np.stack([np.stack([s, z, -c], -1), np.stack([z, s, -c], -1)])
+        names = ("C0-C180", "C90-C270")
+    else:
+        dirs = np.stack([np.stack([c, z, s], -1), np.stack([c, s, z], -1)])
+        names = ("H=0", "V=0")
+    prof = dist.intensity_at(dirs)
+    centre = float(dist.intensity_native(0.0, 0.0))
+    start = int(np.searchsorted(theta, 0.0))
+    return names, theta, prof, start, centre
+
+
+@lru_cache(maxsize=32)
+def _plane_names(planes: tuple) -> tuple[str, ...]:
+    return tuple(f"C{p:g}-C{p + 180:g}" for p in planes)
+
+
+def _rows_at(dist, h, cd, c, v):
+    """Type C model along planes C (k,) at the gamma nodes: (k, n_v), interpolated in C.
+
+    Off the poles this is the model exactly; at gamma 0/180 it is each plane's
+    own limit (the model's single pole value is the span-weighted mean).
+    """
+    c = np.mod(np.asarray(c, dtype=float), 360.0)
+    if len(h) < 2:
+        return np.repeat(cd[:1], len(c), axis=0)
+    i = np.clip(np.searchsorted(h, c, side="right") - 1, 0, len(h) - 2)
+    dh = h[i + 1] - h[i]
+    t = np.clip((c - h[i]) / np.where(dh > 0, dh, 1.0), 0.0, 1.0)
+    if not t.any():  # every plane is a grid plane
+        return cd[i]
+    t = t[:, None]
+    return (1.0 - t) * cd[i] + t * cd[i + 1]
+
+
+def beam_angles(dist, *, definition: str = "IES", planes_deg=None) -> BeamAngles:
+    """Beam (50 %) and field (10 %) angles per plane, as full angles in degrees.
+
+    Parameters
+    ----------
+    dist : Distribution
+    definition : {"IES", "CIE"}
+        IES: 50 %/10 % of the **maximum** intensity in the plane, searched
+        outwards from that maximum (a batwing whose centre stays above 50 %
+        gets the full width; a mostly-upward luminaire gets the width of its
+        upward beam, the maximum being there). CIE (S 017, ILV 17-27-077): 50 %/10 % of the
+        **centre-beam** intensity (on the photometric axis), searched outwards
+        from the axis.
+    planes_deg : array_like, optional
+        Type C only: the C angles of the planes (each plane is C .. C+180).
+        Default: every stored plane folded into [0, 180) (plus 0 and 90 for
+        symmetric files). Types B and A always give the two principal planes
+        through their axis (type B: C0-C180 and C90-C270; type A: the vertical
+        plane ``"H=0"`` and the horizontal plane ``"V=0"`` through +x).
+
+    Returns
+    -------
+    BeamAngles
+        The crossing angle is the model's (linear between samples).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution
+    >>> g = np.arange(0.0, 91.0, 1.0)
+    >>> d = Distribution.from_arrays([0.0], g, [np.cos(np.radians(g))])
+    >>> round(float(beam_angles(d).beam_deg[0]), 3)
+    120.0
+    """
+    _check_dist(dist)
+    try:
+        ref = BEAM_DEFINITIONS[definition]
+    except (KeyError, TypeError):
+        raise InputError(f"definition must be one of {', '.join(map(repr, BEAM_DEFINITIONS))}; "
+                         f"found {definition!r}") from None
+    if planes_deg is not None and dist.photometric_type != "C":
+        raise InputError("planes_deg applies to type C distributions only")
+    profiles = _plane_profiles(dist, planes_deg)
+    return _beam_from_profiles(profiles, (definition,))[0]
+
+
+def _beam_from_profiles(profiles, definitions) -> list[BeamAngles]:
+    """Beam angles for several definitions from one set of plane profiles (one search)."""
+    names, theta, prof, centre_idx, centre = profiles
+    n = prof.shape[0]
+    starts, refs = [], []
+    for definition in definitions:
+        if BEAM_DEFINITIONS[definition] == "max":
+            start = prof.argmax(axis=1)  # the first maximum
+            reference = prof[np.arange(n), start]
+        else:
+            start = np.full(n, centre_idx)
+            reference = np.full(n, centre)
+        starts += [start, start]
+        refs += [0.5 * reference, 0.1 * reference]
+    full = np.array([np.where(thr > 0, _crossings(theta, prof, start, thr), np.nan)
+                     for start, thr in zip(starts, refs)])
+    return [BeamAngles(tuple(names), full[2 * i], full[2 * i + 1], d)
+            for i, d in enumerate(definitions)]
+
+
+# ---------------------------------------------------------------------------
+# efficacy and scaling
+# ---------------------------------------------------------------------------
+
+def _input_watts(dist) -> float | None:
+    w = dist.meta.input_watts
+    if w is None and dist.meta.lamps:
+        w = dist.meta.lamps[0].watts
+    if w is None or not np.isfinite(w) or w <= 0:
+        return None
+    return float(w)
+
+
+def efficacy_lm_per_w(dist, *, flux_lm: float | None = None) -> float | None:
+    """Luminaire efficacy in lm/W: integrated flux over input watts (standards.md 4.11).
+
+    The watts are the IES line-11 input watts, or EULUMDAT lamp set 1's
+    wattage including ballast. None when the file gives no power.
+
+    Examples
+    --------
+    >>> from luxkit.distribution import Distribution, Metadata
+    >>> d = Distribution.from_arrays([0.0], [0.0, 180.0], [[10.0, 10.0]],
+    ...                              meta=Metadata("ies", "LM-63-2002", input_watts=4.0))
+    >>> round(efficacy_lm_per_w(d), 4)   # 40 pi lm / 4 W
+    31.4159
+    """
+    _check_dist(dist)
+    w = _input_watts(dist)
+    if w is None:
+        return None
+    f = luminous_flux(dist) if flux_lm is None else float(flux_lm)
+    return f / w
+
+
+def _positive(x, what: str) -> float:
+    try:
+        f = float(x)
+    except (TypeError, ValueError):
+        raise InputError(f"{what} must be a number, found {x!r}") from None
+    if not np.isfinite(f) or f <= 0:
+        raise InputError(f"{what} must be a finite number > 0, found {x!r}")
+    return f
+
+
+def rescale(dist, *, luminaire_flux_lm: float | None = None,
+            lamp_flux_lm: float | None = None):
+    """The distribution scaled to a given luminaire flux or lamp flux (a lumen override).
+
+    Parameters
+    ----------
+    dist : Distribution
+    luminaire_flux_lm : float, optional
+        Scale every intensity so the integrated flux equals this (any photometry).
+    lamp_flux_lm : float, optional
+        Relative photometry only: use lamps of this total rated flux instead.
+        Intensities scale by ``lamp_flux_lm / dist.lamp_flux_lm`` and the rated
+        flux of lamp set 1 becomes ``lamp_flux_lm``, so LOR is unchanged.
+
+    Returns
+    -------
+    Distribution
+        A new distribution; the factor goes into ``scale`` (multiplying any
+        earlier scale), the file's own factors are unchanged.
+
+    Examples
+    --------
+    >>> from luxkit.distribution import Distribution
+    >>> iso = Distribution.from_arrays([0.0], [0.0, 180.0], [[1.0, 1.0]])
+    >>> round(luminous_flux(rescale(iso, luminaire_flux_lm=1000.0)), 9)
+    1000.0
+    """
+    _check_dist(dist)
+    if (luminaire_flux_lm is None) == (lamp_flux_lm is None):
+        raise InputError("give exactly one of luminaire_flux_lm and lamp_flux_lm")
+    if luminaire_flux_lm is not None:
+        target = _positive(luminaire_flux_lm, "luminaire_flux_lm")
+        now = luminous_flux(dist)
+        if not now > 0:
+            raise InputError("cannot rescale a distribution that emits no light")
+        return dist.with_scale(dist.scale * target / now)
+    target = _positive(lamp_flux_lm, "lamp_flux_lm")
+    rated = dist.lamp_flux_lm
+    if rated is None or not rated > 0:
+        raise InputError("lamp_flux_lm needs relative photometry (a rated lamp flux); this "
+                         "distribution is absolute: use luminaire_flux_lm")
+    ratio = target / rated
+    meta = replace(dist.meta)
+    lamps = list(meta.lamps)
+    lamps[0] = replace(lamps[0], flux_lm=target)
+    meta.lamps = lamps
+    if meta.lumens_per_lamp is not None and meta.lumens_per_lamp > 0:
+        meta.lumens_per_lamp = meta.lumens_per_lamp * ratio
+    dist.with_scale(dist.scale * ratio)  # validates the factor
+    return dist._derived(scale=dist.scale * ratio, meta=meta)
+
+
+def tilted(dist, tilt_deg: float):
+    """The distribution with the LM-63 TILT factor at an installed tilt applied.
+
+    The factor (``dist.meta.tilt.factor(tilt_deg)``, linear in the tilt table)
+    multiplies ``scale``. A distribution without tilt data is returned
+    unchanged. Apply it once: the tilt angle is the luminaire's installed
+    tilt as LM-63's lamp-to-luminaire geometry defines it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution, Metadata, Tilt
+    >>> meta = Metadata("ies", "LM-63-2002", tilt=Tilt(1, np.array([0.0, 90.0]),
+    ...                                                np.array([1.0, 0.8])))
+    >>> d = Distribution.from_arrays([0.0], [0.0, 180.0], [[100.0, 100.0]], meta=meta)
+    >>> round(float(tilted(d, 45.0).intensity(0.0, 30.0)), 9)
+    90.0
+    """
+    _check_dist(dist)
+    try:
+        t = float(tilt_deg)
+    except (TypeError, ValueError):
+        raise InputError(f"tilt_deg must be a number, found {tilt_deg!r}") from None
+    if not np.isfinite(t):
+        raise InputError(f"tilt_deg must be finite, found {tilt_deg!r}")
+    tilt = dist.meta.tilt
+    if tilt is None:
+        return dist
+    return dist.with_scale(dist.scale * float(tilt.factor(t)))
+
+
+# ---------------------------------------------------------------------------
+# one summary for `luxkit info --json`
+# ---------------------------------------------------------------------------
+
+def _json_float(x) -> float | None:
+    if x is None:
+        return None
+    x = float(x)
+    return x if np.isfinite(x) else None
+
+
+def summary(dist) -> dict:
+    """Every photometric quantity of a distribution as JSON-able values.
+
+    Keys: ``total_flux_lm`` (exact integral), ``lamp_flux_lm``, ``lor``,
+    ``dlor``, ``ulor`` (fractions; None for absolute photometry), ``dff``,
+    ``beam_angle_deg``, ``field_angle_deg`` (IES definition, C0-C180 plane, or
+    the vertical plane through the axis for type A), ``beam_angles`` (IES,
+    every plane), ``beam_angles_cie`` (CIE centre-beam definition, every
+    plane), ``cie_flux_code`` (string "N1 N2 N3 N4 N5"), ``bug_rating`` (such as
+    "B1 U0 G1"), ``bug_zone_lumens``, ``zonal_lumens``, ``efficacy_lm_per_w``,
+    ``cutoff_class``, ``spacing_criterion`` (per plane), ``max_intensity_cd``,
+    ``luminance_cd_m2`` (C0/C90/C180/C270 x gamma 45..85; None without a
+    luminous area).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution
+    >>> g = np.arange(0.0, 91.0, 1.0)
+    >>> s = summary(Distribution.from_arrays([0.0], g, [1000 * np.cos(np.radians(g))]))
+    >>> round(s["total_flux_lm"] / np.pi, 1), s["bug_rating"], s["lor"]
+    (1000.0, 'B1 U0 G1', None)
+    """
+    from . import classification as cls
+
+    _check_dist(dist)
+    table = _zone_table(dist)
+    down, up = _exact_down_up(dist)
+    ratios = _ratios(dist, down, up)
+    ies, cie = _beam_from_profiles(_plane_profiles(dist), ("IES", "CIE"))
+    main = 0
+    bug = cls._bug_from_table(dist, table, quadrilateral=None)
+    code = cls._flux_code_from_table(table, ratios)
+    try:
+        luminance = cls.luminance_table(dist).as_dict()
+    except InputError:
+        luminance = None
+    try:
+        sc = cls.spacing_criterion(dist)
+        sc_dict = {"0-180": _json_float(sc.c0_c180), "90-270": _json_float(sc.c90_c270),
+                   "diagonal": _json_float(sc.diagonal)}
+    except InputError:
+        sc_dict = None
+    return {
+        "total_flux_lm": ratios.flux_lm,
+        "lamp_flux_lm": ratios.lamp_flux_lm,
+        "lor": ratios.lor,
+        "dlor": ratios.dlor,
+        "ulor": ratios.ulor,
+        "dff": ratios.dff,
+        "max_intensity_cd": float(dist.intensity_cd.max()) if dist.intensity_cd.size else 0.0,
+        "beam_angle_deg": _json_float(ies.beam_deg[main]),
+        "field_angle_deg": _json_float(ies.field_deg[main]),
+        "beam_plane": ies.planes[main],
+        "beam_angles": ies.as_dict(),
+        "beam_angles_cie": cie.as_dict(),
+        "cie_flux_code": str(code),
+        "bug_rating": str(bug),
+        "bug_zone_lumens": dict(bug.zone_lumens),
+        "zonal_lumens": _zonal_from_table(table),
+        "efficacy_lm_per_w": (None if _input_watts(dist) is None
+                              else ratios.flux_lm / _input_watts(dist)),
+        "cutoff_class": cls.cutoff_class(dist, flux_lm=ratios.flux_lm),
+        "spacing_criterion": sc_dict,
+        "luminance_cd_m2": luminance,
+    }

@@ -1,0 +1,348 @@
+"""Tests of luxkit.classification: CIE flux code, BUG, cutoff, spacing criterion, luminance.
+
+Oracles: closed forms and hand-built files whose zone lumens are known from
+scipy.quad of the analytic shape.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy import integrate
+
+import luxkit
+from luxkit.classification import (BUG_LIMITS_LM, bug_rating, cie_flux_code, cutoff_class,
+                                   luminance_table, projected_area_m2, spacing_criterion)
+from luxkit.distribution import Distribution, LampSet, LuminousOpening, Metadata
+from luxkit.errors import InputError
+from luxkit.photometry import summary
+
+RAD = math.pi / 180.0
+
+
+def rel_meta(lamp_lm=1000.0, **kw):
+    return Metadata("ies", "LM-63-2002", lamps=[LampSet(1, lamp_lm)], **kw)
+
+
+# ---------------------------------------------------------------------------
+# CIE flux code
+# ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("n", [0, 1, 3])
+def test_flux_code_of_cos_n_downlights(n):
+    # flux in the cone 0..t is proportional to 1 - cos^(n+1) t
+    g = np.arange(0.0, 90.01, 0.25)
+    lamp = 10000.0
+    d = Distribution.from_arrays([0.0], g, [1000 * np.cos(np.radians(g)) ** n],
+                                 meta=rel_meta(lamp))
+    code = cie_flux_code(d)
+    for value, cos_t in ((code.n1, 0.75), (code.n2, 0.5), (code.n3, 0.25)):
+        assert value == pytest.approx(100 * (1 - cos_t ** (n + 1)), abs=0.01)
+    assert code.n4 == pytest.approx(100.0)
+    assert code.n5 == pytest.approx(100 * 2 * math.pi * 1000 / (n + 1) / lamp, rel=1e-4)
+    parts = str(code).split()
+    assert len(parts) == 5 and parts[3] == "100"
+
+
+def test_flux_code_with_uplight_and_absolute_photometry():
+    g = np.array([0.0, 90.0, 180.0])
+    d = Distribution.from_arrays([0.0], g, [[1.0, 1.0, 1.0]])  # absolute, isotropic
+    code = cie_flux_code(d)
+    assert (code.n1, code.n2, code.n3) == pytest.approx((25.0, 50.0, 75.0), abs=1e-9)
+    assert code.n4 == pytest.approx(50.0)
+    assert code.n5 == 100.0  # LOR taken as 1 for absolute photometry
+    assert str(code) == "25 50 75 50 100"
+
+
+# ---------------------------------------------------------------------------
+# BUG: hand-built files just below and just above each threshold
+# ---------------------------------------------------------------------------
+
+C_NODES = np.array([0.0, 90.0, 180.0, 270.0, 360.0])
+C_TENTS = {"F": np.array([1.0, 0.0, 0.0, 0.0, 1.0]),  # C 270 -> 0 -> 90
+           "B": np.array([0.0, 0.0, 1.0, 0.0, 0.0]),  # C 90 -> 180 -> 270
+           "U": np.ones(5)}
+C_TENT_INTEGRAL = {"F": math.pi / 2, "B": math.pi / 2, "U": 2 * math.pi}
+BANDS = {"L": (0.0, 30.0), "M": (30.0, 60.0), "H": (60.0, 80.0), "VH": (80.0, 90.0)}
+ZONES = {f"{s}{b}": (s, lo, hi) for s in "FB" for b, (lo, hi) in BANDS.items()}
+ZONES.update({"UL": ("U", 90.0, 100.0), "UH": ("U", 100.0, 180.0)})
+
+
+def zone_file(zone: str, lumens: float) -> Distribution:
+    """A distribution that puts ``lumens`` into one BUG zone and nothing elsewhere."""
+    side, lo, hi = ZONES[zone]
+    mid = 0.5 * (lo + hi)
+    g = np.unique([0.0, lo, mid, hi, 180.0])
+    tent = np.interp(g, [lo, mid, hi], [0.0, 1.0, 0.0], left=0.0, right=0.0)
+    ring, _ = integrate.quad(lambda x: np.interp(x, [lo * RAD, mid * RAD, hi * RAD],
+                                                 [0.0, 1.0, 0.0]) * math.sin(x),
+                             lo * RAD, hi * RAD, epsabs=1e-14, epsrel=1e-13)
+    scale = lumens / (C_TENT_INTEGRAL[side] * ring)
+    vals = scale * C_TENTS[side][:, None] * tent[None, :]
+    return Distribution.from_arrays(C_NODES, g, vals)
+
+
+# which rating letter each zone drives, with its limits
+ZONE_LETTERS = {zone: [(letter, limits[zone]) for letter, limits in BUG_LIMITS_LM.items()
+                       if zone in limits] for zone in ZONES}
+
+
+def _threshold_cases():
+    for zone, letters in ZONE_LETTERS.items():
+        for letter, limits in letters:
+            for i, limit in enumerate(limits):
+                yield pytest.param(zone, letter, i, float(limit), id=f"{zone}-{letter}{i}")
+
+
+@pytest.mark.parametrize("zone,letter,index,limit", list(_threshold_cases()))
+def test_bug_just_below_and_above_each_threshold(zone, letter, index, limit):
+    attr = letter.lower()
+    if limit > 0:
+        below = bug_rating(zone_file(zone, limit * (1 - 1e-4)))
+        assert getattr(below, attr) == index
+        assert below.zone_lumens[zone] == pytest.approx(limit * (1 - 1e-4), rel=1e-9)
+        above = bug_rating(zone_file(zone, limit * (1 + 1e-4)))
+    else:
+        assert getattr(bug_rating(zone_file(zone, 0.0)), attr) == 0
+        above = bug_rating(zone_file(zone, 1e-3))
+    assert getattr(above, attr) == index + 1
+    # the other zones are dark, and letters the zone does not drive stay 0
+    others = {z: v for z, v in above.zone_lumens.items() if z != zone}
+    assert max(others.values()) == pytest.approx(0.0, abs=1e-9)
+    driven = {lt for lt, _ in ZONE_LETTERS[zone]}
+    for lt in "BUG":
+        if lt not in driven:
+            assert getattr(above, lt.lower()) == 0
+
+
+@pytest.mark.parametrize("zone", ["FL", "FM"])
+def test_bug_forward_low_and_mid_zones_rate_nothing(zone):
+    r = bug_rating(zone_file(zone, 50000.0))
+    assert (r.b, r.u, r.g) == (0, 0, 0)
+    assert r.zone_lumens[zone] == pytest.approx(50000.0, rel=1e-9)
+
+
+def test_bug_quadrilateral_luminaires_use_fh_limits_for_bh():
+    # rotational: FH = BH = 900 lm. BH limits (500, 1000): G2; FH limits (660, 1800): G1
+    g = np.array([0.0, 60.0, 70.0, 80.0, 180.0])
+    ring, _ = integrate.quad(lambda x: np.interp(x, [60 * RAD, 70 * RAD, 80 * RAD], [0, 1, 0])
+                             * math.sin(x), 60 * RAD, 80 * RAD, epsabs=1e-14)
+    vals = 1800.0 / (2 * math.pi * ring) * np.array([[0.0, 0.0, 1.0, 0.0, 0.0]])
+    d = Distribution.from_arrays([0.0], g, vals)
+    auto = bug_rating(d)
+    assert auto.zone_lumens["BH"] == pytest.approx(900.0, rel=1e-9)
+    assert auto.zone_lumens["FH"] == pytest.approx(900.0, rel=1e-9)
+    assert auto.g == 1 and auto.b == 2
+    assert bug_rating(d, quadrilateral=False).g == 2
+    assert str(auto) == "B2 U0 G1"
+
+
+def test_bug_forward_direction_can_be_turned_for_cie_road_data():
+    d = zone_file("FH", 1000.0)  # light around C0
+    assert bug_rating(d).zone_lumens["FH"] == pytest.approx(1000.0, rel=1e-9)
+    turned = bug_rating(d, forward_c_deg=180.0)
+    assert turned.zone_lumens["BH"] == pytest.approx(1000.0, rel=1e-9)
+    # street side C90: the light at C0 is split evenly between the two sides
+    side = bug_rating(d, forward_c_deg=90.0)
+    assert side.zone_lumens["FH"] == pytest.approx(500.0, rel=1e-9)
+    assert side.zone_lumens["BH"] == pytest.approx(500.0, rel=1e-9)
+
+
+def test_bug_from_an_ies_file_with_relative_photometry():
+    # a Lambertian 1000 cd downlight: BM = 1000 pi (sin^2 60 - sin^2 30)/2 = 785 lm
+    g = np.arange(0.0, 90.1, 0.5)
+    cd = 1000.0 * np.cos(np.radians(g))
+    text = "\r\n".join(["IESNA:LM-63-2002", "[TEST] t", "TILT=NONE",
+                        f"1 5000 1 {len(g)} 1 1 2 0 0 0", "1 1 50",
+                        " ".join(map(repr, g.tolist())), "0", " ".join(map(repr, cd.tolist()))])
+    d = luxkit.parse(text, format="ies")
+    r = bug_rating(d)
+    assert r.zone_lumens["BM"] == pytest.approx(1000 * math.pi * 0.5 / 2, rel=1e-4)
+    assert r.zone_lumens["FVH"] == pytest.approx(1000 * math.pi * (1 - math.sin(80 * RAD) ** 2)
+                                                 / 2, rel=1e-3)
+    assert str(r) == "B1 U0 G1"
+    assert summary(d)["bug_rating"] == "B1 U0 G1"
+
+
+@pytest.mark.parametrize("ptype", ["B", "A"])
+def test_bug_zones_of_types_a_b(ptype):
+    # Lambertian about nadir with a cos C asymmetry, sampled on a 1-degree B/A grid:
+    # I = I0 cos g (1 + a sin g cos C); forward FL..FVH = I0 [(pi/2) S2 + a (2/3) S3]
+    from luxkit import geometry
+
+    i0, a = 1000.0, 0.6
+    h = np.arange(-90.0, 90.1, 1.0) if ptype == "B" else np.arange(-180.0, 180.1, 1.0)
+    v = np.arange(-90.0, 90.1, 1.0)
+    dirs = geometry.direction_from_angles(ptype, h[:, None], v[None, :])
+    cg = np.clip(-dirs[..., 2], 0.0, None)
+    sg_cosc = dirs[..., 0]
+    vals = i0 * cg * (1 + a * sg_cosc)
+    d = Distribution.from_arrays(h, v, vals, photometric_type=ptype, symmetry="none")
+    r = bug_rating(d)
+    for band, (lo, hi) in BANDS.items():
+        s2 = math.sin(hi * RAD) ** 2 - math.sin(lo * RAD) ** 2
+        s3 = math.sin(hi * RAD) ** 3 - math.sin(lo * RAD) ** 3
+        fwd = i0 * (math.pi / 2 * s2 + a * 2 / 3 * s3)
+        back = i0 * (math.pi / 2 * s2 - a * 2 / 3 * s3)
+        assert r.zone_lumens["F" + band] == pytest.approx(fwd, rel=2e-3), band
+        assert r.zone_lumens["B" + band] == pytest.approx(back, rel=2e-3), band
+
+
+# ---------------------------------------------------------------------------
+# IES cutoff classes
+# ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("i80,i90,expected", [
+    (100.0, 0.0, "full cutoff"),
+    (100.1, 0.0, "semi-cutoff"),
+    (100.0, 25.0, "cutoff"),
+    (100.0, 25.1, "semi-cutoff"),
+    (200.0, 50.0, "semi-cutoff"),
+    (200.1, 50.0, "non-cutoff"),
+    (150.0, 50.1, "non-cutoff"),
+])
+def test_cutoff_classes_at_their_limits(i80, i90, expected):
+    # 2000 lamp lumens: cd/klm = cd / 2
+    g = np.array([0.0, 60.0, 80.0, 90.0])
+    vals = np.array([[4000.0, 2000.0, 2 * i80, 2 * i90]])
+    d = Distribution.from_arrays([0.0], g, vals, meta=rel_meta(2000.0))
+    assert cutoff_class(d) == expected
+
+
+def test_cutoff_sees_the_model_between_samples():
+    # no sample at or above 80 is bright, but the model is 1000/3 cd/klm at exactly 80
+    g = np.array([0.0, 70.0, 85.0, 90.0])
+    d = Distribution.from_arrays([0.0], g, [[1000.0, 1000.0, 0.0, 0.0]], meta=rel_meta())
+    assert cutoff_class(d) == "non-cutoff"
+    d2 = Distribution.from_arrays([0.0], g, [[1000.0, 250.0, 0.0, 0.0]], meta=rel_meta())
+    assert cutoff_class(d2) == "full cutoff"  # 250/3 = 83 cd/klm at 80
+
+
+def test_cutoff_uplight_counts_and_absolute_photometry_uses_luminaire_flux():
+    g = np.array([0.0, 90.0, 180.0])
+    up = Distribution.from_arrays([0.0], g, [[1000.0, 0.0, 30.0]], meta=rel_meta())
+    assert cutoff_class(up) == "semi-cutoff"  # 30 cd/klm straight up
+    # absolute isotropic source: I / flux * 1000 = 1000 / (4 pi) = 79.6 cd/klm everywhere
+    iso = Distribution.from_arrays([0.0], g, [[1.0, 1.0, 1.0]])
+    assert cutoff_class(iso) == "non-cutoff"
+
+
+# ---------------------------------------------------------------------------
+# spacing criterion
+# ---------------------------------------------------------------------------
+
+def sc_closed_form(n, k):
+    # I0 cos^n t = I0 / (k cos^3 t)  ->  cos t = k^(-1/(n+3))
+    return 2 * math.tan(math.acos(k ** (-1.0 / (n + 3))))
+
+
+@pytest.mark.parametrize("n", [0, 1, 4])
+def test_spacing_criterion_closed_forms(n):
+    g = np.arange(0.0, 90.1, 0.5)
+    d = Distribution.from_arrays([0.0], g, [np.cos(np.radians(g)) ** n])
+    sc = spacing_criterion(d)
+    assert sc.c0_c180 == pytest.approx(sc_closed_form(n, 2), abs=2e-4)
+    assert sc.c90_c270 == pytest.approx(sc_closed_form(n, 2), abs=2e-4)
+    assert sc.diagonal == pytest.approx(sc_closed_form(n, 4), abs=2e-4)
+    if n == 1:
+        assert sc.c0_c180 == pytest.approx(1.287, abs=1e-3)  # standards.md appendix A
+    if n == 0:
+        assert sc.c0_c180 == pytest.approx(1.533, abs=1e-3)
+
+
+def test_spacing_criterion_per_plane_of_an_elliptic_beam():
+    c = np.arange(0.0, 90.1, 5.0)
+    g = np.arange(0.0, 90.1, 0.25)
+    n = 2 * np.cos(np.radians(c)) ** 2 + 8 * np.sin(np.radians(c)) ** 2
+    d = Distribution.from_arrays(c, g, np.cos(np.radians(g))[None, :] ** n[:, None])
+    sc = spacing_criterion(d)
+    assert sc.c0_c180 == pytest.approx(sc_closed_form(2, 2), abs=1e-3)
+    assert sc.c90_c270 == pytest.approx(sc_closed_form(8, 2), abs=1e-3)
+    assert sc.diagonal == pytest.approx(sc_closed_form(5, 4), abs=1e-3)
+
+
+def test_spacing_criterion_needs_light_at_nadir():
+    d = Distribution.from_arrays([0.0], [0.0, 90.0, 180.0], [[0.0, 0.0, 1.0]])
+    with pytest.raises(InputError, match="nadir"):
+        spacing_criterion(d)
+
+
+# ---------------------------------------------------------------------------
+# luminance and projected area
+# ---------------------------------------------------------------------------
+
+def with_opening(shape, l, w, h, vals=None, g=None):
+    g = np.arange(0.0, 90.1, 5.0) if g is None else g
+    vals = np.full((1, len(g)), 100.0) if vals is None else vals
+    return Distribution.from_arrays([0.0], g, vals, meta=Metadata(
+        "ies", "LM-63-2002", opening=LuminousOpening(shape, l, w, h)))
+
+
+@pytest.mark.parametrize("shape,dims,area_fn", [
+    ("rectangular", (0.6, 0.3, 0.0), lambda c, g: 0.18 * math.cos(g)),
+    ("box", (0.6, 0.3, 0.1), lambda c, g: 0.18 * math.cos(g) + 0.03 * math.sin(g) * abs(math.cos(c))
+     + 0.06 * math.sin(g) * abs(math.sin(c))),
+    ("circular", (0.2, 0.2, 0.0), lambda c, g: math.pi * 0.01 * math.cos(g)),
+    ("vertical cylinder", (0.2, 0.2, 0.5),
+     lambda c, g: 0.2 * 0.5 * math.sin(g) + math.pi * 0.01 * math.cos(g)),
+    ("sphere", (0.2, 0.2, 0.2), lambda c, g: math.pi * 0.01),
+    ("horizontal cylinder along x", (1.0, 0.1, 0.1),
+     lambda c, g: 0.1 * math.hypot(math.sin(g) * math.sin(c), math.cos(g))
+     + math.pi * 0.0025 * math.sin(g) * abs(math.cos(c))),
+    ("vertical circle facing x", (0.0, 0.2, 0.2),
+     lambda c, g: math.pi * 0.01 * math.sin(g) * abs(math.cos(c))),
+])
+def test_projected_area_closed_forms(shape, dims, area_fn):
+    d = with_opening(shape, *dims)
+    for c in (0.0, 30.0, 90.0, 200.0):
+        for g in (0.0, 45.0, 70.0, 90.0):
+            got = float(projected_area_m2(d, c, g))
+            assert got == pytest.approx(area_fn(c * RAD, g * RAD), abs=1e-12), (c, g)
+
+
+def test_luminance_table_of_a_lambertian_panel_is_uniform():
+    g = np.arange(0.0, 90.1, 5.0)
+    d = with_opening("rectangular", 0.6, 0.6, 0.0, vals=[1000 * np.cos(np.radians(g))], g=g)
+    t = luminance_table(d)
+    assert t.luminance_cd_m2.shape == (4, 9)
+    np.testing.assert_allclose(t.luminance_cd_m2, 1000 / 0.36, rtol=1e-12)
+    assert set(t.as_dict()) == {"C0", "C90", "C180", "C270"}
+
+
+def test_luminance_table_ldt_side_faces():
+    # luminous area 500 x 250 mm with a 100 mm high luminous C0 face only
+    text_lines = ["t", "1", "1", "4", "90", "19", "5", "r", "n", "no", "f", "d",
+                  "600", "300", "100", "500", "250", "100", "0", "0", "0", "100", "100", "1",
+                  "0", "1", "1", "LED", "1000", "3000K", "80", "10"]
+    text_lines += ["0.5"] * 10 + ["0", "90", "180", "270"]
+    text_lines += [str(5 * k) for k in range(19)] + ["500"] * 19
+    d = luxkit.parse("\n".join(text_lines) + "\n", format="ldt")
+    t = luminance_table(d, gamma_deg=[60.0])
+    s, co = math.sin(60 * RAD), math.cos(60 * RAD)
+    by = dict(zip(t.c_deg.tolist(), t.luminance_cd_m2[:, 0].tolist()))
+    assert by[0.0] == pytest.approx(500.0 / (0.5 * 0.25 * co + 0.25 * 0.1 * s), rel=1e-9)
+    assert by[180.0] == pytest.approx(500.0 / (0.5 * 0.25 * co), rel=1e-9)
+    assert by[90.0] == pytest.approx(500.0 / (0.5 * 0.25 * co), rel=1e-9)
+
+
+def test_luminance_table_needs_an_area():
+    d = with_opening("point", 0.0, 0.0, 0.0)
+    with pytest.raises(InputError, match="luminous area"):
+        luminance_table(d)
+
+
+def test_projected_area_broadcasts_and_bad_arguments_are_input_errors():
+    d = with_opening("box", 0.6, 0.3, 0.1)
+    c = np.array([0.0, 45.0, 90.0])
+    g = np.array([10.0, 50.0])
+    grid = projected_area_m2(d, c[:, None], g[None, :])
+    assert grid.shape == (3, 2)
+    for i, ci in enumerate(c):
+        for j, gj in enumerate(g):
+            assert float(projected_area_m2(d, ci, gj)) == grid[i, j]
+    with pytest.raises(InputError, match="forward_c_deg"):
+        bug_rating(d, forward_c_deg="north")
+    with pytest.raises(InputError, match="gamma_deg"):
+        luminance_table(d, gamma_deg=[45.0, float("nan")])
