@@ -1,0 +1,135 @@
+"""``luxkit convert IN OUT``: IES <-> EULUMDAT, one file or a whole folder / glob."""
+
+from __future__ import annotations
+
+from enum import Enum
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from cli._app import command, fail, print_json
+from luxkit.convert import FORMATS, convert, convert_many, expand_inputs
+
+
+class Target(str, Enum):
+    ies = "ies"
+    ldt = "ldt"
+
+
+class Version(str, Enum):
+    v2002 = "2002"
+    v2019 = "2019"
+
+
+def _is_batch(spec: str) -> bool:
+    return Path(spec).is_dir() or any(ch in spec for ch in "*?[")
+
+
+def _print_report(report, quiet: bool) -> None:
+    for w in report.warnings:
+        typer.echo(f"luxkit: warning: {Path(report.target).name}: {w}", err=True)
+    if not quiet:
+        change = report.flux_change
+        flux = "" if change is None else f", flux {100 * change:+.4f} %"
+        typer.echo(f"wrote {report.target} ({report.version}{flux})")
+
+
+@command("convert")
+def convert_command(
+    source: Annotated[str, typer.Argument(
+        help="Input file, folder (its .ies/.ldt files) or quoted glob pattern.")],
+    target: Annotated[Path, typer.Argument(
+        help="Output file (format from its extension), or a folder for several inputs.")],
+    to: Annotated[Optional[Target], typer.Option(
+        "--to", help="Output format; needed when OUT is a folder.")] = None,
+    version: Annotated[Optional[Version], typer.Option(
+        "--version", help="IES version (default: 2019 for 2019 input, else 2002).")] = None,
+    symmetry: Annotated[str, typer.Option(
+        "--symmetry", help="keep (default), auto (compress where the data allow), or none, "
+                           "rotational, quadrant, bilateral-c0, bilateral-c90, lateral.")]
+    = "keep",
+    c_step: Annotated[Optional[float], typer.Option(
+        "--c-step", help="C step in degrees when type A/B is resampled for EULUMDAT.")] = None,
+    gamma_step: Annotated[Optional[float], typer.Option(
+        "--gamma-step", help="gamma step in degrees for that resampling.")] = None,
+    force: Annotated[bool, typer.Option(
+        "--force", help="Allow writing onto the input file.")] = False,
+    lenient: Annotated[bool, typer.Option(
+        "--lenient", help="Read irregular input files, reporting each repair.")] = False,
+    json: Annotated[bool, typer.Option("--json", help="Print the report(s) as JSON.")] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print warnings only.")] = False,
+) -> None:
+    """Convert IES <-> EULUMDAT (or IES 2002 <-> 2019), reporting what cannot be kept.
+
+    Outputs are written atomically; a failed file leaves no output. Warnings name
+    whatever the target format cannot hold (LORL/DFF to IES, TILT or type B to
+    EULUMDAT, ...). With a folder or glob the exit code is 1 if any file failed.
+    """
+    options = dict(version=version.value if version else None, symmetry=symmetry,
+                   c_step_deg=c_step, gamma_step_deg=gamma_step, force=force)
+    if version is not None and to is Target.ldt:
+        raise typer.BadParameter("--version applies to IES output only", param_hint="--version")
+    if _is_batch(source):
+        if to is None:
+            raise typer.BadParameter("give --to ies or --to ldt when converting a folder or "
+                                     "a glob", param_hint="--to")
+        _batch(source, target, to.value, options, strict=not lenient, json=json, quiet=quiet)
+        return
+    src = Path(source)
+    if not src.is_file():
+        raise fail(f"{source}: no such file")
+    fmt = to.value if to is not None else None
+    if target.is_dir():
+        if fmt is None:
+            raise typer.BadParameter("give --to ies or --to ldt when OUT is a folder",
+                                     param_hint="--to")
+        target = target / (src.stem + FORMATS[fmt])
+    report = convert(src, target, format=fmt, strict=not lenient, lossy="allow", **options)
+    if json:
+        print_json(report.to_dict())
+        for w in report.warnings:
+            typer.echo(f"luxkit: warning: {target.name}: {w}", err=True)
+    else:
+        _print_report(report, quiet)
+
+
+def _batch(source: str, out_dir: Path, to: str, options: dict, *, strict: bool, json: bool,
+           quiet: bool) -> None:
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+    from rich.table import Table
+
+    files = expand_inputs(source)
+    if not files:
+        raise fail(f"{source}: no .ies/.ldt/.eul files found")
+    err = Console(stderr=True)
+    with Progress(TextColumn("converting"), BarColumn(), MofNCompleteColumn(),
+                  TextColumn("{task.description}"), console=err, transient=True,
+                  disable=json or quiet) as bar:
+        task = bar.add_task("", total=len(files))
+
+        def step(path):
+            bar.update(task, advance=1, description=Path(path).name)
+
+        result = convert_many(files, out_dir, to=to, strict=strict, progress=step, **options)
+    if json:
+        print_json({"converted": [r.to_dict() for r in result.converted],
+                    "failed": [{"source": s, "reason": why} for s, why in result.failed]})
+    else:
+        table = Table(title=f"luxkit convert: {len(result.converted)} converted, "
+                            f"{len(result.failed)} failed", title_justify="left")
+        table.add_column("file")
+        table.add_column("result")
+        table.add_column("details", overflow="fold")
+        for r in result.converted:
+            change = r.flux_change
+            details = "; ".join(r.warnings) if r.warnings else (
+                "" if change is None else f"flux {100 * change:+.4f} %")
+            table.add_row(Path(r.source or "").name, f"ok -> {Path(r.target).name}"
+                          + (f" ({len(r.warnings)} warning(s))" if r.warnings else ""), details)
+        for s, why in result.failed:
+            table.add_row(Path(s).name, "FAILED", why)
+        Console(width=max(100, Console().width)).print(table)
+    if result.failed:
+        raise typer.Exit(1)

@@ -1,0 +1,411 @@
+"""Writing and converting photometric files, with a report of what could not be kept.
+
+- :func:`write` writes a :class:`~luxkit.Distribution` as IES LM-63-2002/2019
+  or EULUMDAT (format from the extension or ``format=``), atomically (a
+  temporary file in the target folder, then :func:`os.replace`; on any error
+  the temporary file is removed and the target is untouched), and refuses to
+  overwrite the file the distribution was read from unless ``force=True``.
+- :func:`convert` reads a file and writes it in another format or version.
+- :func:`convert_many` converts a folder or a glob; a failing file never stops
+  the batch and never leaves a partial output.
+
+Every conversion returns a :class:`ConversionReport`. Its ``warnings`` list
+whatever the target cannot hold (LORL/DFF going to IES, TILT going to
+EULUMDAT, type B resampled to C-gamma on a stated grid, ...); ``notes`` list
+changes of form only (a multiplier folded in, a 360 plane added). Before the
+file is written its text is read back with luxkit's own reader, and the flux
+of the result is compared with the source's (``flux_change``).
+"""
+
+from __future__ import annotations
+
+import glob as _glob
+import os
+import tempfile
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .distribution import Distribution
+from .errors import InputError, LuxkitError, LuxkitWarning
+
+__all__ = ["write", "convert", "convert_many", "expand_inputs", "ConversionReport",
+           "BatchResult", "FORMATS", "atomic_write_bytes"]
+
+#: Output formats and their file extension.
+FORMATS = {"ies": ".ies", "ldt": ".ldt"}
+_EXT = {".ies": "ies", ".ldt": "ldt", ".eul": "ldt"}
+_LOSSY = ("warn", "error", "allow")
+
+
+@dataclass
+class ConversionReport:
+    """What a conversion did.
+
+    Attributes
+    ----------
+    source : str or None
+        The input file (None when a distribution built in memory was written).
+    target : str
+        The file written.
+    format : str
+        ``"ies"`` or ``"ldt"``.
+    version : str
+        ``"LM-63-2002"``, ``"LM-63-2019"`` or ``"EULUMDAT"``.
+    warnings : list of str
+        Data the target cannot hold, or changed in value.
+    notes : list of str
+        Changes of form only.
+    flux_source_lm, flux_written_lm : float or None
+        Exact flux of luxkit's model of the source and of the file as written
+        (read back).
+    max_intensity_change : float or None
+        Largest change of intensity at the written file's nodes, relative to
+        the maximum (None when the data were resampled to another type).
+    written : bool
+        False until the file has been replaced into place.
+    """
+
+    source: str | None
+    target: str
+    format: str
+    version: str = ""
+    warnings: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    flux_source_lm: float | None = None
+    flux_written_lm: float | None = None
+    max_intensity_change: float | None = None
+    written: bool = False
+
+    def warn(self, message: str) -> None:
+        if message not in self.warnings:
+            self.warnings.append(message)
+
+    def note(self, message: str) -> None:
+        if message not in self.notes:
+            self.notes.append(message)
+
+    @property
+    def flux_change(self) -> float | None:
+        """flux_written / flux_source - 1 (None if unknown or the source emits nothing)."""
+        if not self.flux_source_lm or self.flux_written_lm is None:
+            return None
+        return self.flux_written_lm / self.flux_source_lm - 1.0
+
+    def to_dict(self) -> dict:
+        return {"source": self.source, "target": self.target, "format": self.format,
+                "version": self.version, "written": self.written, "warnings": self.warnings,
+                "notes": self.notes, "flux_source_lm": self.flux_source_lm,
+                "flux_written_lm": self.flux_written_lm, "flux_change": self.flux_change,
+                "max_intensity_change": self.max_intensity_change}
+
+
+def _target_format(path: Path, format: str | None) -> str:
+    if format is not None:
+        f = str(format).lower().lstrip(".")
+        f = {"eul": "ldt", "eulumdat": "ldt"}.get(f, f)
+        if f not in FORMATS:
+            raise InputError(f"format must be 'ies' or 'ldt', found {format!r}")
+        return f
+    f = _EXT.get(path.suffix.lower())
+    if f is None:
+        raise InputError(f"{path}: cannot tell the format from the extension "
+                         f"{path.suffix or '(none)'!r}; use .ies or .ldt, or give format=")
+    return f
+
+
+def _same_file(a: str | os.PathLike | None, b: Path) -> bool:
+    if not a or str(a).startswith("<"):
+        return False
+    pa = Path(a)
+    try:
+        if pa.exists() and b.exists():
+            return os.path.samefile(pa, b)
+    except OSError:
+        pass
+    return pa.resolve() == b.resolve()
+
+
+def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
+    """Write ``data`` to ``path`` atomically: a temporary file in the same folder, fsync,
+    then :func:`os.replace`. On any error the temporary file is removed."""
+    path = Path(path)
+    parent = path.parent if str(path.parent) else Path(".")
+    if not parent.is_dir():
+        raise InputError(f"{path}: the folder {parent} does not exist")
+    fd, tmp = tempfile.mkstemp(dir=parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+def _max_change(src: Distribution, out: Distribution) -> float | None:
+    if src.photometric_type != out.photometric_type:
+        return None
+    h, v = np.meshgrid(out.h_stored_deg, out.v_stored_deg, indexing="ij")
+    if out.photometric_type == "C":
+        h = np.mod(h, 360.0)
+    a = src.intensity_native(h, v)
+    b = out.intensity_native(h, v)
+    top = np.nanmax(np.abs(src.stored_cd)) if src.values_stored.size else 0.0
+    if not top:
+        return 0.0
+    return float(np.nanmax(np.abs(a - b)) / top)
+
+
+def format_text(dist: Distribution, fmt: str, report: ConversionReport, *, version=None,
+                symmetry: str = "keep", symmetry_tol: float = 1e-6,
+                c_step_deg: float | None = None, gamma_step_deg: float | None = None,
+                file_name: str | None = None) -> bytes:
+    """The encoded bytes of ``dist`` in format ``fmt`` (losses go to ``report``)."""
+    if fmt == "ies":
+        from .formats.ies_writer import encode_ies, format_ies, ies_version
+
+        v = ies_version(dist, version)
+        report.version = "LM-63-" + v
+        text = format_ies(dist, version=v, symmetry=symmetry, symmetry_tol=symmetry_tol,
+                          report=report)
+        return encode_ies(text, report)
+    from .formats.eulumdat_writer import encode_ldt, format_ldt
+
+    if version is not None:
+        raise InputError(f"version applies to IES output only, found version={version!r} "
+                         "for EULUMDAT")
+    report.version = "EULUMDAT"
+    text = format_ldt(dist, symmetry=symmetry, symmetry_tol=symmetry_tol,
+                      c_step_deg=c_step_deg, gamma_step_deg=gamma_step_deg,
+                      file_name=file_name, report=report)
+    return encode_ldt(text, report)
+
+
+def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = None,
+          version: str | int | None = None, symmetry: str = "keep",
+          symmetry_tol: float = 1e-6, c_step_deg: float | None = None,
+          gamma_step_deg: float | None = None, force: bool = False, lossy: str = "warn",
+          source: str | os.PathLike | None = None) -> ConversionReport:
+    """Write a distribution as an IES or EULUMDAT file, atomically.
+
+    Parameters
+    ----------
+    dist : Distribution
+    path : path
+        The file to write; its extension (``.ies``, ``.ldt``, ``.eul``) sets
+        the format unless ``format`` is given.
+    format : {"ies", "ldt"}, optional
+    version : {"2002", "2019"}, optional
+        IES version (default: 2019 for a 2019 source, else 2002).
+    symmetry : str
+        ``"keep"`` (the stored symmetry), ``"auto"`` (compress to the highest
+        symmetry the data have within ``symmetry_tol``) or a symmetry name;
+        see :func:`luxkit.formats.ies_writer.format_ies` and
+        :func:`luxkit.formats.eulumdat_writer.format_ldt`.
+    c_step_deg, gamma_step_deg : float, optional
+        Grid for resampling type A/B data to C-gamma (EULUMDAT output).
+    force : bool
+        Allow ``path`` to be the file the distribution was read from.
+    lossy : {"warn", "error", "allow"}
+        What to do when the target cannot hold everything: issue each report
+        warning as a :class:`~luxkit.errors.LuxkitWarning` (default), raise
+        :class:`~luxkit.errors.InputError` without writing, or only record it
+        in the report.
+    source : path, optional
+        The input file, if not ``dist.meta.source``.
+
+    Returns
+    -------
+    ConversionReport
+
+    Examples
+    --------
+    >>> import tempfile, pathlib, luxkit
+    >>> d = luxkit.Distribution.from_arrays([0.0], [0.0, 90.0], [[100.0, 0.0]])
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "lamp.ies"
+    >>> r = write(d, out)
+    >>> r.version, r.written, luxkit.read(out).values_stored.tolist()
+    ('LM-63-2002', True, [[100.0, 0.0]])
+    """
+    if not isinstance(dist, Distribution):
+        raise InputError(f"write expects a Distribution, found {type(dist).__name__}")
+    if lossy not in _LOSSY:
+        raise InputError(f"lossy must be one of {', '.join(_LOSSY)}; found {lossy!r}")
+    target = Path(path)
+    fmt = _target_format(target, format)
+    src = source if source is not None else dist.meta.source
+    if not force and target.exists() and _same_file(src, target):
+        raise InputError(f"{target}: refusing to overwrite the input file (use force=True / "
+                         "--force)")
+    if target.is_dir():
+        raise InputError(f"{target}: is a folder, expected a file name")
+    report = ConversionReport(str(src) if src and not str(src).startswith("<") else None,
+                              str(target), fmt)
+    data = format_text(dist, fmt, report, version=version, symmetry=symmetry,
+                       symmetry_tol=symmetry_tol, c_step_deg=c_step_deg,
+                       gamma_step_deg=gamma_step_deg,
+                       file_name=target.stem[:8] if fmt == "ldt" else None)
+    _verify(dist, data, fmt, report)
+    if report.warnings and lossy == "error":
+        raise InputError(f"{target}: not written, the target cannot hold everything: "
+                         + "; ".join(report.warnings))
+    atomic_write_bytes(target, data)
+    report.written = True
+    if lossy == "warn":
+        for w in report.warnings:
+            warnings.warn(f"{target.name}: {w}", LuxkitWarning, stacklevel=2)
+    return report
+
+
+def _verify(dist: Distribution, data: bytes, fmt: str, report: ConversionReport) -> None:
+    """Read the written bytes back and compare flux and intensities."""
+    from .formats import parse
+    from .formats._tokens import decode
+    from .resample import model_flux_lm
+
+    text, enc = decode(data)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            back = parse(text, format=fmt, source=report.target, strict=True, encoding=enc)
+    except LuxkitError as exc:  # a writer bug: never write such a file
+        raise LuxkitError(f"{report.target}: not written, the output does not read back: "
+                          f"{str(exc).splitlines()[0]}") from None
+    report.flux_source_lm = model_flux_lm(dist)
+    report.flux_written_lm = model_flux_lm(back)
+    report.max_intensity_change = _max_change(dist, back)
+    change = report.flux_change
+    if change is not None and abs(change) > 1e-3:
+        report.warn(f"the flux changed by {100 * change:+.3f} % "
+                    f"({report.flux_source_lm:.6g} -> {report.flux_written_lm:.6g} lm)")
+
+
+def convert(source: str | os.PathLike, target: str | os.PathLike, *,
+            strict: bool = True, **options) -> ConversionReport:
+    """Read ``source`` and write it to ``target`` (options as for :func:`write`).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib, luxkit
+    >>> tmp = pathlib.Path(tempfile.mkdtemp())
+    >>> d = luxkit.Distribution.from_arrays([0.0], [0.0, 90.0], [[100.0, 0.0]])
+    >>> _ = write(d, tmp / "a.ies")
+    >>> r = convert(tmp / "a.ies", tmp / "a.ldt", lossy="allow")
+    >>> r.format, round(r.flux_change, 12)
+    ('ldt', 0.0)
+    """
+    from .formats import read
+
+    src = Path(source)
+    dist = read(src, strict=strict)
+    report = write(dist, target, source=src, **options)
+    for w in dist.warnings:
+        report.note(f"read: {w.message}")
+    return report
+
+
+@dataclass
+class BatchResult:
+    """Outcome of :func:`convert_many`.
+
+    Attributes
+    ----------
+    converted : list of ConversionReport
+    failed : list of (str, str)
+        (input file, one-line reason).
+    """
+
+    converted: list[ConversionReport] = field(default_factory=list)
+    failed: list[tuple[str, str]] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not self.failed
+
+
+_PHOTOMETRIC_EXT = (".ies", ".ldt", ".eul")
+
+
+def expand_inputs(spec: str | os.PathLike) -> list[Path]:
+    """The photometric files a folder (its ``.ies``/``.ldt``/``.eul`` files, not
+    recursive) or a glob pattern names, sorted."""
+    s = str(spec)
+    p = Path(s)
+    if p.is_dir():
+        files = [f for f in p.iterdir() if f.is_file() and f.suffix.lower() in _PHOTOMETRIC_EXT]
+    elif any(ch in s for ch in "*?["):
+        files = [Path(f) for f in _glob.glob(s, recursive=True) if Path(f).is_file()]
+    elif p.is_file():
+        files = [p]
+    else:
+        raise InputError(f"{s}: no such file, folder or matching pattern")
+    return sorted(files)
+
+
+def convert_many(sources, out_dir: str | os.PathLike, *, to: str, strict: bool = True,
+                 progress=None, **options) -> BatchResult:
+    """Convert many files into ``out_dir`` (created if needed) as ``to`` ("ies"/"ldt").
+
+    ``sources`` is a folder, a glob pattern or a list of paths. Each output is
+    ``out_dir / (input stem + extension)``. A file that fails is listed in
+    ``failed`` with a one-line reason and leaves no output; the others go on.
+    ``progress(path)`` is called after each file. Losses are only recorded in
+    each report (``lossy="allow"`` unless given).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib, luxkit
+    >>> tmp = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = write(luxkit.Distribution.from_arrays([0.0], [0.0, 90.0], [[1.0, 0.0]]), tmp / "a.ies")
+    >>> (tmp / "b.ies").write_text("not a photometric file")
+    22
+    >>> res = convert_many(tmp, tmp / "out", to="ldt")
+    >>> [pathlib.Path(r.target).name for r in res.converted]
+    ['a.ldt']
+    >>> [pathlib.Path(f).name for f, _ in res.failed]
+    ['b.ies']
+    """
+    fmt = _target_format(Path("x"), to)
+    files = expand_inputs(sources) if isinstance(sources, (str, os.PathLike)) else \
+        [Path(s) for s in sources]
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{out}: expected an output folder, found a file")
+    out.mkdir(parents=True, exist_ok=True)
+    options.setdefault("lossy", "allow")
+    result = BatchResult()
+    taken: dict[Path, Path] = {}
+    for f in files:
+        dst = out / (f.stem + FORMATS[fmt])
+        key = dst.resolve()
+        try:
+            if key in taken:
+                raise InputError(f"output {dst} is also the output of {taken[key]}; "
+                                 "rename one of them")
+            taken[key] = f
+            result.converted.append(convert(f, dst, strict=strict, **options))
+        except (LuxkitError, OSError, ValueError) as exc:
+            result.failed.append((str(f), _one_line(exc)))
+        if progress is not None:
+            progress(f)
+    return result
+
+
+def _one_line(exc: BaseException) -> str:
+    from .errors import ParseError
+
+    if isinstance(exc, ParseError):
+        return exc.one_line()
+    if isinstance(exc, OSError):
+        return f"{exc.filename + ': ' if exc.filename else ''}{exc.strerror or exc}"
+    text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+    return text

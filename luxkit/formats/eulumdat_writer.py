@@ -1,0 +1,388 @@
+"""EULUMDAT (``.ldt``) writer.
+
+One field per line, Windows-1252 text, CR LF line ends (standards.md section 2):
+lines 1-25, the lamp sets (six lines per set), the 10 direct ratios, all Mc C
+angles, the Ng gamma angles and the intensities in cd/1000 lm, one value per
+line, the planes of the symmetry indicator Isym only:
+
+====  =====================  ==============================================
+Isym  luxkit symmetry        stored planes
+====  =====================  ==============================================
+0     ``"none"``             C0 ... C360 - Dc (a C360 plane is dropped: it is C0)
+1     ``"rotational"``       C0 (Mc = 24, Dc = 15 listed, as most files do)
+2     ``"bilateral-c0"``     C0 ... C180
+3     ``"bilateral-c90"``    C270 -> C0 -> C90 (standards.md 2.3)
+4     ``"quadrant"``         C0 ... C90
+====  =====================  ==============================================
+
+Intensities: an EULUMDAT source keeps its cd/klm values, lamp sets and CFLI
+unchanged (a round trip is exact). Otherwise cd/klm = cd x 1000 / lamp flux:
+relative IES photometry has lamp set 1 = lamps x lumens per lamp; absolute
+IES photometry (lumens = -1) gets a negative lamp count and 26c = the
+luminaire flux integrated from the model (:func:`luxkit.resample.model_flux_lm`),
+LORL 100 %. LORL and DFF of an IES source are integrated from the model too
+(or taken from ``[_LORL]``/``[_DFF]`` written by luxkit's IES writer).
+
+Type A/B data are resampled to C-gamma (:func:`luxkit.resample.resample_to_c`)
+and TILT data are dropped, each with a warning through ``report``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..distribution import Distribution, LampSet
+from ..errors import InputError
+from .ies_writer import (LDT_KEYWORDS, WarningReport, clean_number, encode_cp1252,
+                         format_number)
+
+__all__ = ["format_ldt", "encode_ldt", "SYMMETRY_ISYM"]
+
+#: luxkit symmetry -> Isym.
+SYMMETRY_ISYM = {"none": 0, "rotational": 1, "bilateral-c0": 2, "bilateral-c90": 3,
+                 "quadrant": 4}
+_ROTATIONAL_MC = 24
+
+
+def _text(value, what: str, report) -> str:
+    text = "" if value is None else str(value)
+    if "\n" in text or "\r" in text:
+        text = " / ".join(p.strip() for p in text.splitlines() if p.strip())
+        report.note(f"{what}: multi-line text joined with ' / ' (EULUMDAT fields are one line)")
+    return text.strip()
+
+
+def _numbers(text: str | None, count: int) -> list[float] | None:
+    if not text:
+        return None
+    try:
+        vals = [float(t) for t in text.replace(",", " ").split()]
+    except ValueError:
+        return None
+    return vals if len(vals) == count else None
+
+
+def _step(angles: np.ndarray, span: float | None = None) -> float:
+    """The common step of an equidistant list starting at 0, else 0."""
+    a = np.asarray(angles, dtype=float)
+    if len(a) < 2 or abs(a[0]) > 1e-9:
+        return 0.0
+    d = np.diff(a)
+    if np.max(np.abs(d - d[0])) > 1e-9:
+        return 0.0
+    if span is not None and abs(span / d[0] - round(span / d[0])) > 1e-9:
+        return 0.0
+    return float(clean_number(d[0]))
+
+
+def _full_c_list(stored: np.ndarray, symmetry: str) -> np.ndarray:
+    s = np.mod(np.asarray(stored, dtype=float), 360.0)
+    if symmetry == "none":
+        full = s
+    elif symmetry == "bilateral-c0":
+        full = np.concatenate([s, 360.0 - s])
+    elif symmetry == "bilateral-c90":
+        full = np.concatenate([s, 180.0 - np.asarray(stored, dtype=float)])
+    elif symmetry == "quadrant":
+        full = np.concatenate([s, 180.0 - s, 180.0 + s, 360.0 - s])
+    else:
+        raise AssertionError(symmetry)
+    full = np.mod(np.round(full, 9), 360.0)
+    return np.unique(np.round(full, 9))
+
+
+def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: float = 1e-6,
+               c_step_deg: float | None = None, gamma_step_deg: float | None = None,
+               file_name: str | None = None, report=None) -> str:
+    """The text of a EULUMDAT file for a distribution.
+
+    Parameters
+    ----------
+    dist : Distribution
+        Any photometric type; A and B are resampled to C-gamma.
+    symmetry : str
+        ``"keep"`` (default), ``"auto"`` (the highest symmetry the data have
+        within ``symmetry_tol``) or a luxkit symmetry name (Isym 0-4: ``none``,
+        ``rotational``, ``bilateral-c0``, ``bilateral-c90``, ``quadrant``).
+    c_step_deg, gamma_step_deg : float, optional
+        Resampling grid for type A/B sources (default: refined until the flux
+        agrees within 0.02 %, see :func:`luxkit.resample.resample_to_c`).
+    file_name : str, optional
+        Line 11 when the source has no EULUMDAT file name of its own.
+    report : object with ``warn(str)`` and ``note(str)``, optional
+        As for :func:`luxkit.formats.ies_writer.format_ies`.
+
+    Returns
+    -------
+    str
+        The file text with CR LF line ends.
+
+    Examples
+    --------
+    >>> from luxkit import Distribution, LampSet, Metadata
+    >>> m = Metadata("ies", "LM-63-2002", lamps=[LampSet(1, 2000.0)], lumens_per_lamp=2000.0)
+    >>> d = Distribution.from_arrays([0.0], [0.0, 90.0, 180.0], [[600.0, 300.0, 0.0]], meta=m)
+    >>> lines = format_ldt(d).split("\\r\\n")
+    >>> lines[2], lines[3], lines[-4:-1]  # Isym, Mc, the intensities in cd/klm
+    ('1', '24', ['300', '150', '0'])
+    """
+    report = report if report is not None else WarningReport()
+    meta = dist.meta
+    from ..resample import (detect_symmetry, model_flux_lm, planes, resample_to_c,
+                            symmetry_deviation)
+
+    # -- photometric type and tilt ---------------------------------------------
+    if meta.tilt is not None or (meta.tilt_spec or "NONE").upper() not in ("NONE", ""):
+        report.warn(f"EULUMDAT has no TILT data; the tilt table (TILT={meta.tilt_spec}) is "
+                    "dropped and the intensities are those of the measurement position")
+    if dist.photometric_type != "C":
+        r = resample_to_c(dist, c_step_deg=c_step_deg, gamma_step_deg=gamma_step_deg)
+        report.warn(f"type {dist.photometric_type} data resampled to type C (EULUMDAT holds "
+                    f"C-gamma only) on a grid of {r.grid_text}, exact at the grid nodes; "
+                    f"flux {r.flux_source_lm:.6g} -> {r.flux_resampled_lm:.6g} lm "
+                    f"({100 * r.flux_change:+.3f} %)")
+        dist = r.dist
+        if symmetry == "keep":
+            symmetry = "auto"
+
+    # -- symmetry and planes ---------------------------------------------------------
+    kw = meta.keywords if meta.format == "ies" else {}
+    if symmetry == "keep" and _kw_number(kw, "isym") in (0, 1, 2, 3, 4):
+        # an EULUMDAT file that went through IES: its own Isym, if the data still have it
+        wanted = {v: k for k, v in SYMMETRY_ISYM.items()}[int(_kw_number(kw, "isym"))]
+        dev = symmetry_deviation(dist, wanted) if wanted != "none" else 0.0
+        if dev is not None and dev <= symmetry_tol:
+            symmetry = wanted
+        else:
+            report.note(f"[{LDT_KEYWORDS['isym']}] asks for {wanted} but the data do not have "
+                        "that symmetry; kept the stored one")
+    if symmetry == "keep":
+        target = dist.symmetry
+    elif symmetry == "auto":
+        target = detect_symmetry(dist, tol=symmetry_tol)
+    else:
+        target = symmetry
+    if target not in SYMMETRY_ISYM:
+        raise InputError(f"symmetry for EULUMDAT must be keep, auto, none, rotational, "
+                         f"bilateral-c0, bilateral-c90 or quadrant; found {symmetry!r}")
+    p = planes(dist, target, close_360=False, tol=symmetry_tol)
+    if p.deviation:
+        report.warn(f"the data are not {target} symmetric (planes differ by up to "
+                    f"{100 * p.deviation:.3g} % of the maximum); mirrored planes averaged")
+    isym = SYMMETRY_ISYM[target]
+    if target == "rotational":
+        c_all = np.arange(_ROTATIONAL_MC) * (360.0 / _ROTATIONAL_MC)
+    else:
+        c_all = _full_c_list(p.h_deg, target)
+    if target == "bilateral-c90":
+        n_neg = int(np.sum(p.h_deg < -1e-9))
+        if 4 * n_neg != len(c_all):
+            report.note("Isym 3 with unevenly spaced planes: C270 is not plane 3Mc/4+1; "
+                        "readers that locate the planes by index will misread them")
+    if dist.symmetry == "none" and abs(dist.h_stored_deg[-1] - 360.0) < 1e-9 and target == "none":
+        if np.max(np.abs(dist.values_stored[0] - dist.values_stored[-1])) > 0:
+            report.note("the C0 and C360 planes differ; C0 written as their mean (as luxkit's "
+                        "model uses)")
+    gamma = np.asarray(p.v_deg, dtype=float)
+    values = np.asarray(p.values, dtype=float)
+    if gamma[0] > 1e-9:
+        step = _step(gamma - gamma[0]) or 5.0
+        pre = np.arange(0.0, gamma[0] - 1e-9, step)
+        report.warn(f"EULUMDAT gamma angles start at 0; zeros added at gamma "
+                    f"{pre[0]:g}..{pre[-1]:g} (the model now ramps to the first value over "
+                    f"{gamma[0] - pre[-1]:g} deg instead of stepping at {gamma[0]:g})")
+        gamma = np.concatenate([pre, gamma])
+        values = np.concatenate([np.zeros((len(values), len(pre))), values], axis=1)
+
+    # -- lamp sets and the cd/klm scale -----------------------------------------------
+    lamps = list(meta.lamps)
+    if meta.format == "ldt" and lamps:
+        cfli = meta.conversion_factor or 1.0
+        set1_flux = dist.candela_factor / cfli * 1000.0  # 26c of set 1 (both kinds)
+        sets = lamps
+    else:
+        cfli = 1.0
+        lamp = lamps[0] if lamps else None
+        watts = meta.input_watts if meta.input_watts is not None else \
+            (lamp.watts if lamp is not None else None)
+        lamp_type = (kw.get("LAMP") or kw.get("LAMPCAT") or
+                     (lamp.lamp_type if lamp is not None else "") or "")
+        color = kw.get(LDT_KEYWORDS["color"]) or kw.get("COLORTEMP") or \
+            (lamp.color if lamp is not None else "")
+        cri = kw.get(LDT_KEYWORDS["cri"]) or kw.get("CRI") or \
+            (lamp.cri if lamp is not None else "")
+        if lamp is not None and lamp.flux_lm is not None and lamp.flux_lm > 0:
+            set1_flux = float(lamp.flux_lm)
+            count = lamp.count if lamp.count > 0 else 1
+        elif _kw_number(kw, "flux"):
+            set1_flux = _kw_number(kw, "flux")
+            count = -(lamp.count if lamp is not None and lamp.count > 0 else 1)
+            report.note(f"absolute photometry: lamp count {count}, 26c = luminaire flux "
+                        f"{set1_flux:.6g} lm from [{LDT_KEYWORDS['flux']}]")
+        else:
+            set1_flux = clean_number(model_flux_lm(dist))
+            if set1_flux <= 0:
+                raise InputError("cannot write absolute photometry that emits no flux as "
+                                 "EULUMDAT (its intensities are relative to the flux)")
+            count = -(lamp.count if lamp is not None and lamp.count > 0 else 1)
+            report.note(f"absolute photometry: lamp count {count}, 26c = luminaire flux "
+                        f"{set1_flux:.6g} lm integrated from the model")
+        sets = [LampSet(count, set1_flux, watts, _text(lamp_type, "lamp type", report),
+                        _text(color, "lamp colour", report), _text(cri, "CRI", report))]
+        for i in range(2, 100):
+            raw = kw.get(f"{LDT_KEYWORDS['set']}{i}")
+            if raw is None:
+                break
+            f = raw.split(";")
+            if len(f) != 6:
+                report.warn(f"[{LDT_KEYWORDS['set']}{i}] not understood: {raw!r}; ignored")
+                continue
+            try:
+                sets.append(LampSet(int(float(f[0])), float(f[2]) if f[2] else None,
+                                    float(f[5]) if f[5] else None, f[1], f[3], f[4]))
+            except ValueError:
+                report.warn(f"[{LDT_KEYWORDS['set']}{i}] not understood: {raw!r}; ignored")
+        if dist.operating_factor != 1.0:
+            report.warn(f"EULUMDAT has no ballast factor; BF {dist.operating_factor:g} folded "
+                        "into the intensities")
+    k = dist.factor * 1000.0 / (set1_flux * cfli)
+    if abs(k - 1.0) < 1e-12:
+        k = 1.0
+    cd_klm = values * k
+
+    # -- LORL, DFF, direct ratios -------------------------------------------------------
+    if meta.format == "ldt" and meta.lorl_pct is not None:
+        lorl, dff = meta.lorl_pct, meta.dff_pct if meta.dff_pct is not None else 0.0
+    else:
+        flux = model_flux_lm(dist)
+        down = model_flux_lm(dist, gamma_range_deg=(0.0, 90.0))
+        lorl = _kw_number(kw, "lorl")
+        dff = _kw_number(kw, "dff")
+        if lorl is None:
+            lorl = 100.0 if sets[0].count < 0 else 100.0 * flux / set1_flux
+            lorl = clean_number(lorl, 10)
+        if dff is None:
+            dff = clean_number(100.0 * down / flux, 10) if flux > 0 else 0.0
+    ratios = meta.direct_ratios if meta.format == "ldt" else \
+        _numbers(kw.get(LDT_KEYWORDS["ratios"]), 10)
+    if ratios is None:
+        ratios = [0.0] * 10
+        report.note("direct ratios not known; written as 0")
+
+    # -- text fields and dimensions -----------------------------------------------------
+    if meta.format == "ldt":
+        company, report_no = meta.company, meta.measurement_report
+        name, number = meta.luminaire_name, meta.luminaire_number
+        fname = meta.file_name or file_name
+        date = meta.date_user
+        ityp = meta.ityp
+        dims = meta.luminaire_dims_m
+        heights = meta.luminous_heights_m
+        area = (meta.opening.length_m, 0.0 if meta.opening.shape == "circular"
+                else meta.opening.width_m) if meta.opening is not None else (0.0, 0.0)
+        tilt = meta.measurement_tilt_deg or 0.0
+    else:
+        company = kw.get("MANUFAC", "")
+        report_no = kw.get("TEST", "")
+        name = kw.get("LUMINAIRE", "")
+        number = kw.get("LUMCAT", "")
+        fname = kw.get(LDT_KEYWORDS["file"]) or file_name
+        date = kw.get("ISSUEDATE") or kw.get("DATE") or kw.get("TESTDATE") or ""
+        ityp_kw = _kw_number(kw, "ityp")
+        ityp = int(ityp_kw) if ityp_kw is not None else (1 if target == "rotational" else 3)
+        area, h_open, shape_note = _area_from_opening(meta.opening)
+        if shape_note:
+            report.warn(shape_note)
+        dims_mm = _numbers(kw.get(LDT_KEYWORDS["dims"]), 3)
+        dims = tuple(x / 1000 for x in dims_mm) if dims_mm else \
+            (area[0], area[1], h_open)
+        if not dims_mm and any(dims):
+            report.note("EULUMDAT luminaire dimensions set to the IES luminous opening")
+        h_mm = _numbers(kw.get(LDT_KEYWORDS["heights"]), 4)
+        heights = tuple(x / 1000 for x in h_mm) if h_mm else (h_open,) * 4
+        tilt = _kw_number(kw, "tilt") or 0.0
+        used = {"MANUFAC", "TEST", "LUMINAIRE", "LUMCAT", "ISSUEDATE", "LAMP"} | \
+            set(LDT_KEYWORDS.values())
+        lost = [k for k in kw if k not in used and not k.startswith(LDT_KEYWORDS["set"])
+                and kw[k].strip()]
+        if lost:
+            report.warn("EULUMDAT has no field for the keywords [" + "], [".join(lost)
+                        + "]; dropped")
+        if meta.labels:
+            report.warn(f"{len(meta.labels)} descriptive label line(s) dropped (EULUMDAT has "
+                        "no field for them)")
+        if meta.format == "ies" and meta.version == "LM-63-2019" and \
+                meta.file_generation_type is not None and \
+                round(meta.file_generation_type, 5) != 1.00001:
+            report.warn(f"EULUMDAT has no file generation type; "
+                        f"{meta.file_generation_type:.5f} dropped")
+    dims = dims or (0.0, 0.0, 0.0)
+    heights = heights or (0.0, 0.0, 0.0, 0.0)
+
+    def mm(x):
+        return format_number(clean_number(float(x) * 1000.0, 10))
+
+    out = [
+        _text(company, "company", report), str(int(ityp if ityp is not None else 3)),
+        str(isym), str(len(c_all)),
+        format_number(360.0 / _ROTATIONAL_MC if target == "rotational"
+                      else _step(c_all, 360.0)),
+        str(len(gamma)), format_number(_step(gamma)),
+        _text(report_no, "measurement report", report), _text(name, "luminaire name", report),
+        _text(number, "luminaire number", report), _text(fname, "file name", report),
+        _text(date, "date/user", report),
+        mm(dims[0]), mm(dims[1]), mm(dims[2]), mm(area[0]), mm(area[1]),
+        *(mm(h) for h in heights),
+        format_number(dff), format_number(lorl), format_number(cfli), format_number(tilt),
+        str(len(sets)),
+    ]
+    for s in sets:
+        flux = s.flux_lm
+        if flux is None:  # absolute set 1 of an LDT source: 26c is the luminaire flux
+            flux = set1_flux if s is sets[0] else 0.0
+        out += [str(int(s.count)), _text(s.lamp_type, "lamp type", report), format_number(flux),
+                _text(s.color, "lamp colour", report), _text(s.cri, "CRI", report),
+                format_number(s.watts or 0.0)]
+    out += [format_number(x) for x in ratios]
+    out += [format_number(c) for c in c_all]
+    out += [format_number(g) for g in gamma]
+    out += [format_number(x) for x in cd_klm.ravel()]
+    return "\r\n".join(out) + "\r\n"
+
+
+def _kw_number(kw: dict, name: str) -> float | None:
+    raw = kw.get(LDT_KEYWORDS[name])
+    if raw is None:
+        return None
+    try:
+        return float(raw.split()[0])
+    except (ValueError, IndexError):
+        return None
+
+
+def _area_from_opening(opening):
+    """((length, width) with width 0 = circular, height, warning) in metres."""
+    if opening is None or opening.shape == "point":
+        return (0.0, 0.0), 0.0, None
+    L, W, H = opening.length_m, opening.width_m, opening.height_m
+    s = opening.shape
+    if s in ("rectangular", "box"):
+        return (L, W), H, None
+    if s in ("circular", "vertical cylinder"):
+        return (L, 0.0), H, None
+    approx = {
+        "ellipse": ("a rectangle", (L, W), H),
+        "vertical ellipsoidal cylinder": ("a rectangle with luminous sides", (L, W), H),
+        "sphere": ("a disc with luminous sides", (L, 0.0), H),
+        "ellipsoidal spheroid": ("a rectangle with luminous sides", (L, W), H),
+    }.get(s, ("a rectangle with luminous sides", (L, W), H))
+    return approx[1], approx[2], (f"EULUMDAT cannot describe the IES luminous opening "
+                                  f"'{s}'; written as {approx[0]} of {L * 1000:g} x "
+                                  f"{W * 1000:g} mm, height {H * 1000:g} mm")
+
+
+def encode_ldt(text: str, report=None) -> bytes:
+    """Bytes of a EULUMDAT file: Windows-1252 (characters it lacks become '?', with a
+    warning; see :func:`luxkit.formats.ies_writer.encode_cp1252`)."""
+    report = report if report is not None else WarningReport()
+    return encode_cp1252(text, report)
