@@ -11,6 +11,16 @@ Public API (see README.md for a tour):
 from .errors import InputError, LuxkitError, LuxkitWarning, ParseError, ParseWarning, UnitError
 from .distribution import Distribution, LampSet, LuminousOpening, Metadata, Tilt
 from .formats import detect_format, parse, read
+from .convert import ConversionReport, convert, convert_many, write
+from .photometry import (BEAM_DEFINITIONS, FLUX_METHODS, BeamAngles, OutputRatios, beam_angles,
+                         efficacy_lm_per_w, luminous_flux, output_ratios, rescale, summary,
+                         tilted, zonal_lumens)
+from .classification import (BUG_LIMITS_LM, BugRating, CIEFluxCode, LuminanceTable,
+                             SpacingCriterion, bug_rating, cie_flux_code, cutoff_class,
+                             luminance_table, projected_area_m2, spacing_criterion)
+from . import units
+from .units import list_units, parse_quantity
+from .spectrum import Spectrum
 
 __version__ = "0.1.0"
 
@@ -18,6 +28,37 @@ __all__ = [
     "read",
     "parse",
     "detect_format",
+    "write",
+    "convert",
+    "convert_many",
+    "ConversionReport",
+    "luminous_flux",
+    "zonal_lumens",
+    "output_ratios",
+    "OutputRatios",
+    "beam_angles",
+    "BeamAngles",
+    "efficacy_lm_per_w",
+    "rescale",
+    "tilted",
+    "summary",
+    "FLUX_METHODS",
+    "BEAM_DEFINITIONS",
+    "cie_flux_code",
+    "CIEFluxCode",
+    "bug_rating",
+    "BugRating",
+    "BUG_LIMITS_LM",
+    "cutoff_class",
+    "spacing_criterion",
+    "SpacingCriterion",
+    "luminance_table",
+    "LuminanceTable",
+    "projected_area_m2",
+    "units",
+    "list_units",
+    "parse_quantity",
+    "Spectrum",
     "Distribution",
     "Metadata",
     "LampSet",

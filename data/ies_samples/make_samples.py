@@ -112,7 +112,7 @@ def main() -> None:
     for name, make in SAMPLES.items():
         dist = make()
         for ext in ("ies", "ldt"):
-            report = luxkit.write(dist, HERE / f"{name}.{ext}", force=True)
+            report = luxkit.write(dist, HERE / f"{name}.{ext}", force=True, lossy="allow")
             notes = "; ".join(str(w) for w in getattr(report, "warnings", ()))
             print(f"wrote {name}.{ext}" + (f" ({notes})" if notes else ""))
 
