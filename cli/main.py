@@ -7,6 +7,7 @@ from cli import info  # noqa: F401  (registers `luxkit info`)
 from cli import plot  # noqa: F401  (registers `luxkit plot` and `luxkit render`)
 from cli import units  # noqa: F401  (registers `luxkit units`)
 from cli import convert  # noqa: F401  (registers `luxkit convert`)
+from cli import illuminance  # noqa: F401  (registers `luxkit illuminance`)
 
 
 def main() -> None:

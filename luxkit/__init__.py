@@ -21,6 +21,9 @@ from .classification import (BUG_LIMITS_LM, BugRating, CIEFluxCode, LuminanceTab
 from . import units
 from .units import list_units, parse_quantity
 from .spectrum import Spectrum
+from .illuminance import Luminaire, Occluder, illuminance
+from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
+from .scene import Scene, load_scene
 
 __version__ = "0.1.0"
 
@@ -59,6 +62,15 @@ __all__ = [
     "list_units",
     "parse_quantity",
     "Spectrum",
+    "Luminaire",
+    "Occluder",
+    "illuminance",
+    "Grid",
+    "MeshSurface",
+    "SurfaceStats",
+    "surface_stats",
+    "Scene",
+    "load_scene",
     "Distribution",
     "Metadata",
     "LampSet",

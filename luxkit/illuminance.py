@@ -19,10 +19,11 @@ vertical (or any-axis) cylinder at the point::
 Occluders (trimesh meshes) block light: each (point, luminaire) pair that
 would contribute casts a ray from the point towards the luminaire; when the
 first surface hit lies nearer than the luminaire the pair contributes nothing.
-trimesh's ray interface is used, which is embree (``embreex``) when installed
-and trimesh's pure-numpy intersector otherwise. Points are moved by a small
-offset along their normal (towards the light) and along the ray, so points on
-a mesh do not shadow themselves.
+Shadow rays are embree occlusion queries (``embreex``, the engine of trimesh's
+ray interface) limited to the segment when embreex is installed, and a
+pure-numpy Moller-Trumbore test otherwise (trimesh's own fallback needs rtree).
+Ray origins are moved by a small offset along their normal (towards the light)
+and along the ray, so points on a mesh do not shadow themselves.
 
 The intensity lookup is the exact model of :meth:`Distribution.intensity_at`
 (bilinear on the expanded grid, the same pole rule), evaluated in a fused numba
@@ -39,8 +40,9 @@ and C90 along +y, so the floor point (1, 0, 0) receives
 rule about the aim, i.e. clockwise seen from above for a downlight), local +x
 goes to world -y: the floor point (0, -1, 0) now receives ``I(C=0, ...)`` and
 (1, 0, 0) receives ``I(C=90, ...)``. Aimed at (2, 0, 0) instead, the
-photometric axis tilts towards +x by the shortest rotation (about +y, 33.7
-degrees), and C0 still lies in the x-z plane. Aiming straight up is the half
+photometric axis tilts towards +x by the shortest rotation (33.69 degrees about
+-y): local +x (C0) turns to (0.832, 0, 0.555), so the C0-C180 plane is the x-z
+plane with C0 on the far side of the target, and C90 stays on +y. Aiming straight up is the half
 turn about world x (C0 stays on +x, C90 goes to -y).
 
 References
@@ -51,6 +53,7 @@ illuminance), EN 12464-1.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
@@ -61,8 +64,7 @@ from . import geometry
 from .distribution import Distribution
 from .errors import InputError
 
-__all__ = ["Luminaire", "illuminance", "MODES", "intensity_towards", "luminous_flux_lm",
-           "Occluder"]
+__all__ = ["Luminaire", "illuminance", "MODES", "Occluder"]
 
 #: The illuminance kinds :func:`illuminance` computes (``mode=``).
 MODES = {"planar": 0, "cylindrical": 1, "semicylindrical": 2}
@@ -71,6 +73,9 @@ MODES = {"planar": 0, "cylindrical": 1, "semicylindrical": 2}
 SHADOW_OFFSET_M = 1e-4
 
 _DEFAULT_CHUNK = 1 << 18
+
+# (cn, cs) of the kernel's geometric factor cn (n . w)/d + cs sin(eps), per mode
+_GEO_WEIGHTS = {0: (1.0, 0.0), 1: (0.0, 1.0 / math.pi), 2: (1.0 / math.pi, 1.0 / math.pi)}
 
 
 # ---------------------------------------------------------------------------
@@ -85,36 +90,6 @@ def _vector3(value, what: str) -> np.ndarray:
     if a.shape != (3,) or not np.all(np.isfinite(a)):
         raise InputError(f"{what} must be 3 finite numbers, found {value!r}")
     return a
-
-
-def luminous_flux_lm(dist: Distribution, *, step_deg: float = 0.25) -> float:
-    """Total luminous flux (lm) of a distribution, integrating its intensity model.
-
-    Midpoint rule over the whole sphere in the file's own angles with
-    ``sin(gamma) dgamma dC`` (type C) or ``cos(V) dV dH`` (types A, B).
-
-    >>> g = np.arange(0.0, 91.0, 5.0)
-    >>> d = Distribution.from_arrays([0.0], g, 100 * np.cos(np.radians(g))[None, :])
-    >>> round(luminous_flux_lm(d) / (100 * math.pi), 3)   # Lambertian: pi I0
-    1.0
-    """
-    n_v = int(round(180.0 / step_deg))
-    n_h = int(round(360.0 / step_deg))
-    dv = 180.0 / n_v
-    dh = 360.0 / n_h
-    h = (np.arange(n_h) + 0.5) * dh
-    if dist.photometric_type == "C":
-        v = (np.arange(n_v) + 0.5) * dv
-        w = np.sin(np.radians(v))
-    else:
-        h = h - 180.0
-        v = (np.arange(n_v) + 0.5) * dv - 90.0
-        w = np.cos(np.radians(v))
-    total = 0.0
-    for rows in np.array_split(np.arange(n_h), max(1, n_h // 180)):
-        cd = dist.intensity_native(h[rows][:, None], v[None, :])
-        total += float((cd * w).sum())
-    return total * math.radians(dh) * math.radians(dv)
 
 
 @dataclass(frozen=True, eq=False)
@@ -205,7 +180,9 @@ class Luminaire:
             flux = float(self.flux_lm)
             if not math.isfinite(flux) or flux < 0:
                 raise InputError(f"flux_lm must be a finite number >= 0, found {self.flux_lm!r}")
-            base = luminous_flux_lm(self.dist)
+            from .photometry import luminous_flux
+
+            base = luminous_flux(self.dist)
             if base <= 0:
                 raise InputError("cannot override the flux of a distribution that emits nothing")
             scale *= flux / base
@@ -220,11 +197,6 @@ class Luminaire:
         """Intensity in cd (scale applied) towards world points (..., 3), via the model."""
         v = np.asarray(points, dtype=float) - self.position
         return self.dist.intensity_at(v @ self.rotation) * self.scale
-
-
-def intensity_towards(luminaire: Luminaire, points) -> np.ndarray:
-    """Intensity in cd that ``luminaire`` sends towards world ``points`` (..., 3)."""
-    return luminaire.intensity_towards(points)
 
 
 # ---------------------------------------------------------------------------
@@ -264,7 +236,7 @@ class _Packed:
                 dists.append(lum.dist)
             lum_dist[k] = index[key]
         ints = np.zeros((len(dists), 8), dtype=np.int64)
-        floats = np.zeros((len(dists), 6), dtype=float)
+        floats = np.zeros((len(dists), 8), dtype=float)
         hs, vs, cds, hts, vts = [], [], [], [], []
         oh = ov = ocd = oht = ovt = 0
         for k, d in enumerate(dists):
@@ -273,7 +245,8 @@ class _Packed:
             vt, v0, vinv = _bucket_table(v, _NBINS)
             lo, hi = d._pole_values
             ints[k] = [_PTYPE[d.photometric_type], len(h), len(v), oh, ov, ocd, oht, ovt]
-            floats[k] = [h0, hinv, v0, vinv, lo, hi]
+            v_lo, v_hi = (0.0, 180.0) if d.photometric_type == "C" else (-90.0, 90.0)
+            floats[k] = [h0, hinv, v0, vinv, lo, hi, v_lo, v_hi]
             hs.append(h)
             vs.append(v)
             cds.append(np.ascontiguousarray(cd, dtype=float).ravel())
@@ -310,130 +283,253 @@ class _Packed:
 prange = range
 
 
-def _segment(grid, off, n, tab, otab, g0, inv, x):
-    """Segment i (searchsorted 'left' - 1, clipped) and fraction t of x on a grid."""
+def _segment(grid, n, tab, nbins, g0, inv, x):
+    """Segment i (searchsorted 'left' - 1, clipped to [0, n - 2]) and fraction t of x."""
     if n == 1:
         return 0, 0.0
     k = int((x - g0) * inv)
-    if k < 0:
-        k = 0
-    elif k >= _NBINS:
-        k = _NBINS - 1
-    i = tab[otab + k]
-    while i + 1 < n and grid[off + i + 1] < x:
+    k = 0 if k < 0 else (nbins - 1 if k >= nbins else k)
+    i = tab[k]
+    while i + 1 < n and grid[i + 1] < x:
         i += 1
-    if i < 0:
-        i = 0
-    elif i > n - 2:
-        i = n - 2
-    d = grid[off + i + 1] - grid[off + i]
+    i = 0 if i < 0 else (n - 2 if i > n - 2 else i)
+    d = grid[i + 1] - grid[i]
     if d > 0:
-        t = (x - grid[off + i]) / d
-        if t < 0.0:
-            t = 0.0
-        elif t > 1.0:
-            t = 1.0
+        t = (x - grid[i]) / d
+        t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
     else:
         t = 0.0
     return i, t
 
 
-def _intensity(ints, floats, hgrid, vgrid, cd, htab, vtab, di, x, y, z):
-    """Intensity (cd, no luminaire scale) of distribution di towards local (x, y, z)."""
-    ptype = ints[di, 0]
-    nh = ints[di, 1]
-    nv = ints[di, 2]
-    rad2deg = 180.0 / math.pi
-    if ptype == 0:
-        h = math.atan2(y, x) * rad2deg
-        h = h % 360.0
-        v = math.atan2(math.hypot(x, y), -z) * rad2deg
-        v_lo = 0.0
-        v_hi = 180.0
-    else:
-        if ptype == 1:
-            h = math.atan2(y, -z) * rad2deg
-            v = math.atan2(x, math.hypot(y, z)) * rad2deg
-        else:
-            h = math.atan2(y, x) * rad2deg
-            v = math.atan2(z, math.hypot(x, y)) * rad2deg
-        h = (h + 180.0) % 360.0 - 180.0
-        v_lo = -90.0
-        v_hi = 90.0
+def _interp(hg, vg, cd, ht, vt, nh, nv, nbins, h0, hinv, v0, vinv, lo, hi, v_lo, v_hi, h, v):
+    """The model's bilinear intensity at native (h, v) (the pole rule at v_lo, v_hi)."""
     if v == v_lo:
-        return floats[di, 4]
+        return lo
     if v == v_hi:
-        return floats[di, 5]
-    i, t = _segment(hgrid, ints[di, 3], nh, htab, ints[di, 6], floats[di, 0],
-                    floats[di, 1], h)
-    j, u = _segment(vgrid, ints[di, 4], nv, vtab, ints[di, 7], floats[di, 2],
-                    floats[di, 3], v)
-    i1 = i + 1
-    if i1 > nh - 1:
-        i1 = nh - 1
-    o = ints[di, 5]
-    a = cd[o + i * nv + j]
-    b = cd[o + i * nv + j + 1]
-    c = cd[o + i1 * nv + j]
-    e = cd[o + i1 * nv + j + 1]
-    return (1 - t) * ((1 - u) * a + u * b) + t * ((1 - u) * c + u * e)
+        return hi
+    i, t = _segment(hg, nh, ht, nbins, h0, hinv, h)
+    j, u = _segment(vg, nv, vt, nbins, v0, vinv, v)
+    i1 = i + 1 if i + 1 < nh else nh - 1
+    return ((1 - t) * ((1 - u) * cd[i, j] + u * cd[i, j + 1])
+            + t * ((1 - u) * cd[i1, j] + u * cd[i1, j + 1]))
 
 
-def _illum(points, normals, mode, axis, lpos, lrot, ldist, lscale, ints, floats, hgrid,
-           vgrid, cd, htab, vtab, out):
-    """out[p] += sum over luminaires of I geo / d^2 (the fused kernel)."""
-    n = points.shape[0]
+_T_PI16 = math.tan(math.pi / 16)
+_T_3PI16 = math.tan(3 * math.pi / 16)
+_T_PI8 = math.tan(math.pi / 8)
+_RAD2DEG = 180.0 / math.pi
+_BLOCK = 512
+
+
+def _atan2(y, x):
+    """atan2 in radians, branch-free so that loops over it vectorise (|error| < 1e-13).
+
+    Reduction to |s| <= tan(pi/16) about 0, pi/8 or pi/4, then the odd Taylor
+    series to s^15 (remainder below 0.2^17 / 17 = 8e-14).
+    """
+    ax = abs(x)
+    ay = abs(y)
+    mx = max(ax, ay)
+    mn = min(ax, ay)
+    t = mn / mx if mx > 0.0 else 0.0
+    hi = t > _T_3PI16
+    mid = t > _T_PI16
+    tb = 1.0 if hi else (_T_PI8 if mid else 0.0)
+    base = math.pi / 4 if hi else (math.pi / 8 if mid else 0.0)
+    s = (t - tb) / (1.0 + t * tb)
+    z = s * s
+    p = s + s * z * (-1 / 3 + z * (1 / 5 + z * (-1 / 7 + z * (1 / 9 + z * (
+        -1 / 11 + z * (1 / 13 + z * (-1 / 15)))))))
+    r = base + p
+    r = (math.pi / 2 - r) if ay > ax else r
+    r = (math.pi - r) if x < 0.0 else r
+    return -r if y < 0.0 else r
+
+
+def _angles_c(x, y, z):
+    """Type C (C, gamma) in degrees of a local direction, as geometry.c_gamma_from_direction."""
+    h = _atan2(y, x) * _RAD2DEG
+    h = h + 360.0 if h < 0.0 else h
+    v = _atan2(math.sqrt(x * x + y * y), -z) * _RAD2DEG
+    v = 180.0 if v > 180.0 else v
+    return h, v
+
+
+def _angles_b(x, y, z):
+    """Type B (H, V) in degrees, H wrapped to [-180, 180) as Distribution.intensity_native."""
+    h = _atan2(y, -z) * _RAD2DEG + 180.0
+    h = (h - 360.0 if h >= 360.0 else h) - 180.0
+    v = _atan2(x, math.sqrt(y * y + z * z)) * _RAD2DEG
+    v = 90.0 if v > 90.0 else (-90.0 if v < -90.0 else v)
+    return h, v
+
+
+def _angles_a(x, y, z):
+    """Type A (H, V) in degrees, H wrapped to [-180, 180)."""
+    h = _atan2(y, x) * _RAD2DEG + 180.0
+    h = (h - 360.0 if h >= 360.0 else h) - 180.0
+    v = _atan2(z, math.sqrt(x * x + y * y)) * _RAD2DEG
+    v = 90.0 if v > 90.0 else (-90.0 if v < -90.0 else v)
+    return h, v
+
+
+def _angles(ptype, x, y, z):
+    if ptype == 0:
+        return _angles_c(x, y, z)
+    if ptype == 1:
+        return _angles_b(x, y, z)
+    return _angles_a(x, y, z)
+
+
+def _geometry(px, py, pz, nx, ny, nz, s0, m, lum, rot, cn, cs, axis, gg, lx, ly, lz):
+    """Per point of a block: geometric factor / d^2 (0 if none) and the local direction.
+
+    ``geo = cn (n . w) / d + cs sin(eps)``, so one branch-free loop covers the
+    planar (cn = 1, cs = 0), cylindrical (0, 1/pi) and semi-cylindrical
+    (1/pi, 1/pi) cases.
+    """
+    qx = lum[0]
+    qy = lum[1]
+    qz = lum[2]
+    ax = axis[0]
+    ay = axis[1]
+    az = axis[2]
+    for i in range(m):
+        p = s0 + i
+        wx = qx - px[p]
+        wy = qy - py[p]
+        wz = qz - pz[p]
+        d2 = wx * wx + wy * wy + wz * wz
+        inv_d = 1.0 / math.sqrt(d2) if d2 > 0.0 else 0.0
+        nw = (nx[p] * wx + ny[p] * wy + nz[p] * wz) * inv_d
+        aw = (ax * wx + ay * wy + az * wz) * inv_d
+        s2 = 1.0 - aw * aw
+        sin_eps = math.sqrt(s2 if s2 > 0.0 else 0.0)
+        geo = (cn * nw + cs * sin_eps) * inv_d * inv_d
+        gg[i] = geo if geo > 0.0 else 0.0
+        # local direction of Q - P = -w: R^T (-w)
+        lx[i] = -(rot[0] * wx + rot[3] * wy + rot[6] * wz)
+        ly[i] = -(rot[1] * wx + rot[4] * wy + rot[7] * wz)
+        lz[i] = -(rot[2] * wx + rot[5] * wy + rot[8] * wz)
+
+
+def _block_angles(ptype, m, lx, ly, lz, hh, vv):
+    if ptype == 0:
+        for i in range(m):
+            hh[i], vv[i] = _angles_c(lx[i], ly[i], lz[i])
+    elif ptype == 1:
+        for i in range(m):
+            hh[i], vv[i] = _angles_b(lx[i], ly[i], lz[i])
+    else:
+        for i in range(m):
+            hh[i], vv[i] = _angles_a(lx[i], ly[i], lz[i])
+
+
+def _block_lookup(m, gg, hh, vv, sc, acc, hg, vg, cd, ht, vt, h0, hinv, v0, vinv, lo, hi,
+                  v_lo, v_hi):
+    """acc[i] += sc gg[i] I(hh[i], vv[i]) for one distribution's arrays (hg, vg, cd (nh, nv))."""
+    nh = hg.shape[0]
+    nv = vg.shape[0]
+    nbins = ht.shape[0]
+    for i in range(m):
+        g = gg[i]
+        if g > 0.0:
+            acc[i] += sc * g * _interp(hg, vg, cd, ht, vt, nh, nv, nbins, h0, hinv, v0, vinv,
+                                       lo, hi, v_lo, v_hi, hh[i], vv[i])
+
+
+def _illum(px, py, pz, nx, ny, nz, cn, cs, axis, lpos, lrot, ldist, lscale, ints, floats,
+           hgrid, vgrid, cd, htab, vtab, out):
+    """out[p] += sum over luminaires of I geo / d^2 (the fused kernel).
+
+    Points go in blocks; per block and luminaire two branch-free loops (they
+    vectorise) compute the geometric factor and the native angles, a third one
+    looks the intensities up where the factor is positive.
+    """
+    n = px.shape[0]
     nl = lpos.shape[0]
-    inv_pi = 1.0 / math.pi
-    for p in prange(n):
-        qx = points[p, 0]
-        qy = points[p, 1]
-        qz = points[p, 2]
-        nx = normals[p, 0]
-        ny = normals[p, 1]
-        nz = normals[p, 2]
-        acc = 0.0
+    nblocks = (n + _BLOCK - 1) // _BLOCK
+    for b in prange(nblocks):
+        s0 = b * _BLOCK
+        m = min(n, s0 + _BLOCK) - s0
+        hh = np.empty(_BLOCK)
+        vv = np.empty(_BLOCK)
+        gg = np.empty(_BLOCK)
+        lx = np.empty(_BLOCK)
+        ly = np.empty(_BLOCK)
+        lz = np.empty(_BLOCK)
+        acc = np.zeros(_BLOCK)
         for k in range(nl):
-            wx = lpos[k, 0] - qx
-            wy = lpos[k, 1] - qy
-            wz = lpos[k, 2] - qz
-            d2 = wx * wx + wy * wy + wz * wz
-            if d2 == 0.0:
-                continue
-            d = math.sqrt(d2)
-            if mode == 0:
-                geo = (nx * wx + ny * wy + nz * wz) / d
-            else:
-                aw = (axis[0] * wx + axis[1] * wy + axis[2] * wz) / d
-                s2 = 1.0 - aw * aw
-                sin_eps = math.sqrt(s2) if s2 > 0.0 else 0.0
-                if mode == 1:
-                    geo = sin_eps * inv_pi
-                else:
-                    # facing direction f (unit, perpendicular to the axis):
-                    # sin(eps) (1 + cos(phi)) = |w_perp| + f . w_perp
-                    geo = (sin_eps + (nx * wx + ny * wy + nz * wz) / d) * inv_pi
-            if geo <= 0.0:
-                continue
-            # local direction of Q - P = -w: R^T (-w)
-            lx = -(lrot[k, 0] * wx + lrot[k, 3] * wy + lrot[k, 6] * wz)
-            ly = -(lrot[k, 1] * wx + lrot[k, 4] * wy + lrot[k, 7] * wz)
-            lz = -(lrot[k, 2] * wx + lrot[k, 5] * wy + lrot[k, 8] * wz)
-            cdv = _intensity(ints, floats, hgrid, vgrid, cd, htab, vtab, ldist[k],
-                             lx, ly, lz)
-            acc += cdv * lscale[k] * geo / d2
-        out[p] += acc
+            _geometry(px, py, pz, nx, ny, nz, s0, m, lpos[k], lrot[k], cn, cs, axis, gg,
+                      lx, ly, lz)
+            di = ldist[k]
+            _block_angles(ints[di, 0], m, lx, ly, lz, hh, vv)
+            nh = ints[di, 1]
+            nv = ints[di, 2]
+            oh = ints[di, 3]
+            ov = ints[di, 4]
+            ocd = ints[di, 5]
+            oht = ints[di, 6]
+            ovt = ints[di, 7]
+            _block_lookup(m, gg, hh, vv, lscale[k], acc, hgrid[oh:oh + nh], vgrid[ov:ov + nv],
+                          cd[ocd:ocd + nh * nv].reshape((nh, nv)), htab[oht:oht + _NBINS],
+                          vtab[ovt:ovt + _NBINS], floats[di, 0], floats[di, 1],
+                          floats[di, 2], floats[di, 3], floats[di, 4], floats[di, 5],
+                          floats[di, 6], floats[di, 7])
+        for i in range(m):
+            out[s0 + i] += acc[i]
 
 
 def _directions_cd(ints, floats, hgrid, vgrid, cd, htab, vtab, di, dirs, out):
+    ptype = ints[di, 0]
+    nh = ints[di, 1]
+    nv = ints[di, 2]
+    hg = hgrid[ints[di, 3]:ints[di, 3] + nh]
+    vg = vgrid[ints[di, 4]:ints[di, 4] + nv]
+    c2 = cd[ints[di, 5]:ints[di, 5] + nh * nv].reshape((nh, nv))
+    ht = htab[ints[di, 6]:ints[di, 6] + _NBINS]
+    vt = vtab[ints[di, 7]:ints[di, 7] + _NBINS]
+    f = floats[di]
     for p in range(dirs.shape[0]):
-        out[p] = _intensity(ints, floats, hgrid, vgrid, cd, htab, vtab, di,
-                            dirs[p, 0], dirs[p, 1], dirs[p, 2])
+        h, v = _angles(ptype, dirs[p, 0], dirs[p, 1], dirs[p, 2])
+        out[p] = _interp(hg, vg, c2, ht, vt, nh, nv, _NBINS, f[0], f[1], f[2], f[3], f[4], f[5],
+                         f[6], f[7], h, v)
+
+
+def _shadow_rays(p, q, lit, lum, centre, offset, along_normal, origin, direction, tmax):
+    """Shadow rays (float32, relative to ``centre``) from points ``p[lit]`` to ``lum``."""
+    for r in range(lit.shape[0]):
+        i = lit[r]
+        ox = p[i, 0]
+        oy = p[i, 1]
+        oz = p[i, 2]
+        if along_normal:
+            ox += offset * q[i, 0]
+            oy += offset * q[i, 1]
+            oz += offset * q[i, 2]
+        wx = lum[0] - ox
+        wy = lum[1] - oy
+        wz = lum[2] - oz
+        d = math.sqrt(wx * wx + wy * wy + wz * wz)
+        inv = 1.0 / d if d > 0.0 else 0.0
+        wx *= inv
+        wy *= inv
+        wz *= inv
+        origin[r, 0] = ox + offset * wx - centre[0]
+        origin[r, 1] = oy + offset * wy - centre[1]
+        origin[r, 2] = oz + offset * wz - centre[2]
+        direction[r, 0] = wx
+        direction[r, 1] = wy
+        direction[r, 2] = wz
+        t = d - 2.0 * offset
+        tmax[r] = t if t > 0.0 else 0.0
 
 
 def _kernels():
     """Compile (once; cached on disk) the numba kernels."""
-    global _KERNELS, _segment, _intensity, prange
+    global _KERNELS, _segment, _atan2, _angles, _interp, _block_lookup, prange, _angles_a, _angles_b
+    global _angles_c, _geometry, _block_angles
     if _KERNELS is not None:
         return _KERNELS
     try:
@@ -441,11 +537,22 @@ def _kernels():
     except ImportError:  # pragma: no cover - numba is a dependency
         raise InputError("luxkit.illuminance needs numba: pip install numba") from None
     prange = numba.prange
-    _segment = numba.njit(cache=True)(_segment)
-    _intensity = numba.njit(cache=True)(_intensity)
-    illum = numba.njit(cache=True, parallel=True)(_illum)
-    directions = numba.njit(cache=True)(_directions_cd)
-    _KERNELS = (illum, directions)
+    # error_model="numpy": no ZeroDivisionError checks, so the loops vectorise
+    jit = functools.partial(numba.njit, cache=True, error_model="numpy")
+    _segment = jit(inline="always")(_segment)
+    _atan2 = jit(inline="always")(_atan2)
+    _angles_c = jit(inline="always")(_angles_c)
+    _angles_b = jit(inline="always")(_angles_b)
+    _angles_a = jit(inline="always")(_angles_a)
+    _angles = jit()(_angles)
+    _geometry = jit()(_geometry)
+    _block_angles = jit()(_block_angles)
+    _interp = jit(inline="always")(_interp)
+    _block_lookup = jit()(_block_lookup)
+    illum = jit(parallel=True)(_illum)
+    directions = jit()(_directions_cd)
+    rays = jit()(_shadow_rays)
+    _KERNELS = (illum, directions, rays)
     return _KERNELS
 
 
@@ -468,21 +575,30 @@ def _fast_intensity_at(dist: Distribution, directions) -> np.ndarray:
 # ---------------------------------------------------------------------------
 
 class Occluder:
-    """Meshes that block light, with a first-hit ray query.
+    """Meshes that block light, with a segment (shadow-ray) query.
 
     Parameters
     ----------
     meshes : trimesh.Trimesh or sequence of them
-        Combined into one mesh. trimesh's ray interface is used: embree when
-        ``embreex`` is installed, the pure-numpy intersector otherwise
-        (``use_embree=False`` forces the fallback).
+        Combined into one mesh.
+    use_embree : bool, optional
+        None (default): embree (``embreex``, the engine of trimesh's ray
+        interface) when installed, else the pure-numpy fallback; False forces
+        the fallback (a brute-force Moller-Trumbore test of every ray against
+        every triangle, in bounded chunks: correct, but only fast for small
+        meshes); True requires embree.
+
+    Notes
+    -----
+    With embree, shadow rays are embree *occlusion* queries limited to the
+    segment (``tfar``), in float32 coordinates relative to the meshes' centre.
     """
 
     def __init__(self, meshes, *, use_embree: bool | None = None):
         import trimesh
 
         if isinstance(meshes, Occluder):
-            meshes = [meshes.mesh]
+            meshes = [meshes.mesh] if meshes.mesh is not None else []
         if isinstance(meshes, trimesh.Trimesh):
             meshes = [meshes]
         meshes = list(meshes)
@@ -493,46 +609,74 @@ class Occluder:
         meshes = [m for m in meshes if len(m.faces)]
         self.mesh = trimesh.util.concatenate(meshes) if len(meshes) > 1 else (
             meshes[0] if meshes else None)
-        self._ray = None
-        if self.mesh is not None:
-            if use_embree is None:
-                self._ray = self.mesh.ray
-            elif use_embree:
-                from trimesh.ray import ray_pyembree
-
-                self._ray = ray_pyembree.RayMeshIntersector(self.mesh)
+        self._scene = None
+        self._centre = np.zeros(3)
+        if self.mesh is not None and use_embree is not False:
+            try:
+                from embreex import rtcore_scene
+                from embreex.mesh_construction import TriangleMesh
+            except ImportError:
+                if use_embree:
+                    raise InputError("embree ray casting needs embreex: pip install embreex"
+                                     ) from None
             else:
-                from trimesh.ray import ray_triangle
-
-                self._ray = ray_triangle.RayMeshIntersector(self.mesh)
+                verts = np.asarray(self.mesh.vertices, dtype=float)
+                self._centre = 0.5 * (verts.min(axis=0) + verts.max(axis=0))
+                self._scene = rtcore_scene.EmbreeScene()
+                self._mesh_ref = TriangleMesh(
+                    scene=self._scene, vertices=(verts - self._centre).astype(np.float32),
+                    indices=np.asarray(self.mesh.faces, dtype=np.int32))
 
     @property
     def backend(self) -> str:
         """``"embree"``, ``"numpy"`` or ``"none"`` (no faces)."""
-        if self._ray is None:
+        if self.mesh is None:
             return "none"
-        return "embree" if "pyembree" in type(self._ray).__module__ else "numpy"
+        return "embree" if self._scene is not None else "numpy"
 
     def blocked(self, origins, directions, distances) -> np.ndarray:
-        """True where a ray (unit ``directions``) hits a face nearer than ``distances``."""
+        """True where a ray (unit ``directions``) hits a face at 0 < t < ``distances``."""
+        origins = np.asarray(origins, dtype=float)
+        directions = np.asarray(directions, dtype=float)
+        distances = np.asarray(distances, dtype=float)
         n = len(origins)
-        if self._ray is None or n == 0:
+        if self.mesh is None or n == 0:
             return np.zeros(n, dtype=bool)
-        tri = np.asarray(self._ray.intersects_first(origins, directions))
-        hit = tri >= 0
-        if not hit.any():
-            return hit
-        idx = np.nonzero(hit)[0]
-        f = tri[idx]
-        normal = self.mesh.face_normals[f]
-        v0 = self.mesh.triangles[f, 0, :]
-        denom = np.einsum("ij,ij->i", normal, directions[idx])
-        num = np.einsum("ij,ij->i", normal, v0 - origins[idx])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = np.where(np.abs(denom) > 1e-12, num / denom, 0.0)
-        out = np.zeros(n, dtype=bool)
-        out[idx] = t < distances[idx] - SHADOW_OFFSET_M
-        return out
+        if self._scene is None:
+            return _blocked_numpy(self.mesh.triangles, origins, directions, distances)
+        return self._blocked_embree((origins - self._centre).astype(np.float32),
+                                    directions.astype(np.float32),
+                                    distances.astype(np.float32))
+
+    def _blocked_embree(self, origins32, directions32, distances32) -> np.ndarray:
+        res = self._scene.run(origins32, directions32, dists=distances32, query="OCCLUDED")
+        return np.asarray(res) != -1
+
+
+def _blocked_numpy(triangles, origins, directions, t_max, *, budget: int = 1 << 21):
+    """Moller-Trumbore: does each ray hit any triangle at 0 < t < t_max? Chunked."""
+    v0 = triangles[:, 0, :]
+    e1 = triangles[:, 1, :] - v0
+    e2 = triangles[:, 2, :] - v0
+    n = len(origins)
+    out = np.zeros(n, dtype=bool)
+    step = max(1, budget // max(1, len(v0)))
+    eps = 1e-12
+    for s in range(0, n, step):
+        o = origins[s:s + step, None, :]
+        d = directions[s:s + step, None, :]
+        p = np.cross(d, e2[None])
+        det = np.einsum("rtk,tk->rt", p, e1)
+        ok = np.abs(det) > eps
+        inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+        tv = o - v0[None]
+        u = np.einsum("rtk,rtk->rt", tv, p) * inv
+        q = np.cross(tv, e1[None])
+        v = np.einsum("rtk,rtk->rt", d, q) * inv
+        t = np.einsum("tk,rtk->rt", e2, q) * inv
+        hit = ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0) & (t < t_max[s:s + step, None])
+        out[s:s + step] = hit.any(axis=1)
+    return out
 
 
 # ---------------------------------------------------------------------------
@@ -554,10 +698,10 @@ def _as_points(points, what: str) -> np.ndarray:
     return np.ascontiguousarray(a)
 
 
-def _unit_rows(a: np.ndarray, what: str) -> np.ndarray:
+def _unit_rows(a: np.ndarray, what: str, offset: int = 0) -> np.ndarray:
     n = np.linalg.norm(a, axis=1)
     if np.any(n == 0):
-        bad = int(np.nonzero(n == 0)[0][0])
+        bad = int(np.nonzero(n == 0)[0][0]) + offset
         raise InputError(f"{what} must be non-zero vectors; row {bad} is zero")
     return np.ascontiguousarray(a / n[:, None])
 
@@ -608,28 +752,45 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
     if mode not in MODES:
         raise InputError(f"mode must be one of {', '.join(MODES)}; found {mode!r}")
     code = MODES[mode]
+    cn, cs = _GEO_WEIGHTS[code]
     pts = _as_points(points, "points")
     n = len(pts)
-    if code == 1 and normals is None:
-        nrm = np.zeros((n, 3))
-    else:
-        if normals is None:
-            raise InputError(f"normals are required for mode={mode!r}")
-        nrm = np.asarray(normals, dtype=float)
-        if nrm.shape == (3,):
-            nrm = np.broadcast_to(nrm, (n, 3))
-        nrm = _as_points(nrm, "normals")
-        if len(nrm) != n:
-            raise InputError(f"normals must have one row per point: {n} points, "
-                             f"{len(nrm)} normals")
-        nrm = _unit_rows(nrm, "normals")
     ax = _vector3(axis, "axis")
     if not np.any(ax):
         raise InputError("axis must be a non-zero vector")
     ax = ax / np.linalg.norm(ax)
-    if code == 2:
-        nrm = nrm - np.outer(nrm @ ax, ax)
-        nrm = _unit_rows(nrm, "semicylinder facing directions (perpendicular to the axis)")
+    # normals stay as given (one vector, or (n, 3)); they are made unit per chunk so
+    # memory stays O(chunk) besides the inputs
+    if normals is None:
+        if code != 1:
+            raise InputError(f"normals are required for mode={mode!r}")
+        nrm = np.zeros(3)
+    else:
+        nrm = np.asarray(normals, dtype=float)
+        if nrm.shape != (3,):
+            nrm = _as_points(nrm, "normals")
+            if len(nrm) != n:
+                raise InputError(f"normals must have one row per point: {n} points, "
+                                 f"{len(nrm)} normals")
+        elif not np.all(np.isfinite(nrm)):
+            raise InputError(f"normals must be finite, found {nrm.tolist()}")
+        if code == 1:
+            nrm = np.zeros(3)
+
+    def unit_normals(start, stop):
+        q = nrm if nrm.ndim == 1 else nrm[start:stop]
+        if code == 1:
+            return np.zeros((stop - start, 3))
+        if code == 2:
+            q = q - np.multiply.outer(q @ ax, ax)
+        what = ("semicylinder facing directions (perpendicular to the axis)" if code == 2
+                else "normals")
+        q = np.atleast_2d(q)
+        q = _unit_rows(q, what, start if len(q) > 1 else 0)
+        return np.broadcast_to(q, (stop - start, 3)) if len(q) == 1 else q
+
+    if n:
+        unit_normals(0, min(n, 1))  # validate one vector early
     if isinstance(luminaires, Luminaire):
         luminaires = [luminaires]
     luminaires = list(luminaires)
@@ -654,15 +815,16 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
     for start in range(0, n, chunk):
         stop = min(n, start + chunk)
         p = pts[start:stop]
-        q = nrm[start:stop]
+        q = unit_normals(start, stop)
+        cols = (*np.ascontiguousarray(p.T), *np.ascontiguousarray(q.T), cn, cs, ax)
         if occ is None:
-            kern(p, q, code, ax, packed.lum_pos, packed.lum_rot, packed.lum_dist,
+            kern(*cols, packed.lum_pos, packed.lum_rot, packed.lum_dist,
                  packed.lum_scale, *tables, out[start:stop])
         else:
             part = np.empty(stop - start)
             for k in range(len(luminaires)):
                 part[:] = 0.0
-                kern(p, q, code, ax, *packed.subset(k), *tables, part)
+                kern(*cols, *packed.subset(k), *tables, part)
                 lit = np.nonzero(part > 0.0)[0]
                 if len(lit):
                     out[start:stop] += _shadowed(part, lit, p, q, code, packed.lum_pos[k], occ)
@@ -677,16 +839,22 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
 
 
 def _shadowed(part, lit, p, q, code, lum_pos, occ: Occluder) -> np.ndarray:
-    """``part`` with the occluded entries among ``lit`` set to zero."""
-    origin = p[lit]
-    w = lum_pos - origin
-    dist = np.linalg.norm(w, axis=1)
-    w /= dist[:, None]
-    if code == 0:
-        # move off the surface on the lit side
-        origin = origin + SHADOW_OFFSET_M * q[lit]
-    origin = origin + SHADOW_OFFSET_M * w
-    dist = dist - SHADOW_OFFSET_M
-    blocked = occ.blocked(origin, w, dist)
+    """``part`` with the occluded entries among ``lit`` set to zero.
+
+    The ray starts at the point moved by SHADOW_OFFSET_M along the normal
+    (towards the lit side, planar mode) and along the ray, and ends
+    SHADOW_OFFSET_M short of the luminaire.
+    """
+    m = len(lit)
+    origin = np.empty((m, 3), dtype=np.float32)
+    direction = np.empty((m, 3), dtype=np.float32)
+    tmax = np.empty(m, dtype=np.float32)
+    _kernels()[2](p, q, lit, lum_pos, occ._centre, SHADOW_OFFSET_M, code == 0, origin,
+                  direction, tmax)
+    if occ.backend == "embree":
+        blocked = occ._blocked_embree(origin, direction, tmax)
+    else:
+        blocked = occ.blocked(origin.astype(float) + occ._centre, direction.astype(float),
+                              tmax.astype(float))
     part[lit[blocked]] = 0.0
     return part

@@ -1,0 +1,246 @@
+"""``luxkit illuminance``: direct illuminance on a scene's surfaces, or at given points.
+
+Two forms:
+
+- ``luxkit illuminance SCENE.toml [--json] [--csv FILE] [--out FILE.vtk|.ply]
+  [--imperial] [--no-shadows]``: per surface the area, points, Emin, Eavg, Emax,
+  U0 = Emin/Eavg and Ud = Emin/Emax;
+- ``luxkit illuminance --luminaire FILE --position X,Y,Z [--aim X,Y,Z |
+  --direction X,Y,Z] [--spin DEG] --points FILE.csv [--json]``: the CSV holds
+  ``x,y,z,nx,ny,nz`` per line; prints one illuminance per line (or JSON
+  ``{"lux": [...]}`` in input order).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+import tempfile
+from pathlib import Path
+from typing import Annotated, Optional
+
+import numpy as np
+import typer
+
+from cli._app import command, print_json
+from luxkit.errors import InputError
+
+#: lux per foot-candle (1 fc = 1 lm/ft^2, 1 ft = 0.3048 m exactly)
+LUX_PER_FC = 1.0 / 0.3048 ** 2
+M2_PER_FT2 = 0.3048 ** 2
+
+
+def _triple(text: str | None, option: str) -> np.ndarray | None:
+    if text is None:
+        return None
+    parts = [p for p in text.replace(";", ",").split(",")]
+    try:
+        vals = [float(p) for p in parts]
+    except ValueError:
+        vals = []
+    if len(vals) != 3 or not all(np.isfinite(vals)):
+        raise InputError(f"{option}: expected X,Y,Z (3 numbers), found {text!r}")
+    return np.array(vals)
+
+
+def read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """Points and normals from a CSV of x,y,z,nx,ny,nz (a header line is allowed)."""
+    try:
+        text = Path(path).read_text(encoding="utf-8-sig")
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not UTF-8 text") from None
+    rows = []
+    for lineno, row in enumerate(csv.reader(io.StringIO(text)), 1):
+        cells = [c.strip() for c in row]
+        if not cells or all(not c for c in cells) or cells[0].startswith("#"):
+            continue
+        try:
+            vals = [float(c) for c in cells]
+        except ValueError:
+            if not rows and lineno == 1:  # a header
+                continue
+            raise InputError(f"{path}:{lineno}: expected 6 numbers x,y,z,nx,ny,nz, found "
+                             f"{','.join(cells)!r}") from None
+        if len(vals) != 6 or not all(np.isfinite(vals)):
+            raise InputError(f"{path}:{lineno}: expected 6 numbers x,y,z,nx,ny,nz, found "
+                             f"{','.join(cells)!r}")
+        if not any(vals[3:]):
+            raise InputError(f"{path}:{lineno}: the normal is zero")
+        rows.append(vals)
+    if not rows:
+        raise InputError(f"{path}: no points")
+    a = np.array(rows)
+    return a[:, :3], a[:, 3:]
+
+
+def _write_text_atomic(path: Path, text: str, inputs: list[Path]) -> None:
+    path = Path(path)
+    for p in inputs:
+        try:
+            if p.exists() and path.exists() and os.path.samefile(p, path):
+                raise InputError(f"{path}: refusing to overwrite an input file")
+        except OSError:
+            pass
+    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".",
+                               prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+class _Progress:
+    """A rich progress bar on stderr for runs of many point-luminaire pairs."""
+
+    def __init__(self, total: int, enabled: bool):
+        self.bar = None
+        if enabled and total >= 5_000_000:
+            from rich.console import Console
+            from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+            self.bar = Progress(TextColumn("illuminance"), BarColumn(),
+                                TextColumn("{task.percentage:>3.0f}%"), TimeRemainingColumn(),
+                                console=Console(stderr=True), transient=True)
+            self.task = self.bar.add_task("pairs", total=total)
+
+    def __enter__(self):
+        if self.bar is not None:
+            self.bar.start()
+        return self
+
+    def __exit__(self, *exc):
+        if self.bar is not None:
+            self.bar.stop()
+
+    def __call__(self, done: int, total: int) -> None:
+        if self.bar is not None:
+            self.bar.update(self.task, completed=done)
+
+
+@command("illuminance")
+def illuminance_command(
+    scene: Annotated[Optional[Path], typer.Argument(
+        help="A scene file (TOML) with meshes, luminaires and calculation surfaces.")] = None,
+    json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    csv_out: Annotated[Optional[Path], typer.Option(
+        "--csv", help="Write x,y,z,nx,ny,nz,lux (fc with --imperial) and the surface name "
+                      "for every point.")] = None,
+    out: Annotated[Optional[Path], typer.Option(
+        "--out", help="Write the surfaces with illuminance as point and cell data "
+                      "(.vtk or .ply).")] = None,
+    imperial: Annotated[bool, typer.Option(
+        "--imperial", help="Foot-candles and square feet instead of lux and m^2.")] = False,
+    no_shadows: Annotated[bool, typer.Option(
+        "--no-shadows", help="Ignore the meshes' shadows.")] = False,
+    luminaire: Annotated[Optional[Path], typer.Option(
+        "--luminaire", help="Quick form: the luminaire file (IES or LDT).")] = None,
+    position: Annotated[Optional[str], typer.Option(
+        "--position", help="Quick form: luminaire position X,Y,Z in m.")] = None,
+    aim: Annotated[Optional[str], typer.Option(
+        "--aim", help="Quick form: target point X,Y,Z the photometric axis points at.")] = None,
+    direction: Annotated[Optional[str], typer.Option(
+        "--direction", help="Quick form: direction X,Y,Z of the photometric axis.")] = None,
+    spin: Annotated[float, typer.Option(
+        "--spin", help="Quick form: spin about the photometric axis, degrees.")] = 0.0,
+    points: Annotated[Optional[Path], typer.Option(
+        "--points", help="Quick form: CSV of x,y,z,nx,ny,nz per line.")] = None,
+) -> None:
+    """Direct illuminance (point-source model, with shadows) on a scene's surfaces or at points."""
+    factor = 1.0 / LUX_PER_FC if imperial else 1.0
+    unit = "fc" if imperial else "lx"
+    if scene is None:
+        _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out, factor,
+               unit)
+        return
+    if luminaire is not None or points is not None or position is not None:
+        raise InputError("give a scene file or the quick form (--luminaire, --position, "
+                         "--points), not both")
+    from luxkit.scene import load_scene
+    from luxkit.surfaces import write_surfaces
+
+    sc = load_scene(scene)
+    total = sc.n_points * len(sc.luminaires)
+    with _Progress(total, enabled=True) as bar:
+        result = sc.compute(shadows=not no_shadows, progress=bar)
+    if csv_out is not None:
+        lines = [f"x,y,z,nx,ny,nz,{'fc' if imperial else 'lux'},surface"]
+        for s, lux in zip(result.surfaces, result.lux):
+            p = s.surface.points
+            n = s.surface.normals
+            name = s.name.replace('"', "'")
+            for (x, y, z), (a, b, c), e in zip(p, n, lux * factor):
+                lines.append(f'{x:.9g},{y:.9g},{z:.9g},{a:.9g},{b:.9g},{c:.9g},{e:.9g},"{name}"')
+        _write_text_atomic(csv_out, "\n".join(lines) + "\n", [scene])
+    if out is not None:
+        if out.exists() and os.path.samefile(out, scene):
+            raise InputError(f"{out}: refusing to overwrite an input file")
+        write_surfaces(out, [s.surface for s in result.surfaces],
+                       [lux * factor for lux in result.lux], unit=unit)
+    rows = []
+    for st in result.stats:
+        d = st.as_dict()
+        if imperial:
+            d = {"name": st.name, "area_ft2": st.area_m2 / M2_PER_FT2, "points": st.points,
+                 "e_min_fc": st.e_min_lx * factor, "e_avg_fc": st.e_avg_lx * factor,
+                 "e_max_fc": st.e_max_lx * factor, "u0": st.u0, "ud": st.ud}
+        rows.append(d)
+    if json:
+        print_json({"scene": str(scene), "unit": unit, "maintenance_factor":
+                    sc.maintenance_factor, "luminaires": len(sc.luminaires),
+                    "shadows": bool(sc.occluders) and not no_shadows, "surfaces": rows})
+        return
+    _print_table(rows, imperial, sc, scene)
+
+
+def _print_table(rows, imperial, sc, scene) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    u = "fc" if imperial else "lx"
+    a = "ft²" if imperial else "m²"
+    table = Table(title=f"{scene.name}: {len(sc.luminaires)} luminaires, maintenance factor "
+                        f"{sc.maintenance_factor:g}")
+    for col in ("surface", f"area {a}", "points", f"Emin {u}", f"Eavg {u}", f"Emax {u}", "U0",
+                "Ud"):
+        table.add_column(col, justify="left" if col == "surface" else "right")
+    for r in rows:
+        vals = list(r.values())
+        table.add_row(str(vals[0]), f"{vals[1]:.2f}", str(vals[2]),
+                      *(f"{v:.1f}" if u == "lx" else f"{v:.2f}" for v in vals[3:6]),
+                      *("-" if v != v else f"{v:.2f}" for v in vals[6:8]))
+    Console(width=max(100, Console().width or 100)).print(table)
+
+
+def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out, factor,
+           unit) -> None:
+    import luxkit
+    from luxkit.illuminance import Luminaire, illuminance
+
+    if luminaire is None or position is None or points is None:
+        raise InputError("give a scene file, or --luminaire FILE --position X,Y,Z "
+                         "--points FILE.csv")
+    if out is not None:
+        raise InputError("--out needs a scene file")
+    if aim is not None and direction is not None:
+        raise InputError("give --aim (a target point) or --direction, not both")
+    dist = luxkit.read(luminaire)
+    lum = Luminaire(dist, position=_triple(position, "--position"),
+                    aim=_triple(aim, "--aim"), direction=_triple(direction, "--direction"),
+                    spin_deg=spin)
+    pts, nrm = read_points_csv(points)
+    with _Progress(len(pts), enabled=True) as bar:
+        lux = illuminance(pts, nrm, [lum], progress=bar) * factor
+    if csv_out is not None:
+        lines = [f"x,y,z,nx,ny,nz,{'lux' if unit == 'lx' else unit}"]
+        lines += [f"{x:.9g},{y:.9g},{z:.9g},{a:.9g},{b:.9g},{c:.9g},{e:.9g}"
+                  for (x, y, z), (a, b, c), e in zip(pts, nrm, lux)]
+        _write_text_atomic(csv_out, "\n".join(lines) + "\n", [points, luminaire])
+    if json:
+        print_json({"unit": unit, "lux" if unit == "lx" else "fc": lux})
+        return
+    typer.echo("\n".join(f"{e:.6g}" for e in lux))

@@ -1,0 +1,395 @@
+"""Scene files (TOML): meshes, placed luminaires and calculation surfaces.
+
+Layout (every length in metres, angles in degrees; file paths relative to the
+scene file)::
+
+    maintenance_factor = 0.8            # optional, default 1
+
+    [[mesh]]
+    name = "room"
+    file = "room.ply"                   # any format trimesh loads
+    transform = [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]   # optional 4x4
+    casts_shadows = true                # optional, default true
+
+    [[luminaire]]
+    name = "downlights"                 # optional
+    file = "../ies_samples/downlight.ies"
+    position = [1.0, 1.0, 2.7]
+    aim = [1.0, 1.0, 0.0]               # a target point, or
+    # direction = [0, 0, -1]            # the photometric axis direction
+    spin_deg = 0.0                      # optional
+    flux_lm = 3000                      # optional total-flux override
+    array = { count = [3, 2], spacing = [2.0, 2.5] }   # optional: a grid of copies
+                                        # along +x and +y (aim points move along)
+
+    [[surface]]
+    name = "work plane"
+    grid = { origin = [0.5, 0.5, 0.8], u = [5, 0, 0], v = [0, 4, 0], spacing = 0.25 }
+    # spacing = "auto" (or omitted): EN 12464-1's spacing; optional normal = [0, 0, 1]
+    mode = "planar"                     # or "cylindrical", "semicylindrical"
+
+    [[surface]]
+    name = "desk top"
+    mesh = "desk"                       # a [[mesh]] name
+    at = "faces"                        # or "vertices"
+    max_edge = 0.1                      # optional subdivision
+    flip = false                        # optional: reverse the normals
+
+Every problem is an :class:`~luxkit.InputError` naming the file, the table and
+the key, e.g. ``scene.toml: [[luminaire]] #2: expected 'position' as 3
+numbers, found 'abc'``.
+"""
+
+from __future__ import annotations
+
+import math
+try:
+    import tomllib
+except ModuleNotFoundError:  # Python 3.10
+    import tomli as tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError, LuxkitError
+from .illuminance import MODES, Luminaire, illuminance
+from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
+
+__all__ = ["Scene", "SceneSurface", "SceneResult", "load_scene", "parse_scene"]
+
+_MESH_KEYS = {"name", "file", "transform", "casts_shadows"}
+_LUM_KEYS = {"name", "file", "position", "aim", "direction", "spin_deg", "flux_lm", "flux",
+             "array", "maintenance_factor"}
+_SURF_KEYS = {"name", "grid", "mesh", "mode", "axis", "at", "max_edge", "flip", "normal"}
+_GRID_KEYS = {"origin", "u", "v", "spacing", "normal"}
+_ARRAY_KEYS = {"count", "spacing"}
+
+
+@dataclass(eq=False)
+class SceneSurface:
+    """A named calculation surface of a scene and how to evaluate it."""
+
+    name: str
+    surface: Grid | MeshSurface
+    mode: str = "planar"
+    axis: tuple = (0.0, 0.0, 1.0)
+
+
+@dataclass(eq=False)
+class SceneResult:
+    """Illuminance per surface (lux at each surface point) and the statistics."""
+
+    surfaces: list[SceneSurface]
+    lux: list[np.ndarray]
+    stats: list[SurfaceStats]
+
+
+@dataclass(eq=False)
+class Scene:
+    """Meshes, luminaires and calculation surfaces, as loaded from a scene file."""
+
+    meshes: dict = field(default_factory=dict)
+    occluders: list = field(default_factory=list)
+    luminaires: list[Luminaire] = field(default_factory=list)
+    surfaces: list[SceneSurface] = field(default_factory=list)
+    maintenance_factor: float = 1.0
+    source: str = "<scene>"
+
+    @property
+    def n_points(self) -> int:
+        return sum(len(s.surface.points) for s in self.surfaces)
+
+    def compute(self, *, shadows: bool = True, progress=None) -> SceneResult:
+        """Illuminance on every surface (lux), with shadows from ``casts_shadows`` meshes.
+
+        ``progress(done, total)`` is called with point-luminaire pairs done over
+        the whole scene.
+        """
+        from .illuminance import Occluder
+
+        occ = Occluder(self.occluders) if (shadows and self.occluders) else None
+        total = self.n_points * len(self.luminaires)
+        base = 0
+        lux, stats = [], []
+        for s in self.surfaces:
+            pts = s.surface.points
+            cb = None
+            if progress is not None:
+                def cb(done, _total, _base=base):
+                    progress(_base + done, total)
+            e = illuminance(pts, None if s.mode == "cylindrical" else s.surface.normals,
+                            self.luminaires, occ, mode=s.mode, axis=s.axis, progress=cb)
+            base += len(pts) * len(self.luminaires)
+            lux.append(e)
+            stats.append(surface_stats(e, s.surface.weights, name=s.name,
+                                       area_m2=s.surface.area_m2))
+        return SceneResult(list(self.surfaces), lux, stats)
+
+
+class _Ctx:
+    def __init__(self, source: str):
+        self.source = source
+
+    def error(self, where: str, message: str) -> InputError:
+        return InputError(f"{self.source}: {where}: {message}" if where else
+                          f"{self.source}: {message}")
+
+
+def _where(table: str, k: int) -> str:
+    return f"[[{table}]] #{k}"
+
+
+def _fmt(value) -> str:
+    if isinstance(value, str):
+        return repr(value)
+    return repr(value) if not isinstance(value, (list, dict)) else str(value)
+
+
+def _numbers(ctx, where, key, value, count: int | None = 3) -> np.ndarray:
+    ok = isinstance(value, list) and all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                                         for x in value)
+    if ok and count is not None and len(value) != count:
+        ok = False
+    if ok and not all(math.isfinite(float(x)) for x in value):
+        ok = False
+    if not ok:
+        what = f"{count} numbers" if count else "numbers"
+        raise ctx.error(where, f"expected {key!r} as {what}, found {_fmt(value)}")
+    return np.asarray(value, dtype=float)
+
+
+def _number(ctx, where, key, value, *, low: float | None = None, positive=False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or \
+            not math.isfinite(float(value)):
+        raise ctx.error(where, f"expected {key!r} as a number, found {_fmt(value)}")
+    x = float(value)
+    if positive and not x > 0:
+        raise ctx.error(where, f"expected {key!r} > 0, found {_fmt(value)}")
+    if low is not None and x < low:
+        raise ctx.error(where, f"expected {key!r} >= {low:g}, found {_fmt(value)}")
+    return x
+
+
+def _string(ctx, where, key, value) -> str:
+    if not isinstance(value, str) or not value:
+        raise ctx.error(where, f"expected {key!r} as a non-empty string, found {_fmt(value)}")
+    return value
+
+
+def _check_keys(ctx, where, table: dict, allowed: set[str], required: tuple = ()):
+    if not isinstance(table, dict):
+        raise ctx.error(where, f"expected a table, found {_fmt(table)}")
+    unknown = sorted(set(table) - allowed)
+    if unknown:
+        raise ctx.error(where, f"unknown key {unknown[0]!r} (valid: {', '.join(sorted(allowed))})")
+    for key in required:
+        if key not in table:
+            raise ctx.error(where, f"missing {key!r}")
+
+
+def _load_mesh(ctx, where, path: Path):
+    import trimesh
+
+    if not path.is_file():
+        raise ctx.error(where, f"mesh file {str(path)!r} not found")
+    try:
+        loaded = trimesh.load(path, force="mesh", process=False)
+    except Exception as exc:  # trimesh raises many kinds
+        raise ctx.error(where, f"cannot load mesh {str(path)!r}: {exc}") from None
+    if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
+        raise ctx.error(where, f"mesh file {str(path)!r} holds no triangles")
+    return loaded
+
+
+def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".",
+                reader=None) -> Scene:
+    """Parse the text of a scene file (see the module docstring).
+
+    ``reader(path)`` loads a luminaire file (default :func:`luxkit.read`).
+    """
+    ctx = _Ctx(source)
+    base = Path(base_dir)
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"{source}: invalid TOML: {exc}") from None
+    allowed = {"mesh", "luminaire", "surface", "maintenance_factor", "title"}
+    unknown = sorted(set(doc) - allowed)
+    if unknown:
+        raise ctx.error("", f"unknown key {unknown[0]!r} (valid: {', '.join(sorted(allowed))})")
+    mf = _number(ctx, "", "maintenance_factor", doc.get("maintenance_factor", 1.0), low=0.0)
+    check_files = reader is None
+    if reader is None:
+        from .formats import read as reader
+    scene = Scene(maintenance_factor=mf, source=source)
+
+    for k, m in enumerate(_table_list(ctx, doc, "mesh"), 1):
+        where = _where("mesh", k)
+        _check_keys(ctx, where, m, _MESH_KEYS, ("name", "file"))
+        name = _string(ctx, where, "name", m["name"])
+        if name in scene.meshes:
+            raise ctx.error(where, f"duplicate mesh name {name!r}")
+        mesh = _load_mesh(ctx, where, base / _string(ctx, where, "file", m["file"]))
+        if "transform" in m:
+            t = m["transform"]
+            ok = isinstance(t, list) and len(t) == 4 and all(
+                isinstance(r, list) and len(r) == 4 and all(
+                    isinstance(x, (int, float)) and not isinstance(x, bool) for x in r) for r in t)
+            if not ok:
+                raise ctx.error(where, f"expected 'transform' as a 4x4 matrix (4 rows of 4 "
+                                       f"numbers), found {_fmt(t)}")
+            mesh = mesh.copy()
+            mesh.apply_transform(np.asarray(t, dtype=float))
+        shadows = m.get("casts_shadows", True)
+        if not isinstance(shadows, bool):
+            raise ctx.error(where, f"expected 'casts_shadows' as true or false, found "
+                                   f"{_fmt(shadows)}")
+        scene.meshes[name] = mesh
+        if shadows:
+            scene.occluders.append(mesh)
+
+    dists: dict[Path, object] = {}
+    for k, lum in enumerate(_table_list(ctx, doc, "luminaire"), 1):
+        where = _where("luminaire", k)
+        _check_keys(ctx, where, lum, _LUM_KEYS, ("file", "position"))
+        path = (base / _string(ctx, where, "file", lum["file"])).resolve()
+        if path not in dists:
+            if check_files and not path.is_file():
+                raise ctx.error(where, f"luminaire file {lum['file']!r} not found")
+            try:
+                dists[path] = reader(path)
+            except FileNotFoundError:
+                raise ctx.error(where, f"luminaire file {lum['file']!r} not found") from None
+            except OSError as exc:
+                raise ctx.error(where, f"cannot read {lum['file']!r}: "
+                                       f"{exc.strerror or exc}") from None
+            except LuxkitError as exc:
+                first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+                raise ctx.error(where, f"cannot read {lum['file']!r}: {first}") from None
+        dist = dists[path]
+        pos = _numbers(ctx, where, "position", lum["position"])
+        if "aim" in lum and "direction" in lum:
+            raise ctx.error(where, "give either 'aim' (a target point) or 'direction', not both")
+        aim = _numbers(ctx, where, "aim", lum["aim"]) if "aim" in lum else None
+        direction = _numbers(ctx, where, "direction", lum["direction"]) \
+            if "direction" in lum else None
+        if direction is not None and not np.any(direction):
+            raise ctx.error(where, "expected 'direction' to be a non-zero vector")
+        if aim is not None and np.array_equal(aim, pos):
+            raise ctx.error(where, "the 'aim' point is the luminaire position")
+        spin = _number(ctx, where, "spin_deg", lum.get("spin_deg", 0.0))
+        if "flux_lm" in lum and "flux" in lum:
+            raise ctx.error(where, "give 'flux_lm' or 'flux', not both")
+        flux = lum.get("flux_lm", lum.get("flux"))
+        if flux is not None:
+            flux = _number(ctx, where, "flux_lm", flux, low=0.0)
+        lmf = _number(ctx, where, "maintenance_factor", lum.get("maintenance_factor", mf),
+                      low=0.0)
+        offsets = [np.zeros(3)]
+        if "array" in lum:
+            arr = lum["array"]
+            _check_keys(ctx, f"{where} array", arr, _ARRAY_KEYS, ("count", "spacing"))
+            cnt = arr["count"]
+            if not (isinstance(cnt, list) and len(cnt) == 2 and all(
+                    isinstance(c, int) and not isinstance(c, bool) and c >= 1 for c in cnt)):
+                raise ctx.error(where, f"expected 'array.count' as 2 integers >= 1, found "
+                                       f"{_fmt(cnt)}")
+            sp = _numbers(ctx, where, "array.spacing", arr["spacing"], count=2)
+            offsets = [np.array([i * sp[0], j * sp[1], 0.0])
+                       for j in range(cnt[1]) for i in range(cnt[0])]
+        name = lum.get("name", Path(str(lum["file"])).stem)
+        if not isinstance(name, str):
+            raise ctx.error(where, f"expected 'name' as a string, found {_fmt(name)}")
+        for n_off, off in enumerate(offsets):
+            try:
+                scene.luminaires.append(Luminaire(
+                    dist, position=pos + off, aim=None if aim is None else aim + off,
+                    direction=direction, spin_deg=spin, flux_lm=flux,
+                    maintenance_factor=lmf,
+                    name=name if len(offsets) == 1 else f"{name}[{n_off}]"))
+            except InputError as exc:
+                raise ctx.error(where, str(exc)) from None
+
+    for k, s in enumerate(_table_list(ctx, doc, "surface"), 1):
+        where = _where("surface", k)
+        _check_keys(ctx, where, s, _SURF_KEYS, ("name",))
+        name = _string(ctx, where, "name", s["name"])
+        if ("grid" in s) == ("mesh" in s):
+            raise ctx.error(where, "give exactly one of 'grid' and 'mesh'")
+        mode = s.get("mode", "planar")
+        if mode not in MODES:
+            raise ctx.error(where, f"expected 'mode' as one of {', '.join(MODES)}, found "
+                                   f"{_fmt(mode)}")
+        axis = _numbers(ctx, where, "axis", s["axis"]) if "axis" in s else np.array([0, 0, 1.0])
+        if not np.any(axis):
+            raise ctx.error(where, "expected 'axis' to be a non-zero vector")
+        try:
+            if "grid" in s:
+                g = s["grid"]
+                _check_keys(ctx, f"{where} grid", g, _GRID_KEYS, ("origin", "u", "v"))
+                for key in ("at", "max_edge", "flip"):
+                    if key in s:
+                        raise ctx.error(where, f"{key!r} applies to mesh surfaces only")
+                spacing = g.get("spacing", "auto")
+                if spacing == "auto":
+                    spacing = None
+                else:
+                    spacing = _number(ctx, where, "grid.spacing", spacing, positive=True)
+                normal = g.get("normal", s.get("normal"))
+                surf = Grid(_numbers(ctx, where, "grid.origin", g["origin"]),
+                            _numbers(ctx, where, "grid.u", g["u"]),
+                            _numbers(ctx, where, "grid.v", g["v"]), spacing_m=spacing,
+                            normal=None if normal is None else
+                            _numbers(ctx, where, "normal", normal), name=name)
+            else:
+                mname = _string(ctx, where, "mesh", s["mesh"])
+                if mname not in scene.meshes:
+                    known = ", ".join(map(repr, scene.meshes)) or "none"
+                    raise ctx.error(where, f"unknown mesh {mname!r} (meshes: {known})")
+                if "normal" in s:
+                    raise ctx.error(where, "'normal' applies to grids only")
+                at = s.get("at", "faces")
+                if at not in ("faces", "vertices"):
+                    raise ctx.error(where, f"expected 'at' as 'faces' or 'vertices', found "
+                                           f"{_fmt(at)}")
+                max_edge = s.get("max_edge")
+                if max_edge is not None:
+                    max_edge = _number(ctx, where, "max_edge", max_edge, positive=True)
+                flip = s.get("flip", False)
+                if not isinstance(flip, bool):
+                    raise ctx.error(where, f"expected 'flip' as true or false, found "
+                                           f"{_fmt(flip)}")
+                surf = MeshSurface(scene.meshes[mname], at=at, max_edge_m=max_edge, flip=flip,
+                                   name=name)
+        except InputError as exc:
+            if str(exc).startswith(source):
+                raise
+            raise ctx.error(where, str(exc)) from None
+        scene.surfaces.append(SceneSurface(name, surf, mode, tuple(axis)))
+    return scene
+
+
+def _table_list(ctx, doc: dict, key: str) -> list:
+    value = doc.get(key, [])
+    if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
+        raise ctx.error("", f"expected [[{key}]] tables, found {key} = {_fmt(value)}")
+    return value
+
+
+def load_scene(path: str | Path, *, reader=None) -> Scene:
+    """Load a scene file (TOML; see the module docstring).
+
+    Examples
+    --------
+    >>> scene = load_scene("data/scenes/office.toml")  # doctest: +SKIP
+    >>> result = scene.compute()                       # doctest: +SKIP
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(f"{p}: scene file not found")
+    try:
+        text = p.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{p}: not UTF-8 text ({exc.reason})") from None
+    return parse_scene(text, source=p.name, base_dir=p.parent, reader=reader)

@@ -1,0 +1,385 @@
+"""Calculation surfaces (grids and meshes), their statistics, and mesh output.
+
+A calculation surface is a set of points with normals and area weights:
+
+- :class:`Grid`: a rectangle given by an origin and two edge vectors ``u`` and
+  ``v``, divided into cells no larger than a spacing (or EN 12464-1's automatic
+  spacing, standards brief section 6.1); one point at the centre of each cell;
+  one normal for all (``u x v`` unless given).
+- :class:`MeshSurface`: the faces (centroids, face normals, face areas) or the
+  vertices (vertex normals, one third of the adjacent face areas) of a mesh.
+
+:func:`surface_stats` gives the report of section 6.4: area, point count,
+E_min, area-weighted E_avg, E_max, U0 = E_min / E_avg and Ud = E_min / E_max.
+:func:`write_surfaces` writes the surfaces' meshes with their illuminance as
+point and cell data to legacy VTK or PLY.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+
+__all__ = ["Grid", "MeshSurface", "SurfaceStats", "surface_stats", "en12464_spacing",
+           "write_surfaces", "LOCATIONS"]
+
+#: Where a mesh surface is evaluated.
+LOCATIONS = ("faces", "vertices")
+
+
+def en12464_spacing(length_m: float, width_m: float) -> float:
+    """EN 12464-1 maximum grid spacing p = 0.2 * 5**log10(d) m, at most 10 m.
+
+    d is the longer side when the side ratio is below 2, otherwise the shorter.
+
+    >>> round(en12464_spacing(10.0, 8.0), 6)
+    1.0
+    >>> round(en12464_spacing(1.0, 0.6), 6)
+    0.2
+    """
+    a, b = sorted((float(length_m), float(width_m)))
+    if not (a > 0 and math.isfinite(b)):
+        raise InputError(f"grid sides must be positive, found {length_m!r} x {width_m!r}")
+    d = b if b / a < 2.0 else a
+    return min(10.0, 0.2 * 5.0 ** math.log10(d))
+
+
+def _vec(value, what: str) -> np.ndarray:
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{what} must be 3 numbers, found {value!r}") from None
+    if a.shape != (3,) or not np.all(np.isfinite(a)):
+        raise InputError(f"{what} must be 3 finite numbers, found {value!r}")
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class Grid:
+    """A rectangular calculation grid with points at the cell centres.
+
+    Parameters
+    ----------
+    origin : (3,) float
+        One corner (m).
+    u, v : (3,) float
+        The two edge vectors from ``origin`` (m); they should be perpendicular.
+    spacing_m : float or None
+        Maximum point spacing; each side is cut into ``ceil(length / spacing)``
+        equal cells. None: EN 12464-1's automatic spacing.
+    normal : (3,) float, optional
+        Normal of the receiving surface; default ``u x v`` (unit).
+    name : str
+
+    Examples
+    --------
+    >>> g = Grid((0, 0, 0.8), (4, 0, 0), (0, 3, 0), spacing_m=0.5)
+    >>> g.shape, g.points[0].tolist(), g.normal.tolist()
+    ((8, 6), [0.25, 0.25, 0.8], [0.0, 0.0, 1.0])
+    """
+
+    origin: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    spacing_m: float | None = None
+    normal: np.ndarray | None = None
+    name: str = ""
+    shape: tuple[int, int] = field(init=False)
+
+    def __post_init__(self):
+        o = _vec(self.origin, "grid origin")
+        u = _vec(self.u, "grid u")
+        v = _vec(self.v, "grid v")
+        lu, lv = float(np.linalg.norm(u)), float(np.linalg.norm(v))
+        if lu == 0 or lv == 0:
+            raise InputError("grid edge vectors u and v must be non-zero")
+        cross = np.cross(u, v)
+        if np.linalg.norm(cross) < 1e-9 * lu * lv:
+            raise InputError("grid edge vectors u and v must not be parallel")
+        if self.spacing_m is None:
+            p = en12464_spacing(lu, lv)
+        else:
+            try:
+                p = float(self.spacing_m)
+            except (TypeError, ValueError):
+                raise InputError(f"grid spacing must be a number in m, found "
+                                 f"{self.spacing_m!r}") from None
+            if not (p > 0 and math.isfinite(p)):
+                raise InputError(f"grid spacing must be > 0 m, found {self.spacing_m!r}")
+        nu = max(1, math.ceil(lu / p - 1e-9))
+        nv = max(1, math.ceil(lv / p - 1e-9))
+        if nu * nv > 50_000_000:
+            raise InputError(f"grid of {nu} x {nv} points is too large; use a larger spacing")
+        n = cross / np.linalg.norm(cross) if self.normal is None else _vec(self.normal,
+                                                                            "grid normal")
+        if not np.any(n):
+            raise InputError("grid normal must be non-zero")
+        n = n / np.linalg.norm(n)
+        for name, val in (("origin", o), ("u", u), ("v", v), ("normal", n)):
+            object.__setattr__(self, name, val)
+        object.__setattr__(self, "shape", (nu, nv))
+
+    @property
+    def points(self) -> np.ndarray:
+        """Cell centres (nu * nv, 3), u index slowest."""
+        nu, nv = self.shape
+        a = (np.arange(nu) + 0.5) / nu
+        b = (np.arange(nv) + 0.5) / nv
+        return (self.origin + a[:, None, None] * self.u + b[None, :, None] * self.v).reshape(-1, 3)
+
+    @property
+    def normals(self) -> np.ndarray:
+        return np.broadcast_to(self.normal, (self.shape[0] * self.shape[1], 3))
+
+    @property
+    def area_m2(self) -> float:
+        return float(np.linalg.norm(np.cross(self.u, self.v)))
+
+    @property
+    def weights(self) -> np.ndarray:
+        """Cell areas (m^2), all equal."""
+        n = self.shape[0] * self.shape[1]
+        return np.full(n, self.area_m2 / n)
+
+    @property
+    def spacing(self) -> tuple[float, float]:
+        """Actual spacing along u and v (m)."""
+        return (float(np.linalg.norm(self.u)) / self.shape[0],
+                float(np.linalg.norm(self.v)) / self.shape[1])
+
+    location = "faces"
+
+    def mesh(self):
+        """The cells as a trimesh (two triangles per cell, cell k -> faces 2k, 2k+1)."""
+        import trimesh
+
+        nu, nv = self.shape
+        a = np.arange(nu + 1) / nu
+        b = np.arange(nv + 1) / nv
+        verts = (self.origin + a[:, None, None] * self.u + b[None, :, None] * self.v).reshape(-1, 3)
+        i, j = np.meshgrid(np.arange(nu), np.arange(nv), indexing="ij")
+        v00 = (i * (nv + 1) + j).ravel()
+        v10 = v00 + nv + 1
+        v01 = v00 + 1
+        v11 = v10 + 1
+        faces = np.stack([np.stack([v00, v10, v11], 1), np.stack([v00, v11, v01], 1)],
+                         axis=1).reshape(-1, 3)
+        return trimesh.Trimesh(verts, faces, process=False)
+
+    def face_values(self, lux: np.ndarray) -> np.ndarray:
+        return np.repeat(np.asarray(lux, dtype=float), 2)
+
+
+@dataclass(frozen=True, eq=False)
+class MeshSurface:
+    """The faces or vertices of a mesh as a calculation surface.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+    at : {"faces", "vertices"}
+        Evaluate at face centroids (weights: face areas) or at vertices
+        (weights: a third of the adjacent faces' areas).
+    max_edge_m : float, optional
+        Subdivide the mesh first until no edge is longer than this.
+    flip : bool
+        Use the opposite normals (e.g. a room mesh whose normals point out).
+    name : str
+    """
+
+    mesh: object
+    at: str = "faces"
+    max_edge_m: float | None = None
+    flip: bool = False
+    name: str = ""
+
+    def __post_init__(self):
+        import trimesh
+
+        if not isinstance(self.mesh, trimesh.Trimesh):
+            raise InputError(f"mesh must be a trimesh.Trimesh, found {type(self.mesh).__name__}")
+        if self.at not in LOCATIONS:
+            raise InputError(f"at must be one of {', '.join(LOCATIONS)}; found {self.at!r}")
+        if len(self.mesh.faces) == 0:
+            raise InputError(f"mesh surface {self.name!r} has no faces")
+        m = self.mesh
+        if self.max_edge_m is not None:
+            e = float(self.max_edge_m)
+            if not (e > 0 and math.isfinite(e)):
+                raise InputError(f"max_edge must be > 0 m, found {self.max_edge_m!r}")
+            v, f = trimesh.remesh.subdivide_to_size(m.vertices, m.faces, max_edge=e,
+                                                   max_iter=20)
+            m = trimesh.Trimesh(v, f, process=False)
+        if self.flip:
+            m = trimesh.Trimesh(m.vertices, m.faces[:, ::-1], process=False)
+        object.__setattr__(self, "mesh", m)
+
+    @property
+    def location(self) -> str:
+        return self.at
+
+    @property
+    def points(self) -> np.ndarray:
+        m = self.mesh
+        return np.asarray(m.triangles_center if self.at == "faces" else m.vertices, dtype=float)
+
+    @property
+    def normals(self) -> np.ndarray:
+        m = self.mesh
+        return np.asarray(m.face_normals if self.at == "faces" else m.vertex_normals,
+                          dtype=float)
+
+    @property
+    def weights(self) -> np.ndarray:
+        m = self.mesh
+        if self.at == "faces":
+            return np.asarray(m.area_faces, dtype=float)
+        w = np.zeros(len(m.vertices))
+        np.add.at(w, m.faces.ravel(), np.repeat(m.area_faces / 3.0, 3))
+        return w
+
+    @property
+    def area_m2(self) -> float:
+        return float(self.mesh.area)
+
+    def face_values(self, lux: np.ndarray) -> np.ndarray:
+        lux = np.asarray(lux, dtype=float)
+        return lux if self.at == "faces" else lux[self.mesh.faces].mean(axis=1)
+
+
+@dataclass(frozen=True)
+class SurfaceStats:
+    """Illuminance statistics of one calculation surface (lux, area-weighted mean)."""
+
+    name: str
+    area_m2: float
+    points: int
+    e_min_lx: float
+    e_avg_lx: float
+    e_max_lx: float
+    u0: float
+    ud: float
+
+    def as_dict(self) -> dict:
+        return {"name": self.name, "area_m2": self.area_m2, "points": self.points,
+                "e_min_lx": self.e_min_lx, "e_avg_lx": self.e_avg_lx,
+                "e_max_lx": self.e_max_lx, "u0": self.u0, "ud": self.ud}
+
+
+def surface_stats(lux, weights=None, *, name: str = "", area_m2: float | None = None
+                  ) -> SurfaceStats:
+    """E_min, area-weighted E_avg, E_max, U0 = E_min/E_avg and Ud = E_min/E_max.
+
+    Uniformities are NaN when the denominator is zero.
+
+    >>> s = surface_stats([100.0, 300.0], [3.0, 1.0])
+    >>> s.e_avg_lx, s.u0, s.ud
+    (150.0, 0.6666666666666666, 0.3333333333333333)
+    """
+    e = np.asarray(lux, dtype=float).ravel()
+    if e.size == 0:
+        raise InputError("no points to take statistics of")
+    w = np.ones_like(e) if weights is None else np.asarray(weights, dtype=float).ravel()
+    if w.shape != e.shape:
+        raise InputError(f"weights must have one value per point ({e.size}), found {w.size}")
+    total = float(w.sum())
+    avg = float((e * w).sum() / total) if total > 0 else float(e.mean())
+    lo, hi = float(e.min()), float(e.max())
+    u0 = lo / avg if avg > 0 else math.nan
+    ud = lo / hi if hi > 0 else math.nan
+    return SurfaceStats(name, float(total if area_m2 is None else area_m2), int(e.size), lo,
+                        avg, hi, u0, ud)
+
+
+def _vertex_values(mesh, face_vals: np.ndarray) -> np.ndarray:
+    """Area-weighted mean of the adjacent faces' values at each vertex."""
+    w = np.repeat(mesh.area_faces, 3)
+    num = np.zeros(len(mesh.vertices))
+    den = np.zeros(len(mesh.vertices))
+    np.add.at(num, mesh.faces.ravel(), np.repeat(face_vals, 3) * w)
+    np.add.at(den, mesh.faces.ravel(), w)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(den > 0, num / np.where(den > 0, den, 1), 0.0)
+
+
+def _combined(surfaces, values):
+    """Vertices, faces, per-vertex and per-face values and a surface id per face."""
+    verts, faces, pv, cv, sid = [], [], [], [], []
+    offset = 0
+    for k, (surf, lux) in enumerate(zip(surfaces, values)):
+        mesh = surf.mesh() if callable(surf.mesh) else surf.mesh
+        lux = np.asarray(lux, dtype=float)
+        fv = surf.face_values(lux)
+        vv = lux if surf.location == "vertices" else _vertex_values(mesh, fv)
+        verts.append(np.asarray(mesh.vertices, dtype=float))
+        faces.append(np.asarray(mesh.faces, dtype=np.int64) + offset)
+        pv.append(vv)
+        cv.append(fv)
+        sid.append(np.full(len(mesh.faces), k))
+        offset += len(mesh.vertices)
+    return (np.concatenate(verts), np.concatenate(faces), np.concatenate(pv),
+            np.concatenate(cv), np.concatenate(sid))
+
+
+def write_surfaces(path, surfaces, values, *, unit: str = "lx") -> Path:
+    """Write surfaces' meshes with illuminance as point and cell data (.vtk or .ply).
+
+    Parameters
+    ----------
+    path : str or Path
+        ``.vtk`` (legacy ASCII POLYDATA) or ``.ply`` (ASCII). Written atomically.
+    surfaces : sequence of Grid or MeshSurface
+    values : sequence of (n_points,) float
+        Illuminance per surface point (in ``unit``).
+    unit : str
+        Used in the array names (``illuminance_lx``).
+    """
+    p = Path(path)
+    ext = p.suffix.lower()
+    if ext not in (".vtk", ".ply"):
+        raise InputError(f"{p}: output must be .vtk or .ply, found {ext or 'no extension'!r}")
+    v, f, pv, cv, sid = _combined(surfaces, values)
+    name = f"illuminance_{unit}"
+    lines: list[str] = []
+    if ext == ".vtk":
+        lines += ["# vtk DataFile Version 3.0", f"luxkit illuminance ({unit})", "ASCII",
+                  "DATASET POLYDATA", f"POINTS {len(v)} double"]
+        lines += [f"{a:.9g} {b:.9g} {c:.9g}" for a, b, c in v]
+        lines.append(f"POLYGONS {len(f)} {4 * len(f)}")
+        lines += [f"3 {a} {b} {c}" for a, b, c in f]
+        lines += [f"POINT_DATA {len(v)}", f"SCALARS {name} double 1", "LOOKUP_TABLE default"]
+        lines += [f"{x:.9g}" for x in pv]
+        lines += [f"CELL_DATA {len(f)}", f"SCALARS {name} double 1", "LOOKUP_TABLE default"]
+        lines += [f"{x:.9g}" for x in cv]
+        lines += ["SCALARS surface int 1", "LOOKUP_TABLE default"]
+        lines += [str(int(x)) for x in sid]
+    else:
+        lines += ["ply", "format ascii 1.0", f"comment luxkit illuminance ({unit})",
+                  f"element vertex {len(v)}", "property double x", "property double y",
+                  "property double z", f"property double {name}", f"element face {len(f)}",
+                  "property list uchar int vertex_indices", f"property double {name}",
+                  "property int surface", "end_header"]
+        lines += [f"{a:.9g} {b:.9g} {c:.9g} {x:.9g}" for (a, b, c), x in zip(v, pv)]
+        lines += [f"3 {a} {b} {c} {x:.9g} {int(s)}" for (a, b, c), x, s in zip(f, cv, sid)]
+    _write_atomic(p, "\n".join(lines) + "\n")
+    return p
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent or ".", prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise

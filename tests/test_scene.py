@@ -1,0 +1,344 @@
+"""Scene files (TOML), the sample scene and the ``luxkit illuminance`` command."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+from typer.testing import CliRunner
+
+from conftest import REPO, SAMPLES
+from luxkit import Distribution, InputError
+from luxkit.scene import load_scene, parse_scene
+
+SCENES = REPO / "data" / "scenes"
+ISO_CD = 1000.0
+
+
+def iso(_path=None) -> Distribution:
+    return Distribution.from_arrays([0.0], [0.0, 90.0, 180.0], [[ISO_CD] * 3])
+
+
+def scene(text: str, tmp_path: Path, **kw):
+    return parse_scene(text, source="scene.toml", base_dir=tmp_path, reader=iso, **kw)
+
+
+def floor_ply(tmp_path: Path) -> Path:
+    m = trimesh.Trimesh([[0, 0, 0], [4, 0, 0], [4, 2, 0], [0, 2, 0]], [[0, 1, 2], [0, 2, 3]],
+                        process=False)
+    p = tmp_path / "floor.ply"
+    p.write_bytes(trimesh.exchange.ply.export_ply(m))
+    return p
+
+
+BASE = """
+maintenance_factor = 0.5
+[[luminaire]]
+file = "a.ies"
+position = [1.0, 1.0, 2.0]
+[[surface]]
+name = "plane"
+grid = { origin = [0, 0, 0], u = [2, 0, 0], v = [0, 2, 0], spacing = 1.0 }
+"""
+
+
+def test_scene_grid_luminaire_and_maintenance_factor(tmp_path):
+    sc = scene(BASE, tmp_path)
+    assert sc.maintenance_factor == 0.5 and len(sc.luminaires) == 1
+    res = sc.compute()
+    # four cell centres, each at horizontal distance sqrt(0.5) from the luminaire
+    d2 = 0.5 + 4.0
+    e = 0.5 * ISO_CD * 2.0 / d2**1.5
+    np.testing.assert_allclose(res.lux[0], e, rtol=1e-12)
+    st = res.stats[0]
+    assert st.points == 4 and st.area_m2 == pytest.approx(4.0)
+    assert st.u0 == pytest.approx(1.0) and st.e_avg_lx == pytest.approx(e)
+
+
+def test_array_layout_moves_position_and_aim(tmp_path):
+    text = """
+[[luminaire]]
+file = "a.ies"
+position = [1.0, 1.0, 3.0]
+aim = [1.0, 1.0, 0.0]
+spin_deg = 15
+flux_lm = 1000
+array = { count = [3, 2], spacing = [2.0, 1.5] }
+"""
+    sc = scene(text, tmp_path)
+    pos = np.array([lm.position for lm in sc.luminaires])
+    expected = [[1 + 2 * i, 1 + 1.5 * j, 3.0] for j in range(2) for i in range(3)]
+    np.testing.assert_allclose(pos, expected)
+    for lm in sc.luminaires:
+        np.testing.assert_allclose(lm.aim_direction, [0, 0, -1], atol=1e-12)
+        assert lm.spin_deg == 15.0
+        # the flux override: 1000 lm from an isotropic source (4 pi I)
+        assert lm.scale * ISO_CD * 4 * math.pi == pytest.approx(1000.0, rel=1e-6)
+
+
+def test_mesh_surface_transform_and_shadows(tmp_path):
+    floor_ply(tmp_path)
+    text = """
+[[mesh]]
+name = "floor"
+file = "floor.ply"
+transform = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0.5], [0, 0, 0, 1]]
+[[mesh]]
+name = "shade"
+file = "floor.ply"
+transform = [[0.25, 0, 0, 0.5], [0, 0.5, 0, 0.5], [0, 0, 1, 1.5], [0, 0, 0, 1]]
+[[luminaire]]
+file = "a.ies"
+position = [1.0, 1.0, 2.5]
+[[surface]]
+name = "floor"
+mesh = "floor"
+max_edge = 0.25
+at = "vertices"
+"""
+    sc = scene(text, tmp_path)
+    floor = sc.surfaces[0].surface
+    assert np.all(floor.points[:, 2] == 0.5)                      # the transform applied
+    res = sc.compute()
+    free = sc.compute(shadows=False)
+    # the shade (x 0.5..1.5, y 0.5..1.5 at z 1.5) darkens the floor right below it
+    p = floor.points
+    below = (np.abs(p[:, 0] - 1) < 0.4) & (np.abs(p[:, 1] - 1) < 0.4)
+    assert below.any() and np.all(res.lux[0][below] == 0.0)
+    far = p[:, 0] > 3.0
+    np.testing.assert_array_equal(res.lux[0][far], free.lux[0][far])
+    assert free.stats[0].area_m2 == pytest.approx(8.0)
+
+
+def test_cylindrical_surface(tmp_path):
+    text = BASE + """
+[[surface]]
+name = "cyl"
+grid = { origin = [0, 0, 0], u = [2, 0, 0], v = [0, 2, 0], spacing = 1.0 }
+mode = "cylindrical"
+"""
+    res = scene(text, tmp_path).compute()
+    d = math.sqrt(4.5)
+    assert res.lux[1][0] == pytest.approx(0.5 * ISO_CD * (math.sqrt(0.5) / d) / (math.pi * d**2))
+
+
+@pytest.mark.parametrize("text, message", [
+    ("""[[luminaire]]
+file = "a.ies"
+position = [0, 0, 1]
+[[luminaire]]
+file = "a.ies"
+position = "abc"
+""", "scene.toml: [[luminaire]] #2: expected 'position' as 3 numbers, found 'abc'"),
+    ("""[[luminaire]]
+file = "a.ies"
+position = [0, 0]
+""", "scene.toml: [[luminaire]] #1: expected 'position' as 3 numbers, found [0, 0]"),
+    ("""[[luminaire]]
+file = "a.ies"
+""", "scene.toml: [[luminaire]] #1: missing 'position'"),
+    ("""[[luminaire]]
+file = "a.ies"
+position = [0, 0, 1]
+aim = [0, 0, 0]
+direction = [0, 0, -1]
+""", "scene.toml: [[luminaire]] #1: give either 'aim' (a target point) or 'direction', not both"),
+    ("""[[luminaire]]
+file = "a.ies"
+position = [0, 0, 1]
+postion = [0, 0, 1]
+""", "scene.toml: [[luminaire]] #1: unknown key 'postion' (valid: aim, array, direction, "
+     "file, flux, flux_lm, maintenance_factor, name, position, spin_deg)"),
+    ("""[[luminaire]]
+file = "a.ies"
+position = [0, 0, 1]
+array = { count = [2, 0], spacing = [1, 1] }
+""", "scene.toml: [[luminaire]] #1: expected 'array.count' as 2 integers >= 1, found [2, 0]"),
+    ("""[[surface]]
+name = "s"
+mesh = "nope"
+""", "scene.toml: [[surface]] #1: unknown mesh 'nope' (meshes: none)"),
+    ("""[[surface]]
+name = "s"
+""", "scene.toml: [[surface]] #1: give exactly one of 'grid' and 'mesh'"),
+    ("""[[surface]]
+name = "s"
+grid = { origin = [0, 0, 0], u = [1, 0, 0], v = [0, 1, 0], spacing = -1 }
+""", "scene.toml: [[surface]] #1: expected 'grid.spacing' > 0, found -1"),
+    ("""[[surface]]
+name = "s"
+grid = { origin = [0, 0, 0], u = [1, 0, 0], v = [2, 0, 0] }
+""", "scene.toml: [[surface]] #1: grid edge vectors u and v must not be parallel"),
+    ("""[[surface]]
+name = "s"
+grid = { origin = [0, 0, 0], u = [1, 0, 0], v = [0, 1, 0] }
+mode = "spherical"
+""", "scene.toml: [[surface]] #1: expected 'mode' as one of planar, cylindrical, "
+     "semicylindrical, found 'spherical'"),
+    ("""[[mesh]]
+name = "m"
+file = "missing.obj"
+""", "scene.toml: [[mesh]] #1: mesh file"),
+    ("maintenance_factor = 'high'\n",
+     "scene.toml: expected 'maintenance_factor' as a number, found 'high'"),
+    ("lumnaire = 3\n", "scene.toml: unknown key 'lumnaire'"),
+    ("[[luminaire]\n", "scene.toml: invalid TOML: "),
+])
+def test_scene_errors_name_file_table_and_key(tmp_path, text, message):
+    with pytest.raises(InputError) as err:
+        scene(text, tmp_path)
+    assert str(err.value).startswith(message), str(err.value)
+
+
+def test_missing_luminaire_file_with_the_real_reader(tmp_path):
+    p = tmp_path / "scene.toml"
+    p.write_text(BASE)
+    with pytest.raises(InputError, match=r"scene.toml: \[\[luminaire\]\] #1: luminaire file "
+                                         r"'a.ies' not found"):
+        load_scene(p)
+    with pytest.raises(InputError, match="scene file not found"):
+        load_scene(tmp_path / "nope.toml")
+
+
+# ---------------------------------------------------------------------------
+# the sample scene and the CLI
+# ---------------------------------------------------------------------------
+
+def _write_ies(path: Path, dist: Distribution) -> Path:
+    from luxkit.formats.ies_writer import format_ies
+
+    path.write_text(format_ies(dist))
+    return path
+
+
+def _lambertian_file(tmp_path: Path) -> Path:
+    g = np.arange(0.0, 90.01, 5.0)
+    d = Distribution.from_arrays([0.0], g, (500.0 * np.cos(np.radians(g)))[None, :])
+    return _write_ies(tmp_path / "lamb.ies", d)
+
+
+def test_sample_scene_loads_with_a_stub_reader():
+    sc = load_scene(SCENES / "office.toml", reader=iso)
+    names = [s.name for s in sc.surfaces]
+    assert "work plane" in names and len(sc.luminaires) == 7
+    assert set(sc.meshes) == {"room", "window_wall", "floor", "desk"}
+    # every room surface faces inwards (towards the room centre)
+    centre = np.array([3.0, 2.0, 1.4])
+    for name in ("room", "window_wall", "floor"):
+        m = sc.meshes[name]
+        assert np.all(np.einsum("ij,ij->i", m.face_normals, centre - m.triangles_center) > 0)
+    res = sc.compute()
+    floor = names.index("floor")
+    assert res.stats[floor].e_min_lx == 0.0          # under the desk
+    assert res.stats[names.index("work plane")].e_min_lx > 0
+
+
+def _run(args):
+    from cli.main import app
+
+    return CliRunner().invoke(app, args, catch_exceptions=False)
+
+
+@pytest.mark.skipif(not (SAMPLES / "downlight.ies").is_file(), reason="sample files not built")
+def test_cli_sample_scene_table_json_csv_out(tmp_path):
+    res = _run(["illuminance", str(SCENES / "office.toml")])
+    assert res.exit_code == 0, res.output
+    assert "work plane" in res.output and "Eavg" in res.output
+    res = _run(["illuminance", str(SCENES / "office.toml"), "--json", "--csv",
+                str(tmp_path / "p.csv"), "--out", str(tmp_path / "o.vtk")])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.output)
+    s = {r["name"]: r for r in doc["surfaces"]}
+    wp = s["work plane"]
+    assert set(wp) == {"name", "area_m2", "points", "e_min_lx", "e_avg_lx", "e_max_lx", "u0",
+                       "ud"}
+    assert wp["e_min_lx"] <= wp["e_avg_lx"] <= wp["e_max_lx"]
+    assert wp["u0"] == pytest.approx(wp["e_min_lx"] / wp["e_avg_lx"])
+    rows = (tmp_path / "p.csv").read_text().splitlines()
+    assert len(rows) == 1 + sum(r["points"] for r in doc["surfaces"])
+    assert rows[0] == "x,y,z,nx,ny,nz,lux,surface"
+    wp_lux = [float(r.split(",")[6]) for r in rows[1:] if r.endswith('"work plane"')]
+    assert min(wp_lux) == pytest.approx(wp["e_min_lx"], rel=1e-8)
+    assert "POINT_DATA" in (tmp_path / "o.vtk").read_text()
+    imp = json.loads(_run(["illuminance", str(SCENES / "office.toml"), "--json",
+                           "--imperial"]).output)
+    wpi = {r["name"]: r for r in imp["surfaces"]}["work plane"]
+    assert wpi["e_avg_fc"] == pytest.approx(wp["e_avg_lx"] * 0.09290304, rel=1e-9)
+
+
+def test_cli_scene_with_generated_files(tmp_path):
+    _lambertian_file(tmp_path)
+    floor_ply(tmp_path)
+    (tmp_path / "s.toml").write_text("""
+[[mesh]]
+name = "floor"
+file = "floor.ply"
+[[luminaire]]
+file = "lamb.ies"
+position = [2.0, 1.0, 2.0]
+[[surface]]
+name = "floor"
+mesh = "floor"
+max_edge = 0.5
+""")
+    res = _run(["illuminance", str(tmp_path / "s.toml"), "--json", "--out",
+                str(tmp_path / "o.ply")])
+    assert res.exit_code == 0, res.output
+    st = json.loads(res.output)["surfaces"][0]
+    assert st["area_m2"] == pytest.approx(8.0)
+    # the brightest face centre is near the foot: E <= I0 / h^2 = 125 lx
+    assert 100.0 < st["e_max_lx"] <= 125.0
+    m = trimesh.load(tmp_path / "o.ply", process=False)
+    assert len(m.faces) == st["points"]
+
+
+def test_cli_quick_form(tmp_path):
+    lum = _lambertian_file(tmp_path)
+    pts = tmp_path / "pts.csv"
+    pts.write_text("x,y,z,nx,ny,nz\n0,0,0,0,0,1\n3,0,0,0,0,1\n0,0,0,0,0,-1\n")
+    res = _run(["illuminance", "--luminaire", str(lum), "--position", "0,0,3",
+                "--points", str(pts), "--json"])
+    assert res.exit_code == 0, res.output
+    lux = json.loads(res.output)["lux"]
+    # E = I0 cos^4(g) / h^2: at the foot 500/9; at 45 degrees 500 cos^4(45)/9
+    assert lux == pytest.approx([500 / 9, 500 * 0.25 / 9, 0.0], rel=1e-9)
+    # aimed at (3, 0, 0) with the Lambertian file: at the target I0 cos(theta) / d^2
+    res = _run(["illuminance", "--luminaire", str(lum), "--position", "0,0,3", "--aim",
+                "3,0,0", "--points", str(pts), "--json"])
+    lux = json.loads(res.output)["lux"]
+    assert lux[1] == pytest.approx(500 * math.cos(math.pi / 4) / 18, rel=1e-9)
+    # --csv: the input columns and the illuminance
+    res = _run(["illuminance", "--luminaire", str(lum), "--position", "0,0,3", "--points",
+                str(pts), "--csv", str(tmp_path / "out.csv")])
+    rows = (tmp_path / "out.csv").read_text().splitlines()
+    assert rows[0] == "x,y,z,nx,ny,nz,lux" and len(rows) == 4
+    assert float(rows[1].split(",")[6]) == pytest.approx(500 / 9, rel=1e-8)
+    # plain output: one value per line
+    res = _run(["illuminance", "--luminaire", str(lum), "--position", "0,0,3",
+                "--points", str(pts)])
+    assert [float(x) for x in res.output.split()] == pytest.approx([500 / 9, 125 / 9, 0.0])
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--position", "0,0", "--points", "P"], "--position: expected X,Y,Z"),
+    (["--position", "0,0,3"], "give a scene file, or --luminaire"),
+])
+def test_cli_errors_are_one_line(tmp_path, args, message):
+    lum = _lambertian_file(tmp_path)
+    pts = tmp_path / "pts.csv"
+    pts.write_text("0,0,0,0,0,1\n")
+    args = [str(pts) if a == "P" else a for a in args]
+    res = CliRunner().invoke(__import__("cli.main").main.app,
+                             ["illuminance", "--luminaire", str(lum), *args])
+    assert res.exit_code == 1
+    assert message in res.output
+    bad = tmp_path / "bad.csv"
+    bad.write_text("0,0,0,0,0,1\n1,2,x,0,0,1\n")
+    res = CliRunner().invoke(__import__("cli.main").main.app,
+                             ["illuminance", "--luminaire", str(lum), "--position", "0,0,3",
+                              "--points", str(bad)])
+    assert res.exit_code == 1 and "bad.csv:2: expected 6 numbers" in res.output
