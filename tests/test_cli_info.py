@@ -98,5 +98,5 @@ def test_info_on_broken_corpus_file_fails_cleanly(path):
     assert len(res.stderr.strip().splitlines()) == 1
     assert res.stderr.startswith("luxkit: error: ")
     lenient = runner.invoke(app, ["info", str(path), "--lenient", "--json"])
-    if lenient.exit_code == 0:
-        assert json.loads(lenient.stdout)["warnings"]
+    assert lenient.exit_code == 0, lenient.stderr
+    assert json.loads(lenient.stdout)["warnings"]

@@ -83,6 +83,9 @@ def test_broken_corpus_file_names_the_line(path):
     assert str(err).startswith(f"{path}:{err.line}:{err.column}: expected ")
     assert "found" in err.message
     assert err.line_text == path.read_text().splitlines()[err.line - 1]
+    lenient = luxkit.read(path, strict=False)
+    assert any(w.line == err.line for w in lenient.warnings)
+    assert np.isfinite(lenient.intensity_cd).all()
 
 
 def test_format_error_file_names_the_garbage_line():
@@ -93,6 +96,11 @@ def test_format_error_file_names_the_garbage_line():
         luxkit.read(path)
     assert info.value.line_text.strip() == "file format error"
     assert "found 'file'" in info.value.message
+    d = luxkit.read(path, strict=False)
+    skipped = [w for w in d.warnings if "skipped it" in w.message]
+    assert [(w.line, w.column) for w in skipped] == [(3, 1), (3, 6), (3, 13)]
+    # the rest of the file reads as if the garbage line were not there
+    assert d.values_stored.shape == (5, 2) and d.values_stored[0, 0] == pytest.approx(0.1)
 
 
 # -- versions and headers ------------------------------------------------------

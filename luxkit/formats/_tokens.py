@@ -229,6 +229,7 @@ class _NumberStream:
         # numpy (like float()) accepts '1_000'; photometric numbers never hold '_'
         self.suspicious = "_" in block
         self.cursor = 0
+        self.removed: list[int] = []  # original indices of tokens skipped in lenient mode
         self._line_counts: list[int] = []
         self._scanned = start_line
 
@@ -237,6 +238,7 @@ class _NumberStream:
 
         Lines are scanned lazily, only as far as token ``k``.
         """
+        k = self._original_index(k)
         lines = self.reader.lines
         counts = self._line_counts  # cumulative token count after each scanned line
         while (not counts or counts[-1] <= k) and self._scanned < len(lines):
@@ -258,29 +260,50 @@ class _NumberStream:
 
     def take(self, count: int, what: str) -> np.ndarray:
         count = int(count)
-        start, stop = self.cursor, self.cursor + count
-        chunk = self.tokens[start:stop]
-        if len(chunk) < count:
-            # report where the data ran out, and how many were found
-            found = len(chunk)
-            bad = self._first_bad(chunk)
-            if bad is not None:
+        while True:
+            start, stop = self.cursor, self.cursor + count
+            chunk = self.tokens[start:stop]
+            bad = None
+            if len(chunk) < count:
+                bad = self._first_bad(chunk)
+                if bad is None:
+                    # report where the data ran out, and how many were found
+                    line, _ = self.position(len(self.tokens))
+                    raise self.reader.error(
+                        f"expected {count} {what}, found {len(chunk)} before the end of file",
+                        line)
+            else:
+                try:
+                    values = np.array(chunk, dtype=np.float64)
+                    ok = bool(np.isfinite(values).all())
+                except ValueError:
+                    ok = False
+                if ok and not self.suspicious:
+                    break
+                bad = self._first_bad(chunk)
+                if bad is None:
+                    break
+            if self.reader.strict:
                 raise self._bad_token(start + bad, what)
-            line, _ = self.position(len(self.tokens))
-            raise self.reader.error(
-                f"expected {count} {what}, found {found} before the end of file", line)
-        try:
-            values = np.array(chunk, dtype=np.float64)
-            ok = bool(np.isfinite(values).all())
-        except ValueError:
-            ok = False
-        if not ok or self.suspicious:
-            bad = self._first_bad(chunk)
-            if bad is not None:
-                raise self._bad_token(start + bad, what)
-            values = np.array(chunk, dtype=np.float64)
+            self._skip(start + bad, what)
         self.cursor = stop
         return values
+
+    def _skip(self, k: int, what: str) -> None:
+        """Lenient mode: drop the non-numeric token ``k`` with a warning."""
+        line, col = self.position(k)
+        self.reader.warn(f"expected {what} (numbers), found {self.tokens[k]!r}; skipped it",
+                         line, col)
+        original = self._original_index(k)
+        self.removed.append(original)
+        self.removed.sort()
+        del self.tokens[k]
+
+    def _original_index(self, k: int) -> int:
+        for r in self.removed:
+            if r <= k:
+                k += 1
+        return k
 
     def _first_bad(self, chunk: list[str]) -> int | None:
         for i, t in enumerate(chunk):
