@@ -16,7 +16,6 @@ from __future__ import annotations
 import csv
 import io
 import os
-import tempfile
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -24,6 +23,7 @@ import numpy as np
 import typer
 
 from cli._app import command, print_json
+from luxkit._io import refuse_overwrite, write_atomic
 from luxkit.errors import InputError
 
 #: lux per foot-candle (1 fc = 1 lm/ft^2, 1 ft = 0.3048 m exactly)
@@ -75,23 +75,8 @@ def read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _write_text_atomic(path: Path, text: str, inputs: list[Path]) -> None:
-    path = Path(path)
-    for p in inputs:
-        try:
-            if p.exists() and path.exists() and os.path.samefile(p, path):
-                raise InputError(f"{path}: refusing to overwrite an input file")
-        except OSError:
-            pass
-    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".",
-                               prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    refuse_overwrite(path, inputs)
+    write_atomic(path, text)
 
 
 class _Progress:

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import glob as _glob
 import os
-import tempfile
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -29,10 +28,11 @@ from pathlib import Path
 import numpy as np
 
 from .distribution import Distribution
+from ._io import same_file, write_atomic
 from .errors import InputError, LuxkitError, LuxkitWarning
 
 __all__ = ["write", "convert", "convert_many", "expand_inputs", "ConversionReport",
-           "BatchResult", "FORMATS", "atomic_write_bytes"]
+           "BatchResult", "FORMATS"]
 
 #: Output formats and their file extension.
 FORMATS = {"ies": ".ies", "ldt": ".ldt"}
@@ -119,36 +119,7 @@ def _target_format(path: Path, format: str | None) -> str:
 def _same_file(a: str | os.PathLike | None, b: Path) -> bool:
     if not a or str(a).startswith("<"):
         return False
-    pa = Path(a)
-    try:
-        if pa.exists() and b.exists():
-            return os.path.samefile(pa, b)
-    except OSError:
-        pass
-    return pa.resolve() == b.resolve()
-
-
-def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically: a temporary file in the same folder, fsync,
-    then :func:`os.replace`. On any error the temporary file is removed."""
-    path = Path(path)
-    parent = path.parent if str(path.parent) else Path(".")
-    if not parent.is_dir():
-        raise InputError(f"{path}: the folder {parent} does not exist")
-    fd, tmp = tempfile.mkstemp(dir=parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    return same_file(a, b)
 
 
 def _max_change(src: Distribution, out: Distribution) -> float | None:
@@ -258,7 +229,7 @@ def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = N
     if report.warnings and lossy == "error":
         raise InputError(f"{target}: not written, the target cannot hold everything: "
                          + "; ".join(report.warnings))
-    atomic_write_bytes(target, data)
+    write_atomic(target, data)
     report.written = True
     if lossy == "warn":
         for w in report.warnings:

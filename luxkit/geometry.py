@@ -75,7 +75,25 @@ __all__ = [
     "photometric_axis",
     "aim_rotation",
     "rotation_about",
+    "as_vector3",
 ]
+
+
+def as_vector3(value, what: str) -> np.ndarray:
+    """``value`` as a (3,) float array, or an InputError naming ``what``.
+
+    >>> as_vector3([0, 0, 3], "position").tolist()
+    [0.0, 0.0, 3.0]
+    """
+    from .errors import InputError
+
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{what} must be 3 numbers, found {value!r}") from None
+    if a.shape != (3,) or not np.all(np.isfinite(a)):
+        raise InputError(f"{what} must be 3 finite numbers, found {value!r}")
+    return a
 
 
 def _stack(x, y, z):

@@ -63,6 +63,7 @@ import numpy as np
 from . import geometry
 from .distribution import Distribution
 from .errors import InputError
+from .geometry import as_vector3
 
 __all__ = ["Luminaire", "illuminance", "MODES", "Occluder"]
 
@@ -81,16 +82,6 @@ _GEO_WEIGHTS = {0: (1.0, 0.0), 1: (0.0, 1.0 / math.pi), 2: (1.0 / math.pi, 1.0 /
 # ---------------------------------------------------------------------------
 # placed luminaires
 # ---------------------------------------------------------------------------
-
-def _vector3(value, what: str) -> np.ndarray:
-    try:
-        a = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"{what} must be 3 numbers, found {value!r}") from None
-    if a.shape != (3,) or not np.all(np.isfinite(a)):
-        raise InputError(f"{what} must be 3 finite numbers, found {value!r}")
-    return a
-
 
 @dataclass(frozen=True, eq=False)
 class Luminaire:
@@ -147,18 +138,18 @@ class Luminaire:
         if not isinstance(self.dist, Distribution):
             raise InputError(f"dist must be a luxkit Distribution, found "
                              f"{type(self.dist).__name__}")
-        pos = _vector3(self.position, "position")
+        pos = as_vector3(self.position, "position")
         object.__setattr__(self, "position", pos)
         if self.aim is not None and self.direction is not None:
             raise InputError("give either aim (a target point) or direction, not both")
         if self.aim is not None:
-            target = _vector3(self.aim, "aim")
+            target = as_vector3(self.aim, "aim")
             object.__setattr__(self, "aim", target)
             axis = target - pos
             if not np.any(axis):
                 raise InputError(f"aim point {target.tolist()} is the luminaire position")
         elif self.direction is not None:
-            axis = _vector3(self.direction, "direction")
+            axis = as_vector3(self.direction, "direction")
             object.__setattr__(self, "direction", axis)
         else:
             axis = geometry.photometric_axis(self.dist.photometric_type)
@@ -755,7 +746,7 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
     cn, cs = _GEO_WEIGHTS[code]
     pts = _as_points(points, "points")
     n = len(pts)
-    ax = _vector3(axis, "axis")
+    ax = as_vector3(axis, "axis")
     if not np.any(ax):
         raise InputError("axis must be a non-zero vector")
     ax = ax / np.linalg.norm(ax)

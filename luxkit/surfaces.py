@@ -18,13 +18,13 @@ point and cell data to legacy VTK or PLY.
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from ._io import write_atomic
+from .geometry import as_vector3
 from .errors import InputError
 
 __all__ = ["Grid", "MeshSurface", "SurfaceStats", "surface_stats", "en12464_spacing",
@@ -49,16 +49,6 @@ def en12464_spacing(length_m: float, width_m: float) -> float:
         raise InputError(f"grid sides must be positive, found {length_m!r} x {width_m!r}")
     d = b if b / a < 2.0 else a
     return min(10.0, 0.2 * 5.0 ** math.log10(d))
-
-
-def _vec(value, what: str) -> np.ndarray:
-    try:
-        a = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"{what} must be 3 numbers, found {value!r}") from None
-    if a.shape != (3,) or not np.all(np.isfinite(a)):
-        raise InputError(f"{what} must be 3 finite numbers, found {value!r}")
-    return a
 
 
 @dataclass(frozen=True, eq=False)
@@ -94,9 +84,9 @@ class Grid:
     shape: tuple[int, int] = field(init=False)
 
     def __post_init__(self):
-        o = _vec(self.origin, "grid origin")
-        u = _vec(self.u, "grid u")
-        v = _vec(self.v, "grid v")
+        o = as_vector3(self.origin, "grid origin")
+        u = as_vector3(self.u, "grid u")
+        v = as_vector3(self.v, "grid v")
         lu, lv = float(np.linalg.norm(u)), float(np.linalg.norm(v))
         if lu == 0 or lv == 0:
             raise InputError("grid edge vectors u and v must be non-zero")
@@ -117,7 +107,7 @@ class Grid:
         nv = max(1, math.ceil(lv / p - 1e-9))
         if nu * nv > 50_000_000:
             raise InputError(f"grid of {nu} x {nv} points is too large; use a larger spacing")
-        n = cross / np.linalg.norm(cross) if self.normal is None else _vec(self.normal,
+        n = cross / np.linalg.norm(cross) if self.normal is None else as_vector3(self.normal,
                                                                             "grid normal")
         if not np.any(n):
             raise InputError("grid normal must be non-zero")
@@ -368,18 +358,7 @@ def write_surfaces(path, surfaces, values, *, unit: str = "lx") -> Path:
                   "property int surface", "end_header"]
         lines += [f"{a:.9g} {b:.9g} {c:.9g} {x:.9g}" for (a, b, c), x in zip(v, pv)]
         lines += [f"3 {a} {b} {c} {x:.9g} {int(s)}" for (a, b, c), x, s in zip(f, cv, sid)]
-    _write_atomic(p, "\n".join(lines) + "\n")
+    write_atomic(p, "\n".join(lines) + "\n")
     return p
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent or ".", prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise

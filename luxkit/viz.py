@@ -40,12 +40,12 @@ from __future__ import annotations
 
 import os
 import sys
-import tempfile
 from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
 
+from ._io import atomic_output
 from .errors import InputError
 
 __all__ = [
@@ -1046,12 +1046,6 @@ def _is_plotter(picture) -> bool:
     return hasattr(picture, "screenshot") and hasattr(picture, "render")
 
 
-def _umask() -> int:
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
-
-
 def check_output_path(path, *, three_d: bool) -> str:
     """The format (``"png"``, ``"svg"``, ``"pdf"``) of an output path, or InputError.
 
@@ -1094,10 +1088,7 @@ def save(picture, path, *, close: bool = True) -> Path:
     path = Path(path)
     plotter = _is_plotter(picture)
     fmt = check_output_path(path, three_d=plotter)
-    folder = path.parent if str(path.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".{fmt}", dir=folder)
-    os.close(fd)
-    try:
+    with atomic_output(path) as tmp:
         if plotter:
             picture.screenshot(tmp)
             if close:
@@ -1105,14 +1096,6 @@ def save(picture, path, *, close: bool = True) -> Path:
         else:
             picture.savefig(tmp, format=fmt, dpi=picture.dpi,
                             metadata={"Software": None} if fmt == "png" else None)
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the usual mode
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
     return path
 
 
