@@ -104,6 +104,13 @@ def _fmt(x, unit: str = "", digits: int = 4) -> str:
     return f"{x}{(' ' + unit) if unit else ''}"
 
 
+def _zones(zones: dict | None) -> str:
+    if not zones:
+        return "-"
+    keys = ("0-30", "0-40", "0-60", "0-90", "90-180")
+    return "  ".join(f"{k}: {zones[k]:.0f} lm" for k in keys if zones.get(k) is not None)
+
+
 def _print_human(d: dict) -> None:
     from rich.console import Console
     from rich.table import Table
@@ -152,6 +159,11 @@ def _print_human(d: dict) -> None:
         ("CIE flux code", d.get("cie_flux_code") or "-"),
         ("BUG rating", d.get("bug_rating") or "-"),
         ("efficacy", _fmt(d.get("efficacy_lm_per_w"), "lm/W")),
+        ("zonal lumens", _zones(d.get("zonal_lumens"))),
+        ("IES cutoff class", d.get("cutoff_class") or "-"),
+        ("spacing criterion", "  ".join(f"{k} {v:.2f}" for k, v in
+                                       (d.get("spacing_criterion") or {}).items()
+                                       if v is not None) or "-"),
     ]
     if "total_flux_lm" in d:
         rows += metric_rows
