@@ -1,8 +1,11 @@
 """Time flux and every photometric metric of a 1 x 1 degree full-sphere type C file.
 
-Prints best-of-N wall times per call (warm: the per-grid integration weights are
-cached after the first call; the cold figure clears that cache first), and the
-accuracy of the exact integral against closed forms on the same grid.
+Prints best-of-N wall times per call and the accuracy of the exact integral
+against closed forms on the same grid. Warm: the same Distribution again, so its
+per-grid caches (integration weights, interpolation indices, plane set) are
+built; the candela work is redone on every call. Cold: a fresh instance sharing
+only the expansion (``with_scale``) with the module-level weight cache cleared,
+i.e. the first ``summary`` of a newly read file.
 
 Run: ``python benchmarks/bench_photometry.py``
 """
@@ -76,9 +79,16 @@ def main() -> None:
 
     def cold():
         ph._linear_weights_cached.cache_clear()
-        ph.summary(d)
+        ph.summary(d.with_scale(d.scale))  # a new instance: no per-grid cache either
 
-    print(f"{'summary, cold weight cache':66s} {best_us(cold, number=10):9.1f} us")
+    def cold_instance():
+        ph.summary(d.with_scale(d.scale))  # new instance, module weight cache warm
+
+    print(f"{'summary, warm (same instance again)':66s} {best_us(lambda: ph.summary(d)):9.1f} us")
+    print(f"{'summary, new instance (with_scale), module weight cache warm':66s} "
+          f"{best_us(cold_instance, number=10):9.1f} us")
+    print(f"{'summary, cold (new instance and weight cache cleared)':66s} "
+          f"{best_us(cold, number=10):9.1f} us")
 
     # accuracy of the exact integral on this 1-degree grid
     print("\naccuracy on 1-degree grids (relative error against the closed form):")

@@ -29,8 +29,21 @@ import numpy as np
 
 from . import geometry
 from .errors import InputError
-from .photometry import (_ALL_EDGES_DEG, _angles, _check_dist, _cumulative, _exact_down_up,
-                         _ratios, _sector_zone_flux, _zone_table, luminous_flux)
+from .photometry import (
+    _ALL_EDGES_DEG,
+    _angles,
+    _check_dist,
+    _cumulative,
+    _exact_down_up,
+    _grid_cache,
+    _model_c_product,
+    _ratios,
+    _rows_from,
+    _rows_index,
+    _sector_zone_flux,
+    _zone_table,
+    luminous_flux,
+)
 
 __all__ = [
     "CIEFluxCode",
@@ -73,7 +86,7 @@ class CIEFluxCode:
 
 
 def _flux_code_from_table(table, ratios) -> CIEFluxCode:
-    per = table.sum(axis=0)
+    per = table.sum(axis=0).tolist()
     edges = _ALL_EDGES_DEG
     down = _cumulative(edges, per, 0.0, 90.0)
     total = ratios.flux_lm
@@ -152,10 +165,10 @@ def _bug_zones(table) -> dict:
     edges = _ALL_EDGES_DEG
     fwd, back = table[0], table[1]
     z = {}
-    for side, row in (("F", fwd), ("B", back)):
+    for side, row in (("F", fwd.tolist()), ("B", back.tolist())):
         for band, (lo, hi) in _BUG_BANDS.items():
             z[side + band] = _cumulative(edges, row, lo, hi)
-    both = fwd + back
+    both = (fwd + back).tolist()
     z["UL"] = _cumulative(edges, both, 90.0, 100.0)
     z["UH"] = _cumulative(edges, both, 100.0, 180.0)
     return z
@@ -242,10 +255,12 @@ def _max_at_or_above(dist, gammas_deg) -> list[float]:
         # gamma node or at the range's lower edge
         v = dist.v_deg
         cd = dist.intensity_cd
+        # the maximum over C of every gamma node; its maximum over j: is cd[:, j:].max()
+        col_max = cd.max(axis=0)
         out = []
         for gd in gammas_deg:
             j = int(np.searchsorted(v, gd, side="left"))  # first node at or above gd
-            best = float(cd[:, j:].max()) if j < len(v) else 0.0
+            best = float(col_max[j:].max()) if j < len(v) else 0.0
             if 0 < j < len(v) and v[j] > gd:  # the model at gd, inside cell j-1
                 t = (gd - v[j - 1]) / (v[j] - v[j - 1])
                 best = max(best, float(((1 - t) * cd[:, j - 1] + t * cd[:, j]).max()))
@@ -352,6 +367,10 @@ def _sc_root(theta_deg: np.ndarray, prof: np.ndarray, k: float, i0: float) -> fl
     return 2.0 * math.tan(x)
 
 
+_SC_PLANES_DEG = np.array([0.0, 180.0, 90.0, 270.0, 45.0, 135.0, 225.0, 315.0])
+_SC_PLANES_DEG.setflags(write=False)
+
+
 def spacing_criterion(dist) -> SpacingCriterion:
     """Spacing criterion (ANSI/IES LS-6 method, standards.md 4.7) from the lower hemisphere.
 
@@ -369,19 +388,25 @@ def spacing_criterion(dist) -> SpacingCriterion:
     1.533
     """
     _check_dist(dist)
-    i0 = float(dist.intensity(0.0, 0.0))
+    c = _SC_PLANES_DEG
+    if dist.photometric_type == "C":
+        # the model on the axis is its pole value (what intensity(0, 0) returns)
+        i0 = float(dist._pole_values[0])
+    else:
+        i0 = float(dist.intensity(0.0, 0.0))
     if not i0 > 0:
         raise InputError("the spacing criterion needs a non-zero intensity at nadir")
-    c = np.array([0.0, 180.0, 90.0, 270.0, 45.0, 135.0, 225.0, 315.0])
     if dist.photometric_type == "C":
         # every plane of the model is linear in gamma between the gamma nodes:
         # the nodes up to 90 (the data side of a repeated 90) describe it exactly
-        v = dist.v_deg
-        keep = np.nonzero((v <= 90.0) & np.concatenate([[True], np.diff(v) > 0]))[0]
-        theta = v[keep]
-        from .photometry import _rows_at
-
-        prof = _rows_at(dist, dist.h_deg, dist.intensity_cd, c, v)[:, keep]
+        cache = _grid_cache(dist)
+        setup = cache.get("spacing-criterion")
+        if setup is None:
+            v = dist.v_deg
+            keep = np.nonzero((v <= 90.0) & np.concatenate([[True], np.diff(v) > 0]))[0]
+            setup = cache["spacing-criterion"] = (keep, v[keep], _rows_index(dist.h_deg, c))
+        keep, theta, rows = setup
+        prof = _rows_from(dist.intensity_cd[:, keep], rows)
     else:
         theta = np.arange(0.0, 90.0 + 1e-9, 0.25)
         # at exactly 0 the model gives the polar mean in every plane; use each
@@ -478,9 +503,9 @@ class LuminanceTable:
 
     def as_dict(self) -> dict:
         """``{"C0": {"45": L, ...}, ...}`` with None for NaN."""
-        return {f"C{c:g}": {f"{g:g}": (float(x) if np.isfinite(x) else None)
-                            for g, x in zip(self.gamma_deg, row)}
-                for c, row in zip(self.c_deg, self.luminance_cd_m2)}
+        g_keys = [f"{g:g}" for g in self.gamma_deg.tolist()]
+        return {f"C{c:g}": {k: (x if math.isfinite(x) else None) for k, x in zip(g_keys, row)}
+                for c, row in zip(self.c_deg.tolist(), self.luminance_cd_m2.tolist())}
 
 
 def luminance_table(dist, *, c_deg=(0.0, 90.0, 180.0, 270.0),
@@ -512,7 +537,10 @@ def luminance_table(dist, *, c_deg=(0.0, 90.0, 180.0, 270.0),
     if not np.any(area > 0):
         raise InputError("the luminance table needs a luminous area; this file gives none "
                          "(a point source)")
-    cd = dist.intensity(c[:, None], g[None, :])
+    if dist.photometric_type == "C":
+        cd = _model_c_product(dist, c, g)  # = dist.intensity(c[:, None], g[None, :])
+    else:
+        cd = dist.intensity(c[:, None], g[None, :])
     with np.errstate(divide="ignore", invalid="ignore"):
         lum = np.where(area > 0, cd / np.where(area > 0, area, 1.0), np.nan)
     return LuminanceTable(c, g, lum)

@@ -170,8 +170,52 @@ def _linear_weights(x_deg: np.ndarray, los, his, measure: str) -> np.ndarray:
                                   tuple(float(v) for v in np.atleast_1d(his)), measure)
 
 
+# ---------------------------------------------------------------------------
+# per-grid cache on the Distribution instance
+# ---------------------------------------------------------------------------
+
+def _grid_cache(dist) -> dict:
+    """A dict on ``dist`` for arrays that depend only on its expanded angles.
+
+    It lives in the instance ``__dict__`` (as ``Distribution._expanded`` does),
+    so it is dropped with the instance. Only factor-independent things go in
+    (integration weights, interpolation indices, angle axes), never candela:
+    ``with_scale``/``with_ballast`` build a new instance without this dict, and
+    whatever they recompute comes from the module-level weight cache anyway.
+    """
+    cache = dist.__dict__.get("_photometry_grid_cache")
+    if cache is None:
+        cache = {}
+        dist.__dict__["_photometry_grid_cache"] = cache
+    return cache
+
+
+def _v_weights(dist, los, his, measure: str) -> np.ndarray:
+    """``_linear_weights`` over ``dist.v_deg``, cached on the instance."""
+    key = ("v", tuple(los), tuple(his), measure)
+    cache = _grid_cache(dist)
+    w = cache.get(key)
+    if w is None:
+        w = cache[key] = _linear_weights(dist.v_deg, los, his, measure)
+    return w
+
+
 def _h_weights(dist, ranges_deg) -> np.ndarray:
-    """Horizontal weights (n_h, k) for ranges of the horizontal angle (wrapped, radians)."""
+    """Horizontal weights (n_h, k) for ranges of the horizontal angle (wrapped, radians).
+
+    Cached on the instance (read-only array).
+    """
+    key = ("h", tuple((float(lo), float(hi)) for lo, hi in ranges_deg))
+    cache = _grid_cache(dist)
+    w = cache.get(key)
+    if w is None:
+        w = _h_weights_uncached(dist, key[1])
+        w.setflags(write=False)
+        cache[key] = w
+    return w
+
+
+def _h_weights_uncached(dist, ranges_deg) -> np.ndarray:
     h = dist.h_deg
     if len(h) == 1 or h[-1] == h[0]:
         # a single plane stands for every horizontal angle
@@ -204,7 +248,7 @@ def _full_range(dist) -> tuple[float, float]:
 
 def _exact_total(dist) -> float:
     v_lo, v_hi = (0.0, 180.0) if dist.photometric_type == "C" else (-90.0, 90.0)
-    wv = _linear_weights(dist.v_deg, (v_lo,), (v_hi,), _v_measure(dist))[:, 0]
+    wv = _v_weights(dist, (v_lo,), (v_hi,), _v_measure(dist))[:, 0]
     wh = _h_weights(dist, [_full_range(dist)])[:, 0]
     return float(wh @ dist.intensity_cd @ wv)
 
@@ -214,17 +258,17 @@ def _exact_down_up(dist) -> tuple[float, float]:
     cd = dist.intensity_cd
     t = dist.photometric_type
     if t == "C":
-        wv = _linear_weights(dist.v_deg, (0.0, 90.0), (90.0, 180.0), "sin")
+        wv = _v_weights(dist, (0.0, 90.0), (90.0, 180.0), "sin")
         wh = _h_weights(dist, [(0.0, 360.0)])[:, 0]
         down, up = wh @ cd @ wv
     elif t == "A":
         # d_z = sin V: below the horizontal is V < 0
-        wv = _linear_weights(dist.v_deg, (-90.0, 0.0), (0.0, 90.0), "cos")
+        wv = _v_weights(dist, (-90.0, 0.0), (0.0, 90.0), "cos")
         wh = _h_weights(dist, [(-180.0, 180.0)])[:, 0]
         down, up = wh @ cd @ wv
     else:
         # type B: d_z = -cos V cos H: below the horizontal is |H| < 90
-        wv = _linear_weights(dist.v_deg, (-90.0,), (90.0,), "cos")[:, 0]
+        wv = _v_weights(dist, (-90.0,), (90.0,), "cos")[:, 0]
         wh = _h_weights(dist, [(-90.0, 90.0), (90.0, 270.0)])
         down, up = wh.T @ cd @ wv
     return float(down), float(up)
@@ -242,7 +286,7 @@ def _sector_zone_flux(dist, c_ranges_deg, edges_deg) -> np.ndarray:
     """
     edges = np.asarray(edges_deg, dtype=float)
     if dist.photometric_type == "C":
-        wv = _linear_weights(dist.v_deg, edges[:-1], edges[1:], "sin")
+        wv = _v_weights(dist, tuple(edges[:-1].tolist()), tuple(edges[1:].tolist()), "sin")
         wh = _h_weights(dist, c_ranges_deg)
         out = wh.T @ dist.intensity_cd @ wv
     else:
@@ -300,13 +344,19 @@ _EDGE_INDEX = {round(e, 6): i for i, e in enumerate(_ALL_EDGES_DEG)}
 
 
 def _cumulative(edges, flux, lo, hi) -> float:
-    """Sum of zone fluxes between two edges of ``_ALL_EDGES_DEG``."""
+    """Sum of zone fluxes between two edges of ``_ALL_EDGES_DEG``.
+
+    ``flux`` is an array or (faster, when summing many ranges of one row) the
+    list ``flux.tolist()``; the sum runs left to right over the zones either way.
+    """
     if edges is _ALL_EDGES_DEG:
         i, j = _EDGE_INDEX[round(lo, 6)], _EDGE_INDEX[round(hi, 6)]
     else:
         e = np.asarray(edges)
         i = int(np.argmin(np.abs(e - lo)))
         j = int(np.argmin(np.abs(e - hi)))
+    if isinstance(flux, list):
+        return float(sum(flux[i:j]))
     return float(sum(flux[i:j].tolist()))
 
 
@@ -321,13 +371,119 @@ def _flux_exact(dist) -> float:
 def _zone_mean_intensity(dist, gamma_deg: np.ndarray) -> np.ndarray:
     """Spacing-weighted mean over the horizontal angle of I at given gammas (type C frame)."""
     if dist.photometric_type == "C":
-        h = dist.h_deg
         wh = _h_weights(dist, [(0.0, 360.0)])[:, 0]
         # each expanded plane with its span (the model's own weights)
-        prof = dist.intensity_native(h[:, None], gamma_deg[None, :])
+        prof = _model_on_grid_planes(dist, gamma_deg)
         return (wh @ prof) / _TWO_PI
     c = np.arange(0.0, 360.0, 5.0)
     return dist.intensity(c[:, None], gamma_deg[None, :]).mean(axis=0)
+
+
+def _model_on_grid_planes(dist, gamma_deg: np.ndarray) -> np.ndarray:
+    """Type C: ``dist.intensity_native(dist.h_deg[:, None], gamma_deg[None, :])``, faster.
+
+    On its own grid planes the bilinear model reduces to the linear
+    interpolation in gamma of one grid row (the model's plane weights are
+    exactly 0 and 1 there), so only the gamma interpolation is evaluated, with
+    the same operations in the same order; the C index per plane (the model's
+    own search, 360 folded onto 0) and the gamma weights are cached per grid.
+    Gammas outside [0, 180] or at a pole fall back to the model itself.
+    """
+    g = np.asarray(gamma_deg, dtype=float)
+    if g.ndim != 1 or not np.all((g > 0.0) & (g < 180.0)):
+        h = dist.h_deg
+        return dist.intensity_native(h[:, None], g[None, :])
+    key = ("grid-planes", g.tobytes())
+    cache = _grid_cache(dist)
+    idx = cache.get(key)
+    if idx is None:
+        idx = cache[key] = _grid_plane_indices(dist.h_deg, dist.v_deg, g)
+    rows, j, u = idx
+    cd = dist.intensity_cd
+    if rows is None:  # the general bilinear formula is needed (see below)
+        return dist.intensity_native(dist.h_deg[:, None], g[None, :])
+    a = cd[:, j][rows]
+    b = cd[:, j + 1][rows]
+    return (1 - u) * a + u * b
+
+
+def _model_c_product(dist, c_deg: np.ndarray, gamma_deg: np.ndarray) -> np.ndarray:
+    """Type C: ``dist.intensity_native(c[:, None], gamma[None, :])`` (k, l), bitwise.
+
+    The model is bilinear on a product grid, so the C and gamma searches are
+    separable: they are done once per (grid, angles) and cached; each call only
+    gathers the four corners and evaluates ``distribution._bilinear``'s formula
+    (same operations, same order), then the model's NaN / pole rules.
+    """
+    c = np.ascontiguousarray(c_deg, dtype=float)
+    g = np.ascontiguousarray(gamma_deg, dtype=float)
+    key = ("product", c.tobytes(), g.tobytes())
+    cache = _grid_cache(dist)
+    idx = cache.get(key)
+    if idx is None:
+        idx = cache[key] = _product_indices(dist.h_deg, dist.v_deg, c, g)
+    i, t, i1, j, u, outside, at_lo, at_hi = idx
+    grid = dist.intensity_cd
+    j1 = j + 1
+    out = ((1 - t) * ((1 - u) * grid[i, j] + u * grid[i, j1])
+           + t * ((1 - u) * grid[i1, j] + u * grid[i1, j1]))
+    if outside is not None:
+        out = np.where(outside, np.nan, out)
+    if at_lo is not None:
+        lo, hi = dist._pole_values
+        out = np.where(at_lo, lo, np.where(at_hi, hi, out))
+    return out
+
+
+def _product_indices(h_grid, v_grid, c, g):
+    """The searches of ``distribution._bilinear`` for C (k,) x gamma (l,), broadcastable."""
+    nh, nv = len(h_grid), len(v_grid)
+    h = np.mod(c, 360.0)
+    if nh == 1:
+        i = np.zeros(len(h), dtype=np.intp)
+        t = np.zeros(len(h))
+    else:
+        i = np.clip(np.searchsorted(h_grid, h, side="left") - 1, 0, nh - 2)
+        dh = h_grid[i + 1] - h_grid[i]
+        t = np.clip(np.where(dh > 0, (h - h_grid[i]) / np.where(dh > 0, dh, 1.0), 0.0), 0, 1)
+    j = np.clip(np.searchsorted(v_grid, g, side="left") - 1, 0, nv - 2)
+    dv = v_grid[j + 1] - v_grid[j]
+    u = np.clip(np.where(dv > 0, (g - v_grid[j]) / np.where(dv > 0, dv, 1.0), 0.0), 0, 1)
+    i1 = np.minimum(i + 1, nh - 1)
+    shape = (len(c), len(g))
+    outside = (g < 0.0) | (g > 180.0)
+    at_lo, at_hi = g == 0.0, g == 180.0
+    poles = at_lo.any() or at_hi.any()
+    return (i[:, None], t[:, None], i1[:, None], j[None, :], u[None, :],
+            np.broadcast_to(outside, shape) if outside.any() else None,
+            np.broadcast_to(at_lo, shape) if poles else None,
+            np.broadcast_to(at_hi, shape) if poles else None)
+
+
+def _grid_plane_indices(h: np.ndarray, v: np.ndarray, g: np.ndarray):
+    """(rows, j, u) so that ``(1-u) cd[rows][:, j] + u cd[rows][:, j+1]`` is the model.
+
+    Mirrors ``distribution._bilinear`` at the grid planes: the plane index and
+    weight from the same search, and ``rows`` None unless every weight is
+    exactly 0 or 1 (then ``(1-t) A + t B`` is exactly A or B for finite data).
+    """
+    nh, nv = len(h), len(v)
+    hq = np.mod(h, 360.0)
+    if nh == 1:
+        rows = np.zeros(nh, dtype=np.intp)
+    else:
+        i = np.clip(np.searchsorted(h, hq, side="left") - 1, 0, nh - 2)
+        dh = h[i + 1] - h[i]
+        t = np.clip(np.where(dh > 0, (hq - h[i]) / np.where(dh > 0, dh, 1.0), 0.0), 0, 1)
+        i1 = np.minimum(i + 1, nh - 1)
+        if not np.all((t == 0.0) | (t == 1.0)):
+            rows = None
+        else:
+            rows = np.where(t == 1.0, i1, i)
+    j = np.clip(np.searchsorted(v, g, side="left") - 1, 0, nv - 2)
+    dv = v[j + 1] - v[j]
+    u = np.clip(np.where(dv > 0, (g - v[j]) / np.where(dv > 0, dv, 1.0), 0.0), 0, 1)
+    return rows, j, u
 
 
 def _flux_zonal(dist) -> float:
@@ -419,15 +575,15 @@ def zonal_lumens(dist) -> dict[str, float]:
     return _zonal_from_table(_zone_table(dist))
 
 
+# (label, first zone, end zone) of every zonal_lumens entry, in _ALL_EDGES_DEG indices
+_ZONAL_KEYS = tuple(
+    (f"{lo:g}-{hi:g}", _EDGE_INDEX[round(float(lo), 6)], _EDGE_INDEX[round(float(hi), 6)])
+    for lo, hi in (list(zip(ZONE_EDGES_DEG[:-1], ZONE_EDGES_DEG[1:])) + list(ZONE_RANGES_DEG)))
+
+
 def _zonal_from_table(table) -> dict[str, float]:
-    per = table.sum(axis=0)
-    edges = _ALL_EDGES_DEG
-    out = {}
-    for lo, hi in zip(ZONE_EDGES_DEG[:-1], ZONE_EDGES_DEG[1:]):
-        out[f"{lo:g}-{hi:g}"] = _cumulative(edges, per, lo, hi)
-    for lo, hi in ZONE_RANGES_DEG:
-        out[f"{lo:g}-{hi:g}"] = _cumulative(edges, per, lo, hi)
-    return out
+    per = table.sum(axis=0).tolist()
+    return {label: float(sum(per[i:j])) for label, i, j in _ZONAL_KEYS}
 
 
 # ---------------------------------------------------------------------------
@@ -527,62 +683,127 @@ class BeamAngles:
 BEAM_DEFINITIONS = {"IES": "max", "CIE": "centre"}
 
 
-def _crossings(theta: np.ndarray, prof: np.ndarray, start: np.ndarray, thr: np.ndarray):
-    """Full angle between the first drops below ``thr`` walking out from ``start``.
+def _first_below(prof: np.ndarray, start, thr):
+    """Nearest samples below ``thr`` on each side of ``start``, for every row at once.
 
-    theta (m,) non-decreasing; prof (n, m); start (n,) int; thr (n,). The
-    samples below the threshold are found once (flat indices, sorted); the
-    nearest on each side of each row's start is a binary search.
+    prof (n, m); start an int (every row) or (n,) int; thr a float or (n,).
+    Returns ``(k_up, has_up, k_dn, has_dn)``: the first column > start and the
+    last column < start where ``prof < thr`` (NaN never counts as below), and
+    whether there is one. One comparison over all rows, masked to each side of
+    the starts, and a first-True search (``argmax`` of a boolean array, which
+    stops at the first True) per side; only the columns some row searches take
+    part (above the lowest start, below the highest).
     """
     n, m = prof.shape
     rows = np.arange(n)
-    flat = np.flatnonzero(prof < thr[:, None])
-    key = rows * m + start
-    # towards +theta: the first sample below after the start, in the same row
-    pos = np.searchsorted(flat, key, side="right")
-    cand = flat[np.minimum(pos, len(flat) - 1)] if len(flat) else np.zeros(n, dtype=np.intp)
-    has = (pos < len(flat)) & (cand < (rows + 1) * m)
-    k = np.where(has, cand - rows * m, m - 1)
+    thr_col = thr[:, None] if np.ndim(thr) else thr
+    none = np.zeros(n, dtype=np.intp), np.zeros(n, dtype=bool)
+    ku, has_up = kd, has_dn = none
+    if np.ndim(start) == 0:
+        s = int(start)
+        below = prof < thr_col
+        if s + 1 < m:  # towards +theta: columns s+1 .. m-1
+            up = below[:, s + 1:]
+            ku = up.argmax(axis=1)
+            has_up = up[rows, ku]
+            ku = ku + (s + 1)
+        if s > 0:  # towards -theta: columns s-1 .. 0, walked outwards
+            dn = below[:, s - 1::-1]
+            kd = dn.argmax(axis=1)
+            has_dn = dn[rows, kd]
+            kd = (s - 1) - kd
+        return ku, has_up, kd, has_dn
+    s = np.asarray(start, dtype=np.intp)
+    after, before = _side_masks(m, s)
+    below = prof < thr_col
+    lo, hi = int(s.min()) + 1, int(s.max())
+    if lo < m:
+        up = below[:, lo:] & after[:, lo:]
+        ku = up.argmax(axis=1)
+        has_up = up[rows, ku]
+        ku = ku + lo
+    if hi > 0:
+        dn = (below[:, :hi] & before[:, :hi])[:, ::-1]  # walked outwards from hi - 1
+        kd = dn.argmax(axis=1)
+        has_dn = dn[rows, kd]
+        kd = (hi - 1) - kd
+    return ku, has_up, kd, has_dn
+
+
+def _side_masks(m: int, s: np.ndarray):
+    """Boolean (n, m) masks: column > s, and column < s."""
+    if m <= _SIDE_TABLE_MAX:
+        after_tab, before_tab = _side_tables(m)
+        return after_tab[s], before_tab[s]
+    col = np.arange(m)
+    return col[None, :] > s[:, None], col[None, :] < s[:, None]
+
+
+_SIDE_TABLE_MAX = 1024
+
+
+@lru_cache(maxsize=8)
+def _side_tables(m: int):
+    col = np.arange(m)
+    after = col[None, :] > col[:, None]
+    before = col[None, :] < col[:, None]
+    after.setflags(write=False)
+    before.setflags(write=False)
+    return after, before
+
+
+def _crossing_width(theta, prof, row, thr, ku, has_up, kd, has_dn) -> np.ndarray:
+    """Full angle between the interpolated crossings (linear between samples).
+
+    All arguments but ``theta`` and ``prof`` are (q,) arrays, ``row`` the
+    profile row of each search. Where a side has no sample below the
+    threshold, its edge of the angle range stands in.
+    """
+    m = prof.shape[1]
+    flat = prof.ravel()
+    base = row * m
+    # towards +theta: between the sample before the crossing and the crossing
+    k = np.where(has_up, ku, m - 1)
     k0 = np.maximum(k - 1, 0)
-    p0, p1 = prof[rows, k0], prof[rows, k]
+    p0, p1 = flat.take(base + k0), flat.take(base + k)
     den = p0 - p1
     t = np.clip(np.where(den > 0, (p0 - thr) / np.where(den > 0, den, 1.0), 0.0), 0.0, 1.0)
-    hi = np.where(has, theta[k0] + t * (theta[k] - theta[k0]), theta[-1])
-    # towards -theta: the last sample below before the start, in the same row
-    pos = np.searchsorted(flat, key, side="left") - 1
-    cand = flat[np.maximum(pos, 0)] if len(flat) else np.zeros(n, dtype=np.intp)
-    has = (pos >= 0) & (cand >= rows * m)
-    k = np.where(has, cand - rows * m, 0)
+    hi = np.where(has_up, theta[k0] + t * (theta[k] - theta[k0]), theta[-1])
+    # towards -theta
+    k = np.where(has_dn, kd, 0)
     k1 = np.minimum(k + 1, m - 1)
-    p1, p0 = prof[rows, k1], prof[rows, k]
+    p1, p0 = flat.take(base + k1), flat.take(base + k)
     den = p1 - p0
     t = np.clip(np.where(den > 0, (p1 - thr) / np.where(den > 0, den, 1.0), 0.0), 0.0, 1.0)
-    lo = np.where(has, theta[k1] - t * (theta[k1] - theta[k]), theta[0])
+    lo = np.where(has_dn, theta[k1] - t * (theta[k1] - theta[k]), theta[0])
     return hi - lo
 
 
 def _plane_profiles(dist, planes_deg=None):
-    """(names, theta (m,), profiles (n, m), centre index, centre intensity)."""
+    """(names, theta (m,), profiles (n, m), centre index, centre intensity).
+
+    Type C: each plane C is the profile of C+180 (gamma reversed, as -gamma)
+    followed by that of C; the plane set, the C interpolation indices and the
+    theta axis are cached per grid, the candela are gathered on every call.
+    """
     t = dist.photometric_type
     if t == "C":
-        if planes_deg is None:
-            planes = np.unique(np.round(np.mod(dist.h_stored_deg, 180.0), 9))
-            if dist.symmetry == "rotational":
-                planes = np.array([0.0])
-            else:
-                planes = np.unique(np.concatenate([planes, [0.0, 90.0]]))
-        else:
-            planes = np.mod(_angles(planes_deg, "planes_deg"), 180.0)
-        v = dist.v_deg
-        h = dist.h_deg
+        planes = None if planes_deg is None else np.mod(_angles(planes_deg, "planes_deg"),
+                                                         180.0)
+        key = ("planes", None if planes is None else planes.tobytes())
+        cache = _grid_cache(dist)
+        setup = cache.get(key)
+        if setup is None:
+            setup = cache[key] = _plane_setup(dist, planes)
+        names, theta, right, left = setup
         cd = dist.intensity_cd
-        right = _rows_at(dist, h, cd, planes, v)
-        left = _rows_at(dist, h, cd, planes + 180.0, v)
-        theta = np.concatenate([-v[::-1], v])
-        prof = np.concatenate([left[:, ::-1], right], axis=1)
-        names = _plane_names(tuple(planes.tolist()))
-        centre = float(dist.intensity(0.0, 0.0))
-        return names, theta, prof, len(v), centre
+        nv = len(dist.v_deg)
+        prof = np.empty((len(names), 2 * nv))
+        prof[:, nv:] = _rows_from(cd, right)
+        prof[:, :nv] = _rows_from(cd, left)[:, ::-1]
+        # the model's single value on the axis (intensity(0, 0): the pole value)
+        centre = float(dist._pole_values[0])
+        return names, theta, prof, nv, centre
     # types A and B: the two principal planes through the axis (B: -z, A: +x)
     nodes = np.concatenate([dist.v_deg, dist.h_deg, 180.0 - dist.v_deg, -180.0 - dist.v_deg])
     # a node on each side of every native angle keeps the model's steps (where the
@@ -603,9 +824,51 @@ def _plane_profiles(dist, planes_deg=None):
     return names, theta, prof, start, centre
 
 
+def _plane_setup(dist, planes):
+    """Type C plane set (default or given, folded into [0, 180)) and its indices."""
+    if planes is None:
+        planes = np.unique(np.round(np.mod(dist.h_stored_deg, 180.0), 9))
+        if dist.symmetry == "rotational":
+            planes = np.array([0.0])
+        else:
+            planes = np.unique(np.concatenate([planes, [0.0, 90.0]]))
+    v = dist.v_deg
+    h = dist.h_deg
+    theta = np.concatenate([-v[::-1], v])
+    theta.setflags(write=False)
+    names = _plane_names(tuple(planes.tolist()))
+    return names, theta, _rows_index(h, planes), _rows_index(h, planes + 180.0)
+
+
 @lru_cache(maxsize=32)
 def _plane_names(planes: tuple) -> tuple[str, ...]:
     return tuple(f"C{p:g}-C{p + 180:g}" for p in planes)
+
+
+def _rows_index(h, c):
+    """``(i, t)`` of :func:`_rows_at` for planes C (k,): None for a single plane, t None
+    when every plane is a grid plane."""
+    c = np.mod(np.asarray(c, dtype=float), 360.0)
+    if len(h) < 2:
+        return len(c), None
+    i = np.clip(np.searchsorted(h, c, side="right") - 1, 0, len(h) - 2)
+    dh = h[i + 1] - h[i]
+    t = np.clip((c - h[i]) / np.where(dh > 0, dh, 1.0), 0.0, 1.0)
+    if not t.any():  # every plane is a grid plane
+        if len(i) > 1 and np.all(np.diff(i) == 1):  # consecutive rows: a view
+            return slice(int(i[0]), int(i[-1]) + 1), None
+        return i, None
+    return i, t[:, None]
+
+
+def _rows_from(cd, index):
+    """The rows of :func:`_rows_at` from a cached :func:`_rows_index`."""
+    i, t = index
+    if isinstance(i, int):  # a single expanded plane: every C
+        return np.repeat(cd[:1], i, axis=0)
+    if t is None:
+        return cd[i]
+    return (1.0 - t) * cd[i] + t * cd[i + 1]
 
 
 def _rows_at(dist, h, cd, c, v):
@@ -614,16 +877,7 @@ def _rows_at(dist, h, cd, c, v):
     Off the poles this is the model exactly; at gamma 0/180 it is each plane's
     own limit (the model's single pole value is the span-weighted mean).
     """
-    c = np.mod(np.asarray(c, dtype=float), 360.0)
-    if len(h) < 2:
-        return np.repeat(cd[:1], len(c), axis=0)
-    i = np.clip(np.searchsorted(h, c, side="right") - 1, 0, len(h) - 2)
-    dh = h[i + 1] - h[i]
-    t = np.clip((c - h[i]) / np.where(dh > 0, dh, 1.0), 0.0, 1.0)
-    if not t.any():  # every plane is a grid plane
-        return cd[i]
-    t = t[:, None]
-    return (1.0 - t) * cd[i] + t * cd[i + 1]
+    return _rows_from(cd, _rows_index(h, c))
 
 
 def beam_angles(dist, *, definition: str = "IES", planes_deg=None) -> BeamAngles:
@@ -673,22 +927,34 @@ def beam_angles(dist, *, definition: str = "IES", planes_deg=None) -> BeamAngles
 
 
 def _beam_from_profiles(profiles, definitions) -> list[BeamAngles]:
-    """Beam angles for several definitions from one set of plane profiles (one search)."""
+    """Beam angles for several definitions from one set of plane profiles.
+
+    Every plane is searched at once (no loop over planes); the four crossings
+    of each definition (50 % and 10 %, both sides) share one mask per side, and
+    the interpolation of all crossings of all definitions is one pass.
+    """
     names, theta, prof, centre_idx, centre = profiles
     n = prof.shape[0]
-    starts, refs = [], []
+    rows = np.arange(n)
+    row_parts, thr_parts, found = [], [], []
     for definition in definitions:
         if BEAM_DEFINITIONS[definition] == "max":
             start = prof.argmax(axis=1)  # the first maximum
-            reference = prof[np.arange(n), start]
+            reference = prof[rows, start]
         else:
-            start = np.full(n, centre_idx)
+            start = centre_idx
             reference = np.full(n, centre)
-        starts += [start, start]
-        refs += [0.5 * reference, 0.1 * reference]
-    full = np.array([np.where(thr > 0, _crossings(theta, prof, start, thr), np.nan)
-                     for start, thr in zip(starts, refs)])
-    return [BeamAngles(tuple(names), full[2 * i], full[2 * i + 1], d)
+        for frac in (0.5, 0.1):
+            thr = frac * reference
+            found.append(_first_below(prof, start, frac * centre if np.ndim(start) == 0
+                                      else thr))
+            row_parts.append(rows)
+            thr_parts.append(thr)
+    thr = np.concatenate(thr_parts)
+    parts = [np.concatenate(x) for x in zip(*found)]
+    width = _crossing_width(theta, prof, np.concatenate(row_parts), thr, *parts)
+    full = np.where(thr > 0, width, np.nan).reshape(len(definitions), 2, n)
+    return [BeamAngles(tuple(names), full[i, 0], full[i, 1], d)
             for i, d in enumerate(definitions)]
 
 

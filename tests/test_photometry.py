@@ -586,6 +586,181 @@ def test_beam_definition_error_and_dark_plane():
 
 
 # ---------------------------------------------------------------------------
+# the vectorised beam search against a per-plane reference loop
+# ---------------------------------------------------------------------------
+
+def _reference_width(theta, prof, start, thr):
+    """Full angle between the first samples below ``thr`` walking out from ``start``.
+
+    One plane, plain Python: the crossing is linear between the last sample not
+    below and the first one below (a sample exactly at ``thr`` is not below);
+    with none below on a side, that side's end of the profile stands in.
+    """
+    m = len(prof)
+    hi = float(theta[-1])
+    for k in range(start + 1, m):
+        if prof[k] < thr:
+            a, b = float(prof[k - 1]), float(prof[k])
+            t = min(max((a - thr) / (a - b), 0.0), 1.0) if a > b else 0.0
+            hi = float(theta[k - 1]) + t * float(theta[k] - theta[k - 1])
+            break
+    lo = float(theta[0])
+    for k in range(start - 1, -1, -1):
+        if prof[k] < thr:
+            a, b = float(prof[k + 1]), float(prof[k])
+            t = min(max((a - thr) / (a - b), 0.0), 1.0) if a > b else 0.0
+            lo = float(theta[k + 1]) - t * float(theta[k + 1] - theta[k])
+            break
+    return hi - lo
+
+
+def _reference_beams(dist, definition, planes_deg=None):
+    """(beam, field) per plane: profiles built from dist.intensity, searched plane by plane."""
+    from luxkit.photometry import _plane_profiles
+
+    names, theta, prof, centre_idx, centre = _plane_profiles(dist, planes_deg)
+    if dist.photometric_type == "C":
+        # the profile is the model along C+180 (as -gamma) then C; the files below have
+        # one value at each pole, so every plane's own pole limit is the model's; at a
+        # repeated gamma (the data stop) the two samples are the two one-sided limits
+        v = dist.v_deg
+        at = v.copy()
+        rep = np.nonzero(np.diff(v) == 0)[0]
+        at[rep] -= 1e-9
+        at[rep + 1] += 1e-9
+        at = np.clip(at, 0.0, 180.0)
+        planes = ([float(p[1:p.index("-")]) for p in names] if planes_deg is None
+                  else np.mod(planes_deg, 180.0).tolist())
+        own = np.array([np.concatenate([dist.intensity(p + 180.0, at)[::-1],
+                                        dist.intensity(p, at)]) for p in planes])
+        np.testing.assert_allclose(prof, own, rtol=0, atol=1e-6)
+        np.testing.assert_array_equal(theta, np.concatenate([-v[::-1], v]))
+        assert centre == float(dist.intensity(0.0, 0.0))
+    beam, field = [], []
+    for row in prof:
+        if definition == "IES":
+            start = int(np.argmax(row))  # the first maximum
+            ref = float(row[start])
+        else:
+            start, ref = centre_idx, centre
+        out = []
+        for frac in (0.5, 0.1):
+            thr = frac * ref
+            out.append(_reference_width(theta, row, start, thr) if thr > 0 else math.nan)
+        beam.append(out[0])
+        field.append(out[1])
+    return names, np.array(beam), np.array(field)
+
+
+def _random_c_file(rng, symmetry, *, steps=False):
+    """A type C file: random angles, values on a 10-cd lattice (exact 50 % / 10 % hits)."""
+    h = {"none": np.sort(rng.choice(np.arange(0.0, 360.0, 7.5), 9, replace=False)),
+         "quadrant": np.array([0.0, 20.0, 45.0, 90.0]),
+         "bilateral-c0": np.array([0.0, 30.0, 100.0, 180.0]),
+         "bilateral-c90": np.array([90.0, 150.0, 200.0, 270.0]),
+         "rotational": np.array([0.0])}[symmetry]
+    top = 180.0 if rng.random() < 0.5 else 90.0
+    g = np.unique(np.concatenate([[0.0, top], np.round(rng.uniform(0.0, top, 14), 1)]))
+    vals = rng.integers(0, 11, (len(h), len(g))) * 10.0
+    vals[:, 0] = 100.0  # one value at nadir (the model's pole)
+    if g[-1] == 180.0:
+        vals[:, -1] = 20.0
+    if steps:  # flat tops: long runs exactly at the reference and at 50 %
+        vals[:, 1:4] = 100.0
+        vals[:, 4:6] = 50.0
+    return Distribution.from_arrays(h, g, vals, symmetry=symmetry)
+
+
+def _check_against_reference(d, planes_deg=None):
+    for definition in ("IES", "CIE"):
+        b = beam_angles(d, definition=definition, planes_deg=planes_deg)
+        names, beam, field = _reference_beams(d, definition, planes_deg)
+        assert b.planes == names
+        np.testing.assert_allclose(b.beam_deg, beam, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(b.field_deg, field, rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("symmetry", ["none", "quadrant", "bilateral-c0", "bilateral-c90",
+                                      "rotational"])
+def test_vectorised_beam_angles_equal_a_per_plane_reference(seed, symmetry):
+    rng = np.random.default_rng(seed)
+    d = _random_c_file(rng, symmetry, steps=seed % 2 == 1)
+    _check_against_reference(d)
+    if symmetry != "rotational":  # planes between the stored ones (interpolated in C)
+        _check_against_reference(d, planes_deg=rng.uniform(0.0, 360.0, 5))
+
+
+def test_beam_reference_cases_exact_half_and_never_below_half():
+    g = np.array([0.0, 10.0, 20.0, 30.0, 40.0, 90.0, 180.0])
+    rows = np.array([
+        [100, 80, 50, 40, 10, 0, 50],     # C0: 50 % and 10 % exactly on samples
+        [100, 100, 90, 70, 60, 55, 50],   # C90: never below 50 %, up to the zenith
+        [100, 50, 50, 50, 5, 0, 50],      # C180: a run exactly at 50 %, then a drop
+        [100, 60, 100, 60, 40, 30, 50],   # C270: the maximum twice
+    ], dtype=float)
+    d = Distribution.from_arrays([0.0, 90.0, 180.0, 270.0], g, rows, symmetry="none")
+    _check_against_reference(d)
+    for definition in ("IES", "CIE"):
+        b = beam_angles(d, definition=definition, planes_deg=[0.0, 90.0])
+        # a sample at exactly 50 % is not below it: C0 crosses at its 20-degree sample,
+        # C180 at the end of its run at 50 (30 deg, the next sample being 5)
+        assert b.beam_deg[0] == pytest.approx(20.0 + 30.0, abs=1e-9)
+        # 10 %: C0 at its 40-degree sample (10 exactly, then 0); C180 between 30 and 40
+        assert b.field_deg[0] == pytest.approx(40.0 + 30.0 + 10.0 * 40.0 / 45.0, abs=1e-9)
+        # C90 never drops below 50 %: its side reaches theta = 180; C270 crosses half-way
+        # between 30 (60) and 40 (40), from the IES start at 20 as from the axis
+        assert b.beam_deg[1] == pytest.approx(180.0 + 35.0, abs=1e-9)
+
+
+@pytest.mark.parametrize("ptype", ["A", "B"])
+@pytest.mark.parametrize("seed", range(3))
+def test_vectorised_beam_angles_types_a_b_equal_the_reference(ptype, seed):
+    rng = np.random.default_rng(100 + seed)
+    h = np.array([-90.0, -40.0, 0.0, 25.0, 90.0])
+    v = np.array([-90.0, -30.0, 0.0, 15.0, 60.0, 90.0])
+    vals = rng.integers(0, 11, (len(h), len(v))) * 10.0
+    vals[2, 2] = 100.0
+    d = Distribution.from_arrays(h, v, vals, photometric_type=ptype, symmetry="none")
+    _check_against_reference(d)
+
+
+def test_summary_beam_tables_equal_beam_angles_and_scale_free():
+    rng = np.random.default_rng(7)
+    d = _random_c_file(rng, "none")
+    s = summary(d)
+    assert s["beam_angles"] == beam_angles(d).as_dict()
+    assert s["beam_angles_cie"] == beam_angles(d, definition="CIE").as_dict()
+    # a rescaled copy: same angles, twice the flux, and no cache carried over
+    d2 = d.with_scale(2.0)
+    assert "_photometry_grid_cache" in d.__dict__
+    assert "_photometry_grid_cache" not in d2.__dict__
+    s2 = summary(d2)
+    assert s2["total_flux_lm"] == pytest.approx(2 * s["total_flux_lm"], rel=1e-12)
+    assert s2["max_intensity_cd"] == pytest.approx(2 * s["max_intensity_cd"], rel=1e-15)
+    assert s2["beam_angles"] == s["beam_angles"]
+    fresh = Distribution.from_arrays(d.h_stored_deg, d.v_stored_deg, 2 * d.values_stored)
+    assert summary(fresh)["total_flux_lm"] == pytest.approx(s2["total_flux_lm"], rel=1e-12)
+    # a second summary of the same instance (warm caches) gives the same numbers
+    assert summary(d) == s
+
+
+def test_fast_model_paths_equal_the_model():
+    from luxkit.photometry import _model_c_product, _model_on_grid_planes
+
+    rng = np.random.default_rng(3)
+    for symmetry in ("none", "quadrant", "bilateral-c90", "rotational"):
+        d = _random_c_file(rng, symmetry)
+        c = np.concatenate([rng.uniform(-400.0, 800.0, 6), [0.0, 90.0, 360.0]])
+        g = np.concatenate([rng.uniform(-5.0, 185.0, 7), [0.0, 45.0, 180.0]])
+        np.testing.assert_array_equal(_model_c_product(d, c, g),
+                                      d.intensity_native(c[:, None], g[None, :]))
+        mid = np.arange(5.0, 180.0, 10.0)
+        np.testing.assert_array_equal(_model_on_grid_planes(d, mid),
+                                      d.intensity_native(d.h_deg[:, None], mid[None, :]))
+
+
+# ---------------------------------------------------------------------------
 # scaling: multiplier, ballast, 2019 file-generation type, lumen override, tilt
 # ---------------------------------------------------------------------------
 

@@ -378,7 +378,7 @@ def _stored_planes(r: TextReader, isym: int, mc: int, c_all: np.ndarray,
             first = int(hits[0])
         else:
             first = (3 * mc) // 4 % mc
-            r.problem(f"expected a C270 plane in the C angles (line 28) for Isym 3, found none",
+            r.problem("expected a C270 plane in the C angles (line 28) for Isym 3, found none",
                       *c_at, repair=f"started the stored planes at C{_fmt(c_all[first])}")
         idx = (first + np.arange(count)) % mc
         c = c_all[idx]
