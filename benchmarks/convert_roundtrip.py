@@ -19,7 +19,7 @@ import numpy as np
 
 import luxkit
 from luxkit.convert import write
-from luxkit.resample import model_flux_lm
+from luxkit.photometry import luminous_flux
 
 CORPUS = Path(__file__).resolve().parents[1].parent / "shared" / "photometry" / "corpus"
 
@@ -62,7 +62,7 @@ def main() -> None:
                 times.append(time.perf_counter() - t0)
                 cur = read(out)
             kind = "type C" if src.photometric_type == "C" else "type A/B"
-            fa, fb = model_flux_lm(src), model_flux_lm(cur)
+            fa, fb = luminous_flux(src), luminous_flux(cur)
             stats[kind].append((abs(fb / fa - 1) if fa else 0.0, node_change(src, cur)))
         for kind, vals in stats.items():
             if not vals:

@@ -241,7 +241,7 @@ def _verify(dist: Distribution, data: bytes, fmt: str, report: ConversionReport)
     """Read the written bytes back and compare flux and intensities."""
     from .formats import parse
     from .formats._tokens import decode
-    from .resample import model_flux_lm
+    from .photometry import luminous_flux
 
     text, enc = decode(data)
     try:
@@ -251,8 +251,8 @@ def _verify(dist: Distribution, data: bytes, fmt: str, report: ConversionReport)
     except LuxkitError as exc:  # a writer bug: never write such a file
         raise LuxkitError(f"{report.target}: not written, the output does not read back: "
                           f"{str(exc).splitlines()[0]}") from None
-    report.flux_source_lm = model_flux_lm(dist)
-    report.flux_written_lm = model_flux_lm(back)
+    report.flux_source_lm = luminous_flux(dist)
+    report.flux_written_lm = luminous_flux(back)
     report.max_intensity_change = _max_change(dist, back)
     change = report.flux_change
     if change is not None and abs(change) > 1e-3:

@@ -916,7 +916,7 @@ def beam_angles(dist, *, definition: str = "IES", planes_deg=None) -> BeamAngles
     """
     _check_dist(dist)
     try:
-        ref = BEAM_DEFINITIONS[definition]
+        BEAM_DEFINITIONS[definition]
     except (KeyError, TypeError):
         raise InputError(f"definition must be one of {', '.join(map(repr, BEAM_DEFINITIONS))}; "
                          f"found {definition!r}") from None

@@ -12,11 +12,8 @@ nodes the two interpolants differ, so the flux of the resampled model is
 checked against the source's and the grid is refined (down to 1 deg x 0.5 deg)
 until they agree within ``flux_tol`` unless the grid is given.
 
-:func:`model_flux_lm` integrates the bilinear model exactly (cell by cell:
-trapezoidal in the horizontal angle, the closed form of a linear function
-times sin(gamma) -- or cos(V) for types A/B -- in the vertical angle), so it
-is the flux of exactly what luxkit evaluates; standards.md section 4.1 and
-pitfall 11 (the polar ring gets its full weight).
+The flux checks use :func:`luxkit.photometry.luminous_flux`, the exact
+integral of the bilinear model.
 """
 
 from __future__ import annotations
@@ -26,98 +23,13 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .distribution import Distribution
+from .photometry import luminous_flux
 from .errors import InputError
 
-__all__ = ["model_flux_lm", "resample_to_c", "Resampled", "DEFAULT_GRIDS"]
+__all__ = ["resample_to_c", "Resampled", "DEFAULT_GRIDS"]
 
 #: (C step, gamma step) in degrees tried in turn when no grid is given.
 DEFAULT_GRIDS = ((5.0, 2.5), (2.5, 1.25), (1.0, 0.5))
-
-
-def _vertical_weights(v_deg: np.ndarray, kind: str) -> np.ndarray:
-    """Node weights w_j with sum_j w_j f(v_j) = integral of the piecewise-linear f times
-    sin(v) (``kind="sin"``) or cos(v) (``"cos"``) dv, exactly."""
-    v = np.radians(np.asarray(v_deg, dtype=float))
-    w = np.zeros(len(v))
-    v0, v1 = v[:-1], v[1:]
-    dv = v1 - v0
-    ok = dv > 0
-    v0, v1, dv = v0[ok], v1[ok], dv[ok]
-    if kind == "sin":
-        total = np.cos(v0) - np.cos(v1)
-        # integral of (v - v0) sin v dv = [sin v - v cos v] - v0 (cos v0 - cos v1)
-        moment = (np.sin(v1) - v1 * np.cos(v1)) - (np.sin(v0) - v0 * np.cos(v0)) - v0 * total
-    else:
-        total = np.sin(v1) - np.sin(v0)
-        moment = (np.cos(v1) + v1 * np.sin(v1)) - (np.cos(v0) + v0 * np.sin(v0)) - v0 * total
-    upper = moment / dv  # weight of the upper node
-    lower = total - upper
-    idx = np.flatnonzero(ok)
-    np.add.at(w, idx, lower)
-    np.add.at(w, idx + 1, upper)
-    return w
-
-
-def _horizontal_weights(h_deg: np.ndarray) -> np.ndarray:
-    h = np.radians(np.asarray(h_deg, dtype=float))
-    w = np.zeros(len(h))
-    if len(h) == 1:
-        return w + 2.0 * np.pi
-    dh = np.diff(h) / 2.0
-    w[:-1] += dh
-    w[1:] += dh
-    return w
-
-
-def _clip_vertical(v: np.ndarray, grid: np.ndarray, lo: float, hi: float):
-    """The grid restricted to lo <= v <= hi, with the model's values at lo and hi."""
-    def column_at(x, side):
-        # the lower bound takes the value just above it, the upper bound just below
-        j = np.searchsorted(v, x, side=side) - 1
-        j = int(np.clip(j, 0, len(v) - 2))
-        t = (x - v[j]) / (v[j + 1] - v[j]) if v[j + 1] > v[j] else 0.0
-        return (1 - t) * grid[:, j] + t * grid[:, j + 1]
-
-    keep = (v > lo) & (v < hi)
-    vv = np.concatenate([[lo], v[keep], [hi]])
-    cols = [column_at(lo, "right")] + [grid[:, j] for j in np.flatnonzero(keep)] + \
-        [column_at(hi, "left")]
-    return vv, np.stack(cols, axis=1)
-
-
-def model_flux_lm(dist: Distribution, *, gamma_range_deg: tuple[float, float] | None = None
-                  ) -> float:
-    """Luminous flux in lm of luxkit's intensity model, integrated exactly.
-
-    Parameters
-    ----------
-    dist : Distribution
-    gamma_range_deg : (float, float), optional
-        Only the zone lo <= gamma <= hi (type C only), e.g. ``(0, 90)`` for the
-        downward flux.
-
-    Examples
-    --------
-    A Lambertian emitter I = 100 cos(gamma) emits pi x 100 lm (exactly, because
-    the model is linear between the nodes only up to its sampling: use a fine
-    gamma grid to get close to the closed form):
-
-    >>> g = np.linspace(0.0, 90.0, 901)
-    >>> d = Distribution.from_arrays([0.0], g, 100 * np.cos(np.radians(g))[None, :])
-    >>> round(model_flux_lm(d), 2), round(100 * np.pi, 2)
-    (314.16, 314.16)
-    """
-    h, v, grid = dist.h_deg, dist.v_deg, dist.intensity_cd
-    kind = "sin" if dist.photometric_type == "C" else "cos"
-    if gamma_range_deg is not None:
-        if dist.photometric_type != "C":
-            raise InputError("gamma_range_deg needs a type C distribution")
-        lo, hi = (float(x) for x in gamma_range_deg)
-        if not 0.0 <= lo < hi <= 180.0:
-            raise InputError(f"gamma_range_deg must satisfy 0 <= lo < hi <= 180, found "
-                             f"{gamma_range_deg!r}")
-        v, grid = _clip_vertical(v, grid, lo, hi)
-    return float(_horizontal_weights(h) @ grid @ _vertical_weights(v, kind))
 
 
 @dataclass(frozen=True)
@@ -216,7 +128,7 @@ def resample_to_c(dist: Distribution, *, c_step_deg: float | None = None,
                   float(gamma_step_deg if gamma_step_deg is not None else 2.5)),)
     # evaluate the model in stored units (factors 1); the factors are carried over
     base = dist._derived(candela_factor=1.0, operating_factor=1.0, scale=1.0)
-    flux_src = model_flux_lm(dist)
+    flux_src = luminous_flux(dist)
     best = None
     for c_step, g_step in grids:
         c = _steps(c_step, 360.0, "the C step")
@@ -237,7 +149,7 @@ def resample_to_c(dist: Distribution, *, c_step_deg: float | None = None,
         out = Distribution("C", "none", c, g, values, candela_factor=dist.candela_factor,
                            operating_factor=dist.operating_factor, scale=dist.scale, meta=meta,
                            warnings=dist.warnings)
-        best = Resampled(out, c_step, g_step, flux_src, model_flux_lm(out))
+        best = Resampled(out, c_step, g_step, flux_src, luminous_flux(out))
         if abs(best.flux_change) <= flux_tol:
             break
     return best

@@ -9,7 +9,7 @@ import pytest
 from typer.testing import CliRunner
 
 from cli.main import app
-from conftest import CORPUS, corpus_params
+from conftest import corpus_params
 
 runner = CliRunner()
 

@@ -15,7 +15,6 @@ import luxkit
 from luxkit.convert import ConversionReport, convert, convert_many, write
 from luxkit.distribution import Distribution, LampSet, Metadata, Tilt
 from luxkit.errors import InputError, LuxkitWarning
-from luxkit.resample import model_flux_lm
 
 from conftest import corpus_params
 
@@ -41,7 +40,7 @@ def flux(d):
     try:
         from luxkit.photometry import luminous_flux  # the photometry module, if present
     except ImportError:
-        return model_flux_lm(d)
+        return luminous_flux(d)
     return float(luminous_flux(d))
 
 

@@ -20,7 +20,8 @@ from luxkit.errors import InputError, LuxkitWarning
 from luxkit.formats import parse
 from luxkit.formats.eulumdat_writer import encode_ldt, format_ldt
 from luxkit.formats.ies_writer import encode_ies, format_ies, format_number, opening_fields
-from luxkit.resample import detect_symmetry, model_flux_lm, planes, resample_to_c
+from luxkit.photometry import luminous_flux, output_ratios
+from luxkit.resample import detect_symmetry, planes, resample_to_c
 
 
 class Report:
@@ -358,7 +359,7 @@ def test_ies_upper_only_data_get_leading_zero_gammas_with_a_warning():
     assert back.v_stored_deg.tolist() == [0, 45, 90, 135, 180]
     assert any("gamma angles start at 0" in w for w in rep.warnings)
     # the value at 90 is 0 here, so the model is unchanged
-    np.testing.assert_allclose(model_flux_lm(back), model_flux_lm(d), rtol=1e-12)
+    np.testing.assert_allclose(luminous_flux(back), luminous_flux(d), rtol=1e-12)
 
 
 def test_ldt_encoding_is_cp1252_and_text_is_one_line():
@@ -391,11 +392,11 @@ def test_ldt_metadata_from_ies_keywords():
 
 def test_model_flux_closed_forms():
     iso = Distribution.from_arrays([0.0], [0.0, 180.0], [[1.0, 1.0]])
-    assert model_flux_lm(iso) == pytest.approx(4 * math.pi, rel=1e-14)
-    assert model_flux_lm(iso, gamma_range_deg=(0, 90)) == pytest.approx(2 * math.pi, rel=1e-14)
+    assert luminous_flux(iso) == pytest.approx(4 * math.pi, rel=1e-14)
+    assert output_ratios(iso).dff == pytest.approx(0.5, rel=1e-14)
     # a linear-in-gamma ramp I = gamma (rad) over 0..pi: 2 pi * integral of g sin g = 2 pi^2
     ramp = Distribution.from_arrays([0.0], [0.0, 180.0], [[0.0, math.pi]])
-    assert model_flux_lm(ramp) == pytest.approx(2 * math.pi ** 2, rel=1e-14)
+    assert luminous_flux(ramp) == pytest.approx(2 * math.pi ** 2, rel=1e-14)
 
 
 def test_model_flux_matches_independent_quadrature():
@@ -406,7 +407,7 @@ def test_model_flux_matches_independent_quadrature():
     cc, gg = np.meshgrid(c, g, indexing="ij")
     ref = float(np.sum(d.intensity(np.degrees(cc), np.degrees(gg)) * np.sin(gg))) \
         * np.radians(0.25) * np.radians(0.1)
-    assert model_flux_lm(d) == pytest.approx(ref, rel=2e-5)
+    assert luminous_flux(d) == pytest.approx(ref, rel=2e-5)
 
 
 def test_type_b_resampling_is_exact_at_coinciding_nodes_and_keeps_flux():
@@ -438,7 +439,7 @@ def test_type_b_to_ldt_warns_with_the_grid():
     back = parse(format_ldt(d, report=rep), format="ldt")
     assert any("resampled" in x for x in rep.warnings)
     assert back.meta.isym == 2  # lateral symmetry of B = bilateral about C0-C180
-    assert model_flux_lm(back) == pytest.approx(model_flux_lm(d), rel=1e-3)
+    assert luminous_flux(back) == pytest.approx(luminous_flux(d), rel=1e-3)
 
 
 def test_detect_symmetry_and_planes():

@@ -19,7 +19,7 @@ Intensities: an EULUMDAT source keeps its cd/klm values, lamp sets and CFLI
 unchanged (a round trip is exact). Otherwise cd/klm = cd x 1000 / lamp flux:
 relative IES photometry has lamp set 1 = lamps x lumens per lamp; absolute
 IES photometry (lumens = -1) gets a negative lamp count and 26c = the
-luminaire flux integrated from the model (:func:`luxkit.resample.model_flux_lm`),
+luminaire flux integrated from the model (:func:`luxkit.photometry.luminous_flux`),
 LORL 100 %. LORL and DFF of an IES source are integrated from the model too
 (or taken from ``[_LORL]``/``[_DFF]`` written by luxkit's IES writer).
 
@@ -128,8 +128,8 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
     """
     report = report if report is not None else WarningReport()
     meta = dist.meta
-    from ..resample import (detect_symmetry, model_flux_lm, planes, resample_to_c,
-                            symmetry_deviation)
+    from ..photometry import luminous_flux, output_ratios
+    from ..resample import detect_symmetry, planes, resample_to_c, symmetry_deviation
 
     # -- photometric type and tilt ---------------------------------------------
     if meta.tilt is not None or (meta.tilt_spec or "NONE").upper() not in ("NONE", ""):
@@ -220,7 +220,7 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
             report.note(f"absolute photometry: lamp count {count}, 26c = luminaire flux "
                         f"{set1_flux:.6g} lm from [{LDT_KEYWORDS['flux']}]")
         else:
-            set1_flux = clean_number(model_flux_lm(dist))
+            set1_flux = clean_number(luminous_flux(dist))
             if set1_flux <= 0:
                 raise InputError("cannot write absolute photometry that emits no flux as "
                                  "EULUMDAT (its intensities are relative to the flux)")
@@ -254,8 +254,8 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
     if meta.format == "ldt" and meta.lorl_pct is not None:
         lorl, dff = meta.lorl_pct, meta.dff_pct if meta.dff_pct is not None else 0.0
     else:
-        flux = model_flux_lm(dist)
-        down = model_flux_lm(dist, gamma_range_deg=(0.0, 90.0))
+        flux = luminous_flux(dist)
+        down = output_ratios(dist).dff * flux
         lorl = _kw_number(kw, "lorl")
         dff = _kw_number(kw, "dff")
         if lorl is None:
