@@ -482,7 +482,7 @@ def test_fuzzed_corpus_files_raise_only_parse_errors():
 
 
 def test_hypothesis_random_text_raises_only_parse_errors():
-    hypothesis = pytest.importorskip("hypothesis")
+    pytest.importorskip("hypothesis")
     from hypothesis import given, settings
     from hypothesis import strategies as st
 
