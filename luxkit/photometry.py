@@ -689,67 +689,46 @@ def _first_below(prof: np.ndarray, start, thr):
     prof (n, m); start an int (every row) or (n,) int; thr a float or (n,).
     Returns ``(k_up, has_up, k_dn, has_dn)``: the first column > start and the
     last column < start where ``prof < thr`` (NaN never counts as below), and
-    whether there is one. One comparison over all rows, masked to each side of
-    the starts, and a first-True search (``argmax`` of a boolean array, which
-    stops at the first True) per side; only the columns some row searches take
-    part (above the lowest start, below the highest).
+    whether there is one (where there is none the index is meaningless). A
+    compiled loop walks outwards from each start and stops at the first hit:
+    one pass over only the samples inside the beam.
     """
     n, m = prof.shape
-    rows = np.arange(n)
-    thr_col = thr[:, None] if np.ndim(thr) else thr
-    none = np.zeros(n, dtype=np.intp), np.zeros(n, dtype=bool)
-    ku, has_up = kd, has_dn = none
-    if np.ndim(start) == 0:
-        s = int(start)
-        below = prof < thr_col
-        if s + 1 < m:  # towards +theta: columns s+1 .. m-1
-            up = below[:, s + 1:]
-            ku = up.argmax(axis=1)
-            has_up = up[rows, ku]
-            ku = ku + (s + 1)
-        if s > 0:  # towards -theta: columns s-1 .. 0, walked outwards
-            dn = below[:, s - 1::-1]
-            kd = dn.argmax(axis=1)
-            has_dn = dn[rows, kd]
-            kd = (s - 1) - kd
-        return ku, has_up, kd, has_dn
-    s = np.asarray(start, dtype=np.intp)
-    after, before = _side_masks(m, s)
-    below = prof < thr_col
-    lo, hi = int(s.min()) + 1, int(s.max())
-    if lo < m:
-        up = below[:, lo:] & after[:, lo:]
-        ku = up.argmax(axis=1)
-        has_up = up[rows, ku]
-        ku = ku + lo
-    if hi > 0:
-        dn = (below[:, :hi] & before[:, :hi])[:, ::-1]  # walked outwards from hi - 1
-        kd = dn.argmax(axis=1)
-        has_dn = dn[rows, kd]
-        kd = (hi - 1) - kd
+    starts = np.broadcast_to(np.asarray(start, dtype=np.intp), (n,))
+    thrs = np.broadcast_to(np.asarray(thr, dtype=np.float64), (n,))
+    ku = np.zeros(n, dtype=np.intp)
+    kd = np.zeros(n, dtype=np.intp)
+    has_up = np.zeros(n, dtype=np.bool_)
+    has_dn = np.zeros(n, dtype=np.bool_)
+    _crossing_kernel()(np.ascontiguousarray(prof, dtype=np.float64),
+                       np.ascontiguousarray(starts), np.ascontiguousarray(thrs),
+                       ku, has_up, kd, has_dn)
     return ku, has_up, kd, has_dn
 
 
-def _side_masks(m: int, s: np.ndarray):
-    """Boolean (n, m) masks: column > s, and column < s."""
-    if m <= _SIDE_TABLE_MAX:
-        after_tab, before_tab = _side_tables(m)
-        return after_tab[s], before_tab[s]
-    col = np.arange(m)
-    return col[None, :] > s[:, None], col[None, :] < s[:, None]
+def _walk_outwards(prof, starts, thrs, ku, has_up, kd, has_dn):  # pragma: no cover (numba)
+    n, m = prof.shape
+    for i in range(n):
+        s = starts[i]
+        t = thrs[i]
+        for k in range(s + 1, m):
+            if prof[i, k] < t:
+                ku[i] = k
+                has_up[i] = True
+                break
+        for k in range(s - 1, -1, -1):
+            if prof[i, k] < t:
+                kd[i] = k
+                has_dn[i] = True
+                break
 
 
-_SIDE_TABLE_MAX = 1024
+@lru_cache(maxsize=1)
+def _crossing_kernel():
+    """The crossing search compiled by numba (once; cached on disk)."""
+    import numba
 
-
-@lru_cache(maxsize=8)
-def _side_tables(m: int):
-    col = np.arange(m)
-    after = col[None, :] > col[:, None]
-    before = col[None, :] < col[:, None]
-    after.setflags(write=False)
-    before.setflags(write=False)
-    return after, before
+    return numba.njit(cache=True)(_walk_outwards)
 
 
 def _crossing_width(theta, prof, row, thr, ku, has_up, kd, has_dn) -> np.ndarray:
