@@ -37,6 +37,7 @@ from .photometry import (
     _exact_down_up,
     _grid_cache,
     _model_c_product,
+    _operating_lamp_flux,
     _ratios,
     _rows_from,
     _rows_index,
@@ -279,8 +280,10 @@ def cutoff_class(dist, *, flux_lm: float | None = None) -> str:
 
     The limits are the maximum cd per 1000 **lamp** lumens at or above 90 and
     at or above 80 degrees from nadir, at every lateral angle (standards.md
-    4.6). For absolute photometry the luminaire flux stands in for the lamp
-    flux (LOR taken as 1). Exact on the model for type C; types A/B are sampled
+    4.6), the lamp lumens being those under the same operating factors as the
+    candela (rated x ballast factor), so the class does not change with
+    ``with_ballast``. For absolute photometry the luminaire flux stands in for
+    the lamp flux (LOR taken as 1). Exact on the model for type C; types A/B are sampled
     every 0.5 deg in C and 0.25 deg in gamma.
 
     Parameters
@@ -297,7 +300,8 @@ def cutoff_class(dist, *, flux_lm: float | None = None) -> str:
     'full cutoff'
     """
     _check_dist(dist)
-    lamp = dist.lamp_flux_lm
+    # cd per 1000 lamp lumens under the same operating factors as the candela
+    lamp = _operating_lamp_flux(dist)
     if lamp is None or not lamp > 0:
         lamp = luminous_flux(dist) if flux_lm is None else float(flux_lm)
     if not lamp > 0:
@@ -435,7 +439,9 @@ def projected_area_m2(dist, c_deg, gamma_deg) -> np.ndarray:
     IES shapes follow Radiance's box/cylinder projections (standards.md 4.8):
     a box projects as ``l w |dz| + w h |dx| + l h |dy|``. EULUMDAT luminous
     areas with per-side heights add each side face (C0 face along +x, of
-    width the dimension along y) only towards the directions it faces.
+    width the dimension along y) only towards the directions it faces; a
+    round luminous area (width 0) with side heights is a vertical cylinder
+    wall, ``D h sin(gamma)`` for equal heights (standards.md 4.8).
 
     Examples
     --------
@@ -461,8 +467,18 @@ def projected_area_m2(dist, c_deg, gamma_deg) -> np.ndarray:
         base = (np.pi / 4.0 * l * ww if round_ else l * ww) * dz
         sx, sy = d[..., 0], d[..., 1]
         h0, h90, h180, h270 = (float(x) for x in heights)
-        sides = (ww * (h0 * np.maximum(sx, 0) + h180 * np.maximum(-sx, 0))
-                 + l * (h90 * np.maximum(sy, 0) + h270 * np.maximum(-sy, 0)))
+        if round_:
+            # a (elliptic) cylinder wall: width 2 sqrt((a sy)^2 + (b sx)^2) / sin(g)
+            # times sin(g); the side heights are blended by the direction's share
+            # cos^2 C / sin^2 C of each side (exact for equal heights)
+            rho2 = sx * sx + sy * sy
+            safe = np.where(rho2 > 0, rho2, 1.0)
+            h_eff = (h0 * np.maximum(sx, 0) ** 2 + h180 * np.maximum(-sx, 0) ** 2
+                     + h90 * np.maximum(sy, 0) ** 2 + h270 * np.maximum(-sy, 0) ** 2) / safe
+            sides = h_eff * _ellipse_width(l / 2.0, ww / 2.0, sx, sy)
+        else:
+            sides = (ww * (h0 * np.maximum(sx, 0) + h180 * np.maximum(-sx, 0))
+                     + l * (h90 * np.maximum(sy, 0) + h270 * np.maximum(-sy, 0)))
         return base + sides
     a, b, c = l / 2.0, w / 2.0, h / 2.0
     if shape == "point":

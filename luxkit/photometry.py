@@ -40,8 +40,13 @@ Scaling (standards.md 1.11, 2.4 and 7 items 4-5)
       :func:`tilted` (the TILT factor at an installed tilt) set ``scale``.
 
     Relative photometry (a rated lamp flux ``dist.lamp_flux_lm``) gives LOR =
-    flux / lamp flux; absolute photometry (``dist.is_absolute``) has no LOR
-    (None). Efficacy is the integrated (operating) flux over input watts.
+    flux / (lamp flux x ``operating_factor``): the ballast factor scales the
+    lamps and the luminaire alike, so LOR (and cd per 1000 lamp lumens) is the
+    same with or without it. A lumen override and a tilt factor change the
+    lamps' flux with the candela (LOR kept; ``rescale(..., keep_lor=False)``
+    instead keeps the lamps). Absolute photometry (``dist.is_absolute``) has no
+    LOR (None). Efficacy is the integrated (operating) flux over the input
+    watts, which are the luminaire's as operated.
 
 References
 ----------
@@ -598,7 +603,9 @@ class OutputRatios:
     ----------
     lor, dlor, ulor : float or None
         Luminaire flux, downward flux (gamma < 90) and upward flux over the
-        rated lamp flux; None for absolute photometry.
+        lamp flux under the same operating factors (rated lamp flux x ballast
+        factor [x ballast-lamp factor]), so they do not change with
+        ``with_ballast``; None for absolute photometry.
     dff : float or None
         Downward flux fraction, downward flux / luminaire flux (None if no flux).
     flux_lm, down_lm, up_lm : float
@@ -636,13 +643,28 @@ def output_ratios(dist) -> OutputRatios:
     return _ratios(dist, down, up)
 
 
+def _operating_lamp_flux(dist) -> float | None:
+    """The lamps' flux under the operating factors (rated flux x BF [x BLPF]), or None.
+
+    The ballast factor (and the 1986/1991 ballast-lamp factor) scale the lamps'
+    output and with it the luminaire's: output ratios and cd per 1000 lamp lumens
+    compare the two under the same operating conditions, so they do not depend on
+    whether ``dist.with_ballast`` applies the factors.
+    """
+    lamp = dist.lamp_flux_lm
+    if lamp is None or not lamp > 0:
+        return None
+    return float(lamp) * float(dist.operating_factor)
+
+
 def _ratios(dist, down: float, up: float) -> OutputRatios:
     total = down + up
-    lamp = dist.lamp_flux_lm
+    lamp = _operating_lamp_flux(dist)
     dff = down / total if total > 0 else None
     if lamp is None or not lamp > 0:
         return OutputRatios(None, None, None, dff, total, down, up, None)
-    return OutputRatios(total / lamp, down / lamp, up / lamp, dff, total, down, up, float(lamp))
+    return OutputRatios(total / lamp, down / lamp, up / lamp, dff, total, down, up,
+                        float(dist.lamp_flux_lm))
 
 
 # ---------------------------------------------------------------------------
@@ -956,6 +978,12 @@ def efficacy_lm_per_w(dist, *, flux_lm: float | None = None) -> float | None:
     The watts are the IES line-11 input watts, or EULUMDAT lamp set 1's
     wattage including ballast. None when the file gives no power.
 
+    The flux is the luminaire's as operated: for relative photometry the
+    integral equals rated lamp lumens x LOR x ballast factor (standards.md 4.11
+    with the ballast factor that the line-11 watts go with);
+    ``efficacy_lm_per_w(dist.with_ballast(False))`` leaves the ballast factor
+    out. EULUMDAT uses the integrated flux, not the declared LORL.
+
     Examples
     --------
     >>> from luxkit.distribution import Distribution, Metadata
@@ -983,18 +1011,25 @@ def _positive(x, what: str) -> float:
 
 
 def rescale(dist, *, luminaire_flux_lm: float | None = None,
-            lamp_flux_lm: float | None = None):
+            lamp_flux_lm: float | None = None, keep_lor: bool = True):
     """The distribution scaled to a given luminaire flux or lamp flux (a lumen override).
 
     Parameters
     ----------
     dist : Distribution
     luminaire_flux_lm : float, optional
-        Scale every intensity so the integrated flux equals this (any photometry).
+        Scale every intensity so the integrated (operating) flux equals this
+        (any photometry). For relative photometry the rated lamp flux scales
+        with it, so LOR is unchanged (the same optics with brighter or dimmer
+        lamps), unless ``keep_lor=False``.
     lamp_flux_lm : float, optional
         Relative photometry only: use lamps of this total rated flux instead.
         Intensities scale by ``lamp_flux_lm / dist.lamp_flux_lm`` and the rated
         flux of lamp set 1 becomes ``lamp_flux_lm``, so LOR is unchanged.
+    keep_lor : bool
+        With ``luminaire_flux_lm`` on relative photometry: False keeps the rated
+        lamp flux, so LOR becomes the new flux over it (a correction of the
+        luminaire's output with the same lamps).
 
     Returns
     -------
@@ -1017,20 +1052,30 @@ def rescale(dist, *, luminaire_flux_lm: float | None = None,
         now = luminous_flux(dist)
         if not now > 0:
             raise InputError("cannot rescale a distribution that emits no light")
-        return dist.with_scale(dist.scale * target / now)
+        ratio = target / now
+        if keep_lor and not dist.is_absolute:
+            return _scaled_with_lamps(dist, ratio)
+        return dist.with_scale(dist.scale * ratio)
     target = _positive(lamp_flux_lm, "lamp_flux_lm")
     rated = dist.lamp_flux_lm
     if rated is None or not rated > 0:
         raise InputError("lamp_flux_lm needs relative photometry (a rated lamp flux); this "
                          "distribution is absolute: use luminaire_flux_lm")
-    ratio = target / rated
+    return _scaled_with_lamps(dist, target / rated)
+
+
+def _scaled_with_lamps(dist, ratio: float):
+    """Candela and the rated flux of lamp set 1 both times ``ratio`` (LOR unchanged)."""
+    dist.with_scale(dist.scale * ratio)  # validates the factor
+    rated = dist.lamp_flux_lm
+    if rated is None or not rated > 0 or not ratio > 0:
+        return dist.with_scale(dist.scale * ratio)
     meta = replace(dist.meta)
     lamps = list(meta.lamps)
-    lamps[0] = replace(lamps[0], flux_lm=target)
+    lamps[0] = replace(lamps[0], flux_lm=rated * ratio)
     meta.lamps = lamps
     if meta.lumens_per_lamp is not None and meta.lumens_per_lamp > 0:
         meta.lumens_per_lamp = meta.lumens_per_lamp * ratio
-    dist.with_scale(dist.scale * ratio)  # validates the factor
     return dist._derived(scale=dist.scale * ratio, meta=meta)
 
 
@@ -1038,9 +1083,12 @@ def tilted(dist, tilt_deg: float):
     """The distribution with the LM-63 TILT factor at an installed tilt applied.
 
     The factor (``dist.meta.tilt.factor(tilt_deg)``, linear in the tilt table)
-    multiplies ``scale``. A distribution without tilt data is returned
-    unchanged. Apply it once: the tilt angle is the luminaire's installed
-    tilt as LM-63's lamp-to-luminaire geometry defines it.
+    multiplies ``scale``. It is the lamps' output at that burning position, so
+    for relative photometry the rated lamp flux takes the same factor and LOR
+    is unchanged. A distribution without tilt data is returned unchanged.
+    Apply it once: the tilt angle is the luminaire's installed tilt as LM-63's
+    lamp-to-luminaire geometry (``dist.meta.tilt.geometry``) defines it
+    (standards.md 1.3); luxkit does not derive it from an aiming rotation.
 
     Examples
     --------
@@ -1062,7 +1110,7 @@ def tilted(dist, tilt_deg: float):
     tilt = dist.meta.tilt
     if tilt is None:
         return dist
-    return dist.with_scale(dist.scale * float(tilt.factor(t)))
+    return _scaled_with_lamps(dist, float(tilt.factor(t)))
 
 
 # ---------------------------------------------------------------------------

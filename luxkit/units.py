@@ -323,6 +323,7 @@ def unit(text: str | Unit) -> Unit:
     """
     if isinstance(text, Unit):
         return text
+    _reject_mega(text)
     symbol = _LOOKUP.get(_normalise(text))
     if symbol is None:
         hint = _suggest(text, _LOOKUP, _SHOWN) or " (luxkit units --list shows the known units)"
@@ -332,6 +333,20 @@ def unit(text: str | Unit) -> Unit:
 
 #: Alias of :func:`unit`.
 parse_unit = unit
+
+# a capital M before a unit symbol is the prefix mega: case-insensitive matching would
+# read it as milli (mW, mlm, mcd, mJ, mL, mlx), off by 1e9
+_MEGA = re.compile(r"(?<![A-Za-z])M(?i:cd|lm|lx|l|w|j)(?![A-Za-z])")
+
+
+def _reject_mega(text) -> None:
+    s = str(text).translate(_SUPERSCRIPTS)
+    m = _MEGA.search(s)
+    if m:
+        token = m.group(0)
+        raise UnitError(f"unknown unit {str(text).strip()!r}: {token!r} has the prefix M "
+                        f"(mega, 1e6), and luxkit has no mega units; for milli (1e-3) write "
+                        f"{'m' + token[1:]!r}")
 
 _NUMBER = re.compile(r"^\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*$")
 

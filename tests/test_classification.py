@@ -346,3 +346,59 @@ def test_projected_area_broadcasts_and_bad_arguments_are_input_errors():
         bug_rating(d, forward_c_deg="north")
     with pytest.raises(InputError, match="gamma_deg"):
         luminance_table(d, gamma_deg=[45.0, float("nan")])
+
+
+# ---------------------------------------------------------------------------
+# audit additions
+# ---------------------------------------------------------------------------
+
+def test_cutoff_is_per_operating_lamp_lumens_under_a_ballast_factor():
+    # 120 cd/klm at 80 deg at test conditions (semi-cutoff). A ballast factor of 0.5
+    # halves candela and lamp lumens alike: cd per 1000 lamp lumens, hence the
+    # class, do not change
+    g = np.array([0.0, 80.0, 90.0])
+    vals = [[1000.0, 120.0, 0.0]]
+    meta = rel_meta(1000.0, ballast_factor=0.5)
+    d = Distribution(photometric_type="C", symmetry="rotational", h_stored_deg=np.array([0.0]),
+                     v_stored_deg=g, values_stored=np.array(vals), operating_factor=0.5,
+                     meta=meta)
+    assert cutoff_class(d) == "semi-cutoff"
+    assert cutoff_class(d.with_ballast(False)) == "semi-cutoff"
+
+
+def test_projected_area_of_a_round_ldt_luminous_area_with_side_heights():
+    # a circular luminous area of 200 mm with 50 mm luminous sides all round is a
+    # vertical cylinder: A_p = (pi/4) D^2 |cos g| + D h sin g, the same for every C
+    text_lines = ["t", "1", "1", "4", "90", "19", "5", "r", "n", "no", "f", "d",
+                  "300", "0", "100", "200", "0", "50", "50", "50", "50", "100", "100", "1",
+                  "0", "1", "1", "LED", "1000", "3000K", "80", "10"]
+    text_lines += ["0.5"] * 10 + ["0", "90", "180", "270"]
+    text_lines += [str(5 * k) for k in range(19)] + ["500"] * 19
+    d = luxkit.parse("\n".join(text_lines) + "\n", format="ldt")
+    for c in (0.0, 30.0, 45.0, 90.0, 135.0, 250.0):
+        for g in (0.0, 40.0, 75.0, 90.0):
+            expected = (math.pi / 4 * 0.2 ** 2 * abs(math.cos(g * RAD))
+                        + 0.2 * 0.05 * math.sin(g * RAD))
+            assert float(projected_area_m2(d, c, g)) == pytest.approx(expected, abs=1e-12), (c, g)
+
+
+def test_bug_of_relative_and_absolute_photometry_agree_in_lumens():
+    # the same real candela, once relative to 2 x 3000 lm lamps (IES values are candela
+    # either way; EULUMDAT cd/klm x 6 klm), once absolute: the zone lumens are equal
+    g = np.arange(0.0, 180.1, 5.0)
+    cd = np.where(g < 90.0, 800.0 * np.cos(np.radians(g)), 20.0)  # 20 cd from 90 up
+
+    def ies(lumens_per_lamp, n):
+        lines = ["IESNA:LM-63-2002", "[TEST] t", "TILT=NONE",
+                 f"{n} {lumens_per_lamp} 1 {len(g)} 1 1 2 0 0 0", "1 1 50",
+                 " ".join(map(repr, g.tolist())), "0", " ".join(map(repr, cd.tolist()))]
+        return luxkit.parse("\r\n".join(lines), format="ies")
+
+    rel, absolute = ies(3000, 2), ies(-1, 1)
+    assert not rel.is_absolute and absolute.is_absolute
+    zr, za = bug_rating(rel).zone_lumens, bug_rating(absolute).zone_lumens
+    for zone in zr:
+        assert zr[zone] == pytest.approx(za[zone], rel=1e-12, abs=1e-9), zone
+    # UL: 20 cd over 90..100: 2 pi 20 (cos 90 - cos 100)
+    assert zr["UL"] == pytest.approx(2 * math.pi * 20 * math.cos(80 * RAD), rel=1e-9)
+    assert str(bug_rating(rel)) == str(bug_rating(absolute))

@@ -1012,3 +1012,64 @@ def test_corpus_ldt_lor_agrees_with_declared_lorl(path):
         pytest.xfail(LOR_OUTLIERS[path.name])
     lor = output_ratios(d).lor
     assert lor == pytest.approx(lorl / 100.0, rel=0.02)
+
+
+# ---------------------------------------------------------------------------
+# audit: output ratios under the operating factors, lumen overrides, tilt
+# ---------------------------------------------------------------------------
+
+def test_lor_does_not_depend_on_the_ballast_factor():
+    # 10 cd isotropic = 40 pi lm at test conditions from 2 x 500 lm lamps: LOR = 0.04 pi.
+    # A ballast factor of 0.5 halves the lamps' output and the luminaire's alike
+    # (standards.md 1.11, 4.2): the operating flux halves, LOR does not.
+    text = ies_text([0.0], ISO_G, [[10.0] * 3], lumens_per_lamp=500.0, n_lamps=2,
+                    ballast=0.5, watts=20.0)
+    d = parse(text, "ies")
+    r = output_ratios(d)
+    assert r.flux_lm == pytest.approx(20 * math.pi, rel=1e-12)  # operating flux
+    assert r.lor == pytest.approx(40 * math.pi / 1000.0, rel=1e-12)
+    assert r.dlor == pytest.approx(20 * math.pi / 1000.0, rel=1e-12)
+    assert output_ratios(d.with_ballast(False)).lor == pytest.approx(r.lor, rel=1e-12)
+    s = summary(d)
+    assert s["lor"] == pytest.approx(r.lor, rel=1e-12)
+    assert s["cie_flux_code"].split()[4] == str(round(100 * 40 * math.pi / 1000.0))
+    # efficacy: the operating luminaire flux over the luminaire's input watts
+    assert efficacy_lm_per_w(d) == pytest.approx(20 * math.pi / 20.0, rel=1e-12)
+    # 1991: the ballast-lamp factor is an operating factor too
+    old = parse(ies_text([0.0], ISO_G, [[10.0] * 3], lumens_per_lamp=1000.0, ballast=0.9,
+                         second=0.8, version="IESNA91"), "ies")
+    assert output_ratios(old).lor == pytest.approx(40 * math.pi / 1000.0, rel=1e-12)
+
+
+def test_luminaire_flux_override_of_relative_photometry_keeps_lor():
+    # the same optics with brighter lamps: LOR stays, the rated lamp flux follows
+    text = ies_text([0.0], ISO_G, [[10.0] * 3], lumens_per_lamp=1000.0)
+    d = parse(text, "ies")
+    lor = 40 * math.pi / 1000.0
+    big = rescale(d, luminaire_flux_lm=5000.0)
+    assert luminous_flux(big) == pytest.approx(5000.0, rel=1e-12)
+    assert output_ratios(big).lor == pytest.approx(lor, rel=1e-12)
+    assert big.lamp_flux_lm == pytest.approx(5000.0 / lor, rel=1e-12)
+    # keep_lor=False: the same lamps, a different luminaire flux (LOR follows the flux)
+    same = rescale(d, luminaire_flux_lm=500.0, keep_lor=False)
+    assert same.lamp_flux_lm == pytest.approx(1000.0)
+    assert output_ratios(same).lor == pytest.approx(0.5, rel=1e-12)
+    # LDT: the same, through the lamp set of line 26
+    g = np.arange(0.0, 180.1, 10.0)
+    ldt = parse(ldt_text(1, np.arange(0.0, 360.0, 15.0), g,
+                         lambda c, gg: np.full(len(gg), 50.0), lamp_flux_lm=2000.0), "ldt")
+    lor_ldt = 4 * math.pi * 100.0 / 2000.0  # 50 cd/klm x 2 klm = 100 cd
+    r = rescale(ldt, luminaire_flux_lm=1000.0)
+    assert luminous_flux(r) == pytest.approx(1000.0, rel=1e-9)
+    assert output_ratios(r).lor == pytest.approx(lor_ldt, rel=1e-9)
+
+
+def test_tilt_factor_keeps_lor_of_relative_photometry():
+    # the TILT factor is the lamp's output at its burning position: the luminaire
+    # flux follows it, its output ratio does not
+    block = ["1", "2", "0 90", "1.0 0.6"]
+    d = parse(ies_text([0.0], ISO_G, [[10.0] * 3], lumens_per_lamp=1000.0, tilt="INCLUDE",
+                       tilt_block=block), "ies")
+    t = tilted(d, 45.0)
+    assert luminous_flux(t) == pytest.approx(40 * math.pi * 0.8, rel=1e-12)
+    assert output_ratios(t).lor == pytest.approx(40 * math.pi / 1000.0, rel=1e-12)

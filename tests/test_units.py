@@ -583,3 +583,25 @@ def test_docstring_examples_run():
         result = doctest.testmod(module)
         assert result.attempted > 5
         assert result.failed == 0
+
+
+# ---------------------------------------------------------------------------
+# audit additions
+# ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("text", ["MW", "Mlm", "Mcd", "MJ", "ML", "Mlx", "MW/m2", "MW/sr",
+                                  "MJ/cm2", "MLM", "MW/(sr m2)"])
+def test_mega_prefix_is_not_read_as_milli(text):
+    # spellings are case-insensitive, but M (mega, 1e6) and m (milli, 1e-3) differ by
+    # 1e9: a capital M must never silently become a milli unit
+    with pytest.raises(UnitError, match="mega"):
+        U.unit(text)
+    with pytest.raises(UnitError, match="mega"):
+        U.convert(1.0, text, "W" if "W" in text.upper() else "lm")
+
+
+@pytest.mark.parametrize("text, symbol", [("mW", "mW"), ("mW/m2", "mW/m2"), ("mL", "mL"),
+                                          ("MILLILUX", "mlx"), ("Millilambert", "mL"),
+                                          ("mlm", "mlm"), ("W/M2", "W/m2"), ("KLM", "klm")])
+def test_milli_and_capitalised_names_still_parse(text, symbol):
+    assert U.unit(text).symbol == symbol
