@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import csv
 import io
-import os
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -149,6 +148,10 @@ def illuminance_command(
     from luxkit.surfaces import write_surfaces
 
     sc = load_scene(scene)
+    inputs = [scene, *sc.files]  # the scene, its meshes and luminaire files
+    for path in (csv_out, out):
+        if path is not None:
+            refuse_overwrite(path, inputs)  # before the (possibly long) computation
     total = sc.n_points * len(sc.luminaires)
     with _Progress(total, enabled=True) as bar:
         result = sc.compute(shadows=not no_shadows, progress=bar)
@@ -160,10 +163,9 @@ def illuminance_command(
             name = s.name.replace('"', "'")
             for (x, y, z), (a, b, c), e in zip(p, n, lux * factor):
                 lines.append(f'{x:.9g},{y:.9g},{z:.9g},{a:.9g},{b:.9g},{c:.9g},{e:.9g},"{name}"')
-        _write_text_atomic(csv_out, "\n".join(lines) + "\n", [scene])
+        _write_text_atomic(csv_out, "\n".join(lines) + "\n", inputs)
     if out is not None:
-        if out.exists() and os.path.samefile(out, scene):
-            raise InputError(f"{out}: refusing to overwrite an input file")
+        refuse_overwrite(out, inputs)
         write_surfaces(out, [s.surface for s in result.surfaces],
                        [lux * factor for lux in result.lux], unit=unit)
     rows = []

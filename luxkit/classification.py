@@ -37,7 +37,7 @@ from .photometry import (
     _exact_down_up,
     _grid_cache,
     _model_c_product,
-    _operating_lamp_flux,
+    operating_lamp_flux_lm,
     _ratios,
     _rows_from,
     _rows_index,
@@ -301,7 +301,7 @@ def cutoff_class(dist, *, flux_lm: float | None = None) -> str:
     """
     _check_dist(dist)
     # cd per 1000 lamp lumens under the same operating factors as the candela
-    lamp = _operating_lamp_flux(dist)
+    lamp = operating_lamp_flux_lm(dist)
     if lamp is None or not lamp > 0:
         lamp = luminous_flux(dist) if flux_lm is None else float(flux_lm)
     if not lamp > 0:

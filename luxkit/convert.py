@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import glob as _glob
 import os
+import re
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -244,10 +245,17 @@ def _verify(dist: Distribution, data: bytes, fmt: str, report: ConversionReport)
     from .photometry import luminous_flux
 
     text, enc = decode(data)
+    if fmt == "ies":
+        # the writer keeps a TILT=<file> reference only when the source's tilt file was not
+        # read (lenient mode): there is no tilt data to compare, and the file need not be
+        # next to the output, so check the rest of the file without it
+        text = re.sub(r"(?im)^([ \t]*TILT[ \t]*=)(?![ \t]*(?:NONE|INCLUDE)[ \t\r]*$)[^\r\n]*",
+                      r"\1NONE", text, count=1)
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            back = parse(text, format=fmt, source=report.target, strict=True, encoding=enc)
+            back = parse(text, format=fmt, source=report.target, strict=True, encoding=enc,
+                         base_dir=Path(report.target).parent)
     except LuxkitError as exc:  # a writer bug: never write such a file
         raise LuxkitError(f"{report.target}: not written, the output does not read back: "
                           f"{str(exc).splitlines()[0]}") from None

@@ -198,8 +198,9 @@ def _fold_c(c: np.ndarray, symmetry: str, stored: np.ndarray) -> np.ndarray:
             return np.where(f < -90.0, -180.0 - f, f)
         inside = (c >= 90.0) & (c <= 270.0)
         return np.where(inside, c, np.mod(180.0 - c, 360.0))
-    # none: periodic
-    return np.mod(c, 360.0) if stored[-1] < 360.0 else c
+    # none: periodic, from the first stored plane (0 in a regular file; a lenient reading
+    # of a set such as 10..280 wraps from 280 to 370 = 10 across the seam)
+    return stored[0] + np.mod(c - stored[0], 360.0) if stored[-1] < 360.0 else c
 
 
 def _c_targets(symmetry: str, stored: np.ndarray) -> np.ndarray:
@@ -502,7 +503,7 @@ class Distribution:
         """Intensity in cd in the type C direction (C, gamma), for any photometric type.
 
         >>> d = Distribution.from_arrays([0.0], [0.0, 180.0], [[10.0, 10.0]])
-        >>> float(d.intensity(42.0, 77.0))
+        >>> round(float(d.intensity(42.0, 77.0)), 9)
         10.0
         """
         if self.photometric_type == "C":

@@ -103,10 +103,10 @@ def _stack(x, y, z):
 def direction_from_c_gamma(c_deg, gamma_deg) -> np.ndarray:
     """Unit vectors (..., 3) in the luminaire frame for type C angles in degrees.
 
-    >>> direction_from_c_gamma(90.0, 90.0).round(12)
-    array([0., 1., 0.])
-    >>> direction_from_c_gamma(0.0, 0.0).round(12)
-    array([ 0.,  0., -1.])
+    >>> (direction_from_c_gamma(90.0, 90.0).round(12) + 0.0).tolist()
+    [0.0, 1.0, 0.0]
+    >>> (direction_from_c_gamma(0.0, 0.0).round(12) + 0.0).tolist()
+    [0.0, 0.0, -1.0]
     """
     c = np.radians(np.asarray(c_deg, dtype=float))
     g = np.radians(np.asarray(gamma_deg, dtype=float))
@@ -133,10 +133,10 @@ def c_gamma_from_direction(d) -> tuple[np.ndarray, np.ndarray]:
 def direction_from_type_b(h_deg, v_deg) -> np.ndarray:
     """Unit vectors (..., 3) for type B angles (polar axis x), degrees.
 
-    >>> direction_from_type_b(0.0, 90.0).round(12)
-    array([1., 0., 0.])
-    >>> direction_from_type_b(90.0, 0.0).round(12)
-    array([0., 1., 0.])
+    >>> (direction_from_type_b(0.0, 90.0).round(12) + 0.0).tolist()
+    [1.0, 0.0, 0.0]
+    >>> (direction_from_type_b(90.0, 0.0).round(12) + 0.0).tolist()
+    [0.0, 1.0, 0.0]
     """
     h = np.radians(np.asarray(h_deg, dtype=float))
     v = np.radians(np.asarray(v_deg, dtype=float))
@@ -156,10 +156,10 @@ def type_b_from_direction(d) -> tuple[np.ndarray, np.ndarray]:
 def direction_from_type_a(h_deg, v_deg) -> np.ndarray:
     """Unit vectors (..., 3) for type A angles (polar axis z, zero along +x), degrees.
 
-    >>> direction_from_type_a(0.0, 0.0).round(12)
-    array([1., 0., 0.])
-    >>> direction_from_type_a(0.0, -90.0).round(12)
-    array([ 0.,  0., -1.])
+    >>> (direction_from_type_a(0.0, 0.0).round(12) + 0.0).tolist()
+    [1.0, 0.0, 0.0]
+    >>> (direction_from_type_a(0.0, -90.0).round(12) + 0.0).tolist()
+    [0.0, 0.0, -1.0]
     """
     h = np.radians(np.asarray(h_deg, dtype=float))
     v = np.radians(np.asarray(v_deg, dtype=float))
@@ -228,9 +228,9 @@ def aim_rotation(aim_direction, spin_deg: float = 0.0, photometric_type: str = "
 
     Examples
     --------
-    >>> aim_rotation([0, 0, -1]).round(12).tolist()
+    >>> (aim_rotation([0, 0, -1]).round(12) + 0.0).tolist()
     [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    >>> (aim_rotation([0, 0, -1], 90.0) @ [1, 0, 0]).round(12).tolist()
+    >>> ((aim_rotation([0, 0, -1], 90.0) @ [1, 0, 0]).round(12) + 0.0).tolist()
     [0.0, -1.0, 0.0]
     """
     a = np.asarray(aim_direction, dtype=float)

@@ -45,6 +45,11 @@ photometric axis tilts towards +x by the shortest rotation (33.69 degrees about
 plane with C0 on the far side of the target, and C90 stays on +y. Aiming straight up is the half
 turn about world x (C0 stays on +x, C90 goes to -y).
 
+A file with LM-63 TILT data gets the factor of its installed tilt, the angle of
+the aim from straight down: a floodlight aimed at 45 degrees below the
+horizontal has ``tilt_deg = 45`` and every intensity is multiplied by
+``dist.meta.tilt.factor(45)`` (see :attr:`Luminaire.tilt_factor`).
+
 References
 ----------
 IES LM-72 (aiming), CIE 140 / EN 13201-3 (cylindrical and semi-cylindrical
@@ -83,6 +88,17 @@ _GEO_WEIGHTS = {0: (1.0, 0.0), 1: (0.0, 1.0 / math.pi), 2: (1.0 / math.pi, 1.0 /
 # placed luminaires
 # ---------------------------------------------------------------------------
 
+def _non_negative(value, what: str) -> float:
+    """A finite number >= 0, or InputError naming ``what``."""
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        x = math.nan
+    if isinstance(value, bool) or not math.isfinite(x) or x < 0:
+        raise InputError(f"{what} must be a finite number >= 0, found {value!r}")
+    return x
+
+
 @dataclass(frozen=True, eq=False)
 class Luminaire:
     """A distribution placed in the world.
@@ -107,11 +123,34 @@ class Luminaire:
         direction), applied after the aim; see :func:`luxkit.geometry.aim_rotation`.
     flux_lm : float, optional
         Override of the luminaire's total flux: intensities are scaled so that
-        the distribution emits ``flux_lm`` lumens in all.
+        the distribution emits ``flux_lm`` lumens in all (the luminaire flux,
+        for relative and absolute files alike; the maintenance and tilt factors
+        then multiply it).
     maintenance_factor : float
         Multiplies every intensity (0 < MF <= 1 typically).
     name : str
         A label for reports.
+
+    Attributes
+    ----------
+    rotation : (3, 3) float
+        Luminaire frame -> world.
+    tilt_deg : float
+        Installed tilt: the angle of the luminaire's vertical axis (local z)
+        from the world vertical, i.e. for types B and C the angle of the aim
+        from straight down (0 for an untilted downlight, 180 aimed straight up).
+    tilt_factor : float
+        The LM-63 TILT factor at ``tilt_deg`` (``dist.meta.tilt.factor``,
+        linear in the table, a table ending at 90 folded over 90..180), 1
+        without tilt data. The same angle is used for every lamp-to-luminaire
+        geometry: exact for geometry 1 (lamp vertical) in any aim, and for
+        geometries 2 and 3 (lamp horizontal along C0-C180 / C90-C270) when the
+        luminaire is tilted about its C0-C180 axis, the case LM-63 describes.
+        Radiance's ies2rad agrees for geometry 1; for 2 and 3 it uses other
+        angles (it reads an untilted geometry-3 luminaire at tilt 90).
+    scale : float
+        Everything that multiplies the distribution's candela: maintenance
+        factor x flux override x tilt factor.
 
     Examples
     --------
@@ -133,6 +172,8 @@ class Luminaire:
     name: str = ""
     rotation: np.ndarray = field(init=False, repr=False)
     scale: float = field(init=False, repr=False)
+    tilt_deg: float = field(init=False, repr=False)
+    tilt_factor: float = field(init=False, repr=False)
 
     def __post_init__(self):
         if not isinstance(self.dist, Distribution):
@@ -162,22 +203,25 @@ class Luminaire:
         object.__setattr__(self, "spin_deg", spin)
         rot = geometry.aim_rotation(axis, spin, self.dist.photometric_type)
         object.__setattr__(self, "rotation", rot)
-        mf = float(self.maintenance_factor)
-        if not math.isfinite(mf) or mf < 0:
-            raise InputError(f"maintenance_factor must be a finite number >= 0, found "
-                             f"{self.maintenance_factor!r}")
+        mf = _non_negative(self.maintenance_factor, "maintenance_factor")
         scale = mf
         if self.flux_lm is not None:
-            flux = float(self.flux_lm)
-            if not math.isfinite(flux) or flux < 0:
-                raise InputError(f"flux_lm must be a finite number >= 0, found {self.flux_lm!r}")
+            flux = _non_negative(self.flux_lm, "flux_lm")
             from .photometry import luminous_flux
 
             base = luminous_flux(self.dist)
             if base <= 0:
                 raise InputError("cannot override the flux of a distribution that emits nothing")
             scale *= flux / base
-        object.__setattr__(self, "scale", scale)
+        # LM-63 TILT: the factor of the installed tilt, the angle of the luminaire's
+        # vertical axis (local z) from the world vertical; for types B and C that is the
+        # angle of the aim from straight down
+        tilt_deg = math.degrees(math.acos(min(1.0, max(-1.0, float(rot[2, 2])))))
+        tilt = getattr(self.dist.meta, "tilt", None)
+        tilt_factor = 1.0 if tilt is None else float(tilt.factor(tilt_deg))
+        object.__setattr__(self, "tilt_deg", tilt_deg)
+        object.__setattr__(self, "tilt_factor", tilt_factor)
+        object.__setattr__(self, "scale", scale * tilt_factor)
 
     @property
     def aim_direction(self) -> np.ndarray:
@@ -837,15 +881,20 @@ def _shadowed(part, lit, p, q, code, lum_pos, occ: Occluder) -> np.ndarray:
     SHADOW_OFFSET_M short of the luminaire.
     """
     m = len(lit)
-    origin = np.empty((m, 3), dtype=np.float32)
-    direction = np.empty((m, 3), dtype=np.float32)
-    tmax = np.empty(m, dtype=np.float32)
-    _kernels()[2](p, q, lit, lum_pos, occ._centre, SHADOW_OFFSET_M, code == 0, origin,
+    # embree takes float32 rays relative to the meshes' centre; the numpy test works in
+    # world float64 (float32 world coordinates far from the origin, e.g. survey
+    # coordinates, would round the ray origins by more than the offset)
+    embree = occ.backend == "embree"
+    kind = np.float32 if embree else np.float64
+    centre = occ._centre if embree else np.zeros(3)
+    origin = np.empty((m, 3), dtype=kind)
+    direction = np.empty((m, 3), dtype=kind)
+    tmax = np.empty(m, dtype=kind)
+    _kernels()[2](p, q, lit, lum_pos, centre, SHADOW_OFFSET_M, code == 0, origin,
                   direction, tmax)
-    if occ.backend == "embree":
+    if embree:
         blocked = occ._blocked_embree(origin, direction, tmax)
     else:
-        blocked = occ.blocked(origin.astype(float) + occ._centre, direction.astype(float),
-                              tmax.astype(float))
+        blocked = occ.blocked(origin, direction, tmax)
     part[lit[blocked]] = 0.0
     return part

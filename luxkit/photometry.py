@@ -68,6 +68,7 @@ __all__ = [
     "BEAM_DEFINITIONS",
     "ZONE_EDGES_DEG",
     "luminous_flux",
+    "operating_lamp_flux_lm",
     "zonal_lumens",
     "OutputRatios",
     "output_ratios",
@@ -643,8 +644,8 @@ def output_ratios(dist) -> OutputRatios:
     return _ratios(dist, down, up)
 
 
-def _operating_lamp_flux(dist) -> float | None:
-    """The lamps' flux under the operating factors (rated flux x BF [x BLPF]), or None.
+def operating_lamp_flux_lm(dist) -> float | None:
+    """The lamps' flux in lm under the operating factors (rated flux x BF [x BLPF]), or None.
 
     The ballast factor (and the 1986/1991 ballast-lamp factor) scale the lamps'
     output and with it the luminaire's: output ratios and cd per 1000 lamp lumens
@@ -659,7 +660,7 @@ def _operating_lamp_flux(dist) -> float | None:
 
 def _ratios(dist, down: float, up: float) -> OutputRatios:
     total = down + up
-    lamp = _operating_lamp_flux(dist)
+    lamp = operating_lamp_flux_lm(dist)
     dff = down / total if total > 0 else None
     if lamp is None or not lamp > 0:
         return OutputRatios(None, None, None, dff, total, down, up, None)

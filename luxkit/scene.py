@@ -18,7 +18,10 @@ scene file)::
     aim = [1.0, 1.0, 0.0]               # a target point, or
     # direction = [0, 0, -1]            # the photometric axis direction
     spin_deg = 0.0                      # optional
-    flux_lm = 3000                      # optional total-flux override
+    flux_lm = 3000                      # optional total-flux override (luminaire lm)
+    maintenance_factor = 0.9            # optional: replaces the scene's factor for
+                                        # these luminaires (it is applied once, never
+                                        # multiplied by the scene's)
     array = { count = [3, 2], spacing = [2.0, 2.5] }   # optional: a grid of copies
                                         # along +x and +y (aim points move along)
 
@@ -27,6 +30,9 @@ scene file)::
     grid = { origin = [0.5, 0.5, 0.8], u = [5, 0, 0], v = [0, 4, 0], spacing = 0.25 }
     # spacing = "auto" (or omitted): EN 12464-1's spacing; optional normal = [0, 0, 1]
     mode = "planar"                     # or "cylindrical", "semicylindrical"
+    # axis = [0, 0, 1]                  # the cylinders' axis (cylindrical modes)
+    # semicylindrical: the grid's normal is the direction the half-cylinders face,
+    # e.g. normal = [-1, 0, 0]; it must not be parallel to the axis
 
     [[surface]]
     name = "desk top"
@@ -95,6 +101,9 @@ class Scene:
     surfaces: list[SceneSurface] = field(default_factory=list)
     maintenance_factor: float = 1.0
     source: str = "<scene>"
+    #: Every file the scene reads (the scene file itself, meshes, luminaire files):
+    #: outputs must not overwrite them.
+    files: list = field(default_factory=list)
 
     @property
     def n_points(self) -> int:
@@ -246,6 +255,7 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
             raise ctx.error(where, f"expected 'casts_shadows' as true or false, found "
                                    f"{_fmt(shadows)}")
         scene.meshes[name] = mesh
+        scene.files.append(base / m["file"])
         if shadows:
             scene.occluders.append(mesh)
 
@@ -267,6 +277,7 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
             except LuxkitError as exc:
                 first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
                 raise ctx.error(where, f"cannot read {lum['file']!r}: {first}") from None
+            scene.files.append(path)
         dist = dists[path]
         pos = _numbers(ctx, where, "position", lum["position"])
         if "aim" in lum and "direction" in lum:
@@ -366,6 +377,16 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
             if str(exc).startswith(source):
                 raise
             raise ctx.error(where, str(exc)) from None
+        if mode == "semicylindrical":
+            nrm = np.atleast_2d(surf.normal if isinstance(surf, Grid) else surf.normals)
+            unit_axis = axis / np.linalg.norm(axis)
+            across = np.linalg.norm(nrm - np.multiply.outer(nrm @ unit_axis, unit_axis), axis=1)
+            if np.any(across < 1e-9):
+                what = ("give the grid a 'normal': the direction the half-cylinders face, "
+                        "not parallel to the axis" if isinstance(surf, Grid) else
+                        "its mesh has faces whose normal is parallel to the axis")
+                raise ctx.error(where, f"mode 'semicylindrical' needs facing directions "
+                                       f"across the axis {axis.tolist()}; {what}")
         scene.surfaces.append(SceneSurface(name, surf, mode, tuple(axis)))
     return scene
 
@@ -392,4 +413,6 @@ def load_scene(path: str | Path, *, reader=None) -> Scene:
         text = p.read_text(encoding="utf-8")
     except UnicodeDecodeError as exc:
         raise InputError(f"{p}: not UTF-8 text ({exc.reason})") from None
-    return parse_scene(text, source=p.name, base_dir=p.parent, reader=reader)
+    scene = parse_scene(text, source=p.name, base_dir=p.parent, reader=reader)
+    scene.files.insert(0, p)
+    return scene

@@ -24,9 +24,10 @@ labelled in cd, or in cd/klm (cd x 1000 / lamp flux for relative photometry,
 cd x 1000 / luminaire flux for absolute photometry).
 
 The isolux diagram shows the direct illuminance of an untilted luminaire on the
-horizontal plane ``height_m`` below it::
+horizontal plane ``height_m`` below it (a negative ``height_m``: the plane
+``|height_m|`` above it, facing down, for uplights)::
 
-    E(x, y) = I(C, gamma) cos^3(gamma) / h^2 = I(C, gamma) h / D^3,
+    E(x, y) = I(C, gamma) cos^3(gamma) / h^2 = I(C, gamma) |h| / D^3,
     D = sqrt(x^2 + y^2 + h^2)
 
 with x along C0 and y along C90 (the luminaire frame of :mod:`luxkit.geometry`
@@ -96,7 +97,8 @@ class IsoluxGrid(NamedTuple):
     lux : (ny, nx) float
         Direct illuminance in lx; ``lux[j, i]`` is at ``(x_m[i], y_m[j])``.
     height_m : float
-        Distance from the luminaire down to the plane, metres.
+        Distance from the luminaire down to the plane, metres (negative: the
+        plane lies that far above the luminaire).
     """
 
     x_m: np.ndarray
@@ -133,7 +135,8 @@ def _luminaire_flux_lm(dist) -> float:
 def intensity_unit_factor(dist, unit: str = "cd") -> float:
     """The factor that turns candela into ``unit`` (``"cd"`` or ``"cd/klm"``).
 
-    For relative photometry cd/klm is cd x 1000 / lamp flux; for absolute
+    For relative photometry cd/klm is cd x 1000 / lamp flux (both under the
+    same operating factors, so a ballast factor does not change it); for absolute
     photometry (no lamp flux) it is cd x 1000 / luminaire flux.
 
     Parameters
@@ -157,7 +160,10 @@ def intensity_unit_factor(dist, unit: str = "cd") -> float:
     if unit == "cd":
         return 1.0
     if unit == "cd/klm":
-        flux = dist.lamp_flux_lm
+        from .photometry import operating_lamp_flux_lm
+
+        # the lamps under the same operating factors as the candela (ballast factor)
+        flux = operating_lamp_flux_lm(dist)
         if flux is None or not flux > 0:
             flux = _luminaire_flux_lm(dist)
         if not (np.isfinite(flux) and flux > 0):
@@ -435,30 +441,36 @@ def _check_height(height_m) -> float:
         h = float(height_m)
     except (TypeError, ValueError):
         raise InputError(f"height_m must be a number of metres, found {height_m!r}") from None
-    if not (np.isfinite(h) and h > 0):
-        raise InputError(f"mounting height must be a finite length > 0 m, found {h:g} m")
+    if not (np.isfinite(h) and h != 0):
+        raise InputError(f"mounting height must be a finite non-zero length in m (> 0: the "
+                         f"plane below the luminaire, < 0: above it), found {h:g} m")
     return h
 
 
 def _plane_lux(dist, x, y, h) -> np.ndarray:
+    """E on the horizontal plane at ``-h`` (below for h > 0), facing the luminaire."""
     d = np.stack(np.broadcast_arrays(x, y, np.full(np.shape(x), -h)), axis=-1)
     dist3 = np.sqrt(np.sum(d * d, axis=-1))
     cd = np.nan_to_num(dist.intensity_at(d))
-    return cd * h / dist3 ** 3
+    return cd * abs(h) / dist3 ** 3
+
+
+def _plane_words(h: float) -> str:
+    return f"{abs(h):g} m {'below' if h > 0 else 'above'}"
 
 
 def _auto_extent(dist, h: float, floor_fraction: float) -> float:
     """Half width (m) of the square that holds the light above ``floor_fraction`` of E_max."""
-    reach = h * np.tan(np.radians(84.0))
+    reach = abs(h) * np.tan(np.radians(84.0))
     s = np.linspace(-reach, reach, 241)
     xx, yy = np.meshgrid(s, s)
     e = _plane_lux(dist, xx, yy, h)
     emax = float(e.max())
     if not emax > 0:
-        return h
+        return abs(h)
     lit = e >= floor_fraction * emax
     r = max(float(np.abs(xx[lit]).max()), float(np.abs(yy[lit]).max()))
-    r = max(r * 1.1, 0.5 * h)
+    r = max(r * 1.1, 0.5 * abs(h))
     step = float(_nice_ticks(r, nbins=8)[1])
     return float(np.ceil(r / step) * step)
 
@@ -474,7 +486,9 @@ def isolux_grid(dist, *, height_m: float, extent_m: float | None = None,
     ----------
     dist : luxkit.Distribution
     height_m : float
-        Mounting height above the plane, metres (> 0).
+        Mounting height above the plane, metres (> 0). Negative: the plane is
+        ``|height_m|`` above the luminaire and faces down (an uplight's
+        ceiling).
     extent_m : float, optional
         Half width of the square. By default large enough to hold everything
         brighter than 2 % of the maximum.
@@ -571,7 +585,9 @@ def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
     ----------
     dist : luxkit.Distribution
     height_m : float
-        Mounting height above the plane, metres.
+        Mounting height above the plane, metres; negative for a plane above
+        the luminaire (uplights). A plane that receives no light is an
+        InputError.
     extent_m : float, optional
         Half width of the plotted square (default: automatic).
     levels_lx : sequence of float, optional
@@ -599,6 +615,13 @@ def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
 
     grid = isolux_grid(dist, height_m=height_m, extent_m=extent_m, n=n)
     emax = float(grid.lux.max())
+    h = grid.height_m
+    peak = float(dist.max_intensity_cd)
+    if not emax > 1e-9 * max(peak, 1e-300) / h**2:
+        other = "a negative height (the plane above)" if h > 0 else "a positive height " \
+            "(the plane below)"
+        raise InputError(f"the luminaire sends no light to the plane {_plane_words(h)} it "
+                         f"(E max {emax:.3g} lx); give {other}")
     if levels_lx is None:
         levels = _isolux_levels(emax)
     else:
@@ -642,7 +665,7 @@ def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
     ax.grid(True, color="#ffffff", linewidth=0.4, alpha=0.6)
     ax.legend(loc="upper left", fontsize=8, framealpha=0.85,
               title=f"E max = {_tick_label(_round_sig(emax, 3))} lx", title_fontsize=8)
-    what = f"Isolux diagram: horizontal plane {height_m:g} m below the luminaire"
+    what = f"Isolux diagram: horizontal plane {_plane_words(h)} the luminaire"
     fig.suptitle(title if title is not None else _title(dist, what), fontsize=10)
     fig.luxkit_info = {"kind": "isolux", "axes": ax, "grid": grid, "levels_lx": levels,
                        "cmap": cmap, "norm": norm}
@@ -981,7 +1004,9 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
         if feature.n_points:
             plotter.add_mesh(feature, color="#9a9a9a", line_width=1.0, lighting=False)
         all_points.append(np.asarray(m.vertices, dtype=float))
-    pts = np.concatenate(all_points)
+    # glyphs scale with everything in the picture (meshes and luminaires), so a
+    # luminaire far from a small mesh is still visible
+    pts = np.concatenate(all_points + [np.array([lum.position for lum in sc.luminaires])])
     diag = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
     glyph = "#18a0d8"
     for lum in sc.luminaires:
@@ -1003,8 +1028,11 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
     plotter.add_text(f"blue sphere + arrow: luminaire and its aim ({len(sc.luminaires)})",
                      position=(6, height - 12 - 26 * lines - 16), font_size=10,
                      color=glyph)
+    # the title and legend lines have a fixed size in pixels: keep the scene below them
+    text_px = 12 + 26 * lines + 16 + 8   # the legend line ends 12 + 26 lines + 16 px down
+    top = min(0.9, 1.0 - text_px / height)
     _fit_camera(plotter, np.concatenate(all_points), view=view, up=(0.0, 0.0, 1.0),
-                window=(0.03, 0.15, 0.97, 0.9))
+                window=(0.03, 0.15, 0.97, max(top, 0.5)))
     _attach(plotter, {"kind": "render", "clim": clim, "cmap": cmap, "max_lx": emax,
                       "lux": {name: e for (name, _), e in zip(pieces, lux)},
                       "surfaces": {name: s for name, s in pieces}})

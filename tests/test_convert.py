@@ -353,3 +353,27 @@ def test_cli_batch_summary_and_exit_code(cli, tmp_path):
     assert r.exit_code == 2  # --to is needed for a folder
     r = cli("convert", str(tmp_path / "in" / "g*.ies"), tmp_path / "out3", "--to", "ldt")
     assert r.exit_code == 0 and "1 converted, 0 failed" in r.output
+
+
+# -- audit: a tilt file that is not there ------------------------------------------------------
+
+def test_lenient_conversion_of_a_file_whose_tilt_file_is_missing(tmp_path):
+    src = tmp_path / "in" / "a.ies"
+    src.parent.mkdir()
+    src.write_bytes(b"IESNA:LM-63-2002\r\n[TEST] x\r\nTILT=lamp.tlt\r\n"
+                    b"1 1000 1 3 1 1 2 0 0 0\r\n1 1 10\r\n0 45 90\r\n0\r\n100 70 0\r\n")
+    with pytest.raises(luxkit.ParseError, match="tilt file"):
+        convert(src, tmp_path / "strict.ies", **ALLOW)
+    assert not (tmp_path / "strict.ies").exists()
+    # lenient: the reference is kept (and reported); the output used to be refused as
+    # "does not read back" because the check looked for the tilt file itself
+    (tmp_path / "out").mkdir()
+    rep = convert(src, tmp_path / "out" / "a.ies", strict=False, **ALLOW)
+    assert rep.written and rep.flux_change == pytest.approx(0.0, abs=1e-12)
+    assert any("lamp.tlt" in w and "not read" in w for w in rep.warnings)
+    text = (tmp_path / "out" / "a.ies").read_bytes()
+    assert b"\r\nTILT=lamp.tlt\r\n" in text
+    # with the tilt file next to it, the written file reads with its tilt data
+    (tmp_path / "out" / "lamp.tlt").write_text("1\n2\n0 90\n1 0.5\n")
+    back = luxkit.read(tmp_path / "out" / "a.ies")
+    assert back.meta.tilt is not None and back.meta.tilt.factors.tolist() == [1.0, 0.5]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import random
+import re
 
 import numpy as np
 import pytest
@@ -498,3 +499,73 @@ def test_hypothesis_random_text_raises_only_parse_errors():
             pass
 
     check()
+
+
+# -- audit: version lines, positions of line-10/11 errors, irregular sets -------------------
+
+@pytest.mark.parametrize("header,version", [
+    ("LM-63-2002", "LM-63-2002"),
+    ("lm-63-1995", "LM-63-1995"),
+    ("ANSI/IES LM-63-2019", "LM-63-2019"),
+    ("IESNA:LM-63-2002 Standard", "LM-63-2002"),
+    ("IES:LM-63-2019-ANSI", "LM-63-2019"),
+])
+def test_loose_version_lines_are_read_as_their_version_with_a_warning(header, version):
+    # read as LM-63-1986 these would apply line 11's second value as a ballast-lamp factor
+    # (in 2019 the file-generation type 1.11100: +11 %)
+    text = ies_text([0.0], G, [[4, 3, 2, 1]], header=header, bf=0.9, second=1.111)
+    d = parse_ies(text)
+    assert d.meta.version == version
+    assert d.operating_factor == pytest.approx(0.9)
+    assert float(d.intensity(0.0, 30.0)) == pytest.approx(3 * 0.9)
+    assert d.meta.labels == [] and d.meta.keywords["TEST"] == "t1"
+    assert any(w.line == 1 and "version line" in w.message for w in d.warnings)
+
+
+def test_exact_version_lines_give_no_version_warning():
+    for header in ("IESNA:LM-63-2002", "IESNA: LM-63-2002", "IES:LM-63-2019", "IESNA91"):
+        d = parse_ies(ies_text([0.0], G, [[4, 3, 2, 1]], header=header))
+        assert not any("version line" in w.message for w in d.warnings)
+
+
+def test_a_1991_ballast_lamp_factor_of_zero_is_not_repaired_silently():
+    text = ies_text([0.0], G, [[4, 3, 2, 1]], header="IESNA91", bf=0.9, second=0.0)
+    with pytest.raises(luxkit.ParseError) as info:
+        parse_ies(text)
+    err = info.value
+    assert "ballast-lamp" in err.message and "found 0" in err.message
+    assert err.line_text == "0.9 0.0 10.0" and err.column == 5
+    d = parse_ies(text, strict=False)
+    assert d.operating_factor == pytest.approx(0.9)
+    assert any("ballast-lamp" in w.message and "used 1" in w.message for w in d.warnings)
+
+
+@pytest.mark.parametrize("field, kwargs, line_text, token", [
+    ("candela multiplier", dict(multiplier=0), "1 1000.0 0 4 1 1 2 0 0 0", 2),
+    ("ballast factor", dict(bf=-1), "-1 1.0 10.0", 0),
+    ("photometric type", dict(ptype=4), "1 1000.0 1.0 4 1 4 2 0 0 0", 5),
+    ("units type", dict(units=7), "1 1000.0 1.0 4 1 1 7 0 0 0", 6),
+])
+def test_line_10_and_11_errors_point_at_the_value(field, kwargs, line_text, token):
+    text = ies_text([0.0], G, [[4, 3, 2, 1]], **kwargs)
+    with pytest.raises(luxkit.ParseError) as info:
+        parse_ies(text)
+    err = info.value
+    assert field in err.message
+    # the line shown is the one holding the value, and the column is the value's
+    column = [m.start() + 1 for m in re.finditer(r"\S+", line_text)][token]
+    assert err.line_text == line_text and err.column == column
+    assert text.splitlines()[err.line - 1] == line_text
+
+
+def test_lenient_irregular_full_set_is_periodic_across_the_seam():
+    # C 10..280 is not a legal set; lenient mode reads it "periodic across 0/360": the
+    # direction C0 (= C360) lies between the planes C280 and C370 (= C10)
+    h = [10.0, 100.0, 190.0, 280.0]
+    text = ies_text(h, [0.0, 90.0], [[100, 0], [200, 0], [300, 0], [400, 0]])
+    d = parse_ies(text, strict=False)
+    assert any("periodic" in w.message for w in d.warnings)
+    for c in (0.0, 5.0, 355.0, 360.0):
+        t = (np.mod(c - 280.0, 360.0)) / 90.0
+        expected = (1 - t) * 400 + t * 100
+        assert float(d.intensity(c, 45.0)) == pytest.approx(expected / 2)

@@ -282,6 +282,80 @@ def test_luminaire_input_errors():
         Luminaire(d, position=(0, 0, 1), maintenance_factor=-1)
 
 
+@pytest.mark.parametrize("key, value", [
+    ("maintenance_factor", "abc"), ("maintenance_factor", None), ("maintenance_factor", True),
+    ("flux_lm", "x"), ("flux_lm", [1000.0]), ("flux_lm", math.inf),
+])
+def test_luminaire_factors_of_the_wrong_type_are_input_errors(key, value):
+    with pytest.raises(InputError, match=key):
+        Luminaire(isotropic(), position=(0, 0, 1), **{key: value})
+
+
+# ---------------------------------------------------------------------------
+# LM-63 TILT: the factor of the installed tilt (angle of the aim from straight down)
+# ---------------------------------------------------------------------------
+
+TILT_IES = """IESNA:LM-63-2002
+[TEST] tilt table
+TILT=INCLUDE
+1
+3
+0 45 90
+1.0 0.8 0.6
+1 -1 1 3 1 1 2 0 0 0
+1 1 100
+0 90 180
+0
+1000 1000 1000
+"""
+
+
+def test_tilt_factor_follows_the_aim():
+    from luxkit import parse
+
+    d = parse(TILT_IES)
+    assert d.meta.tilt is not None
+    h = 2.0
+    # isotropic 1000 cd: at the point straight below E = 1000 / h^2 times the factor
+    cases = [
+        (dict(), 0.0, 1.0),                                     # untilted downlight
+        (dict(direction=(1.0, 0.0, -1.0)), 45.0, 0.8),          # aimed 45 deg from nadir
+        (dict(aim=(h * math.tan(math.radians(30)), 0, 0)), 30.0, 1.0 - 0.2 * 30 / 45),
+        (dict(direction=(0.0, 1.0, 0.0), spin_deg=40.0), 90.0, 0.6),   # horizontal
+        (dict(direction=(0.0, 0.0, 1.0)), 180.0, 1.0),          # straight up folds to 0
+    ]
+    for pose, tilt_deg, factor in cases:
+        lum = Luminaire(d, position=(0, 0, h), **pose)
+        assert lum.tilt_deg == pytest.approx(tilt_deg, abs=1e-9)
+        assert lum.tilt_factor == pytest.approx(factor, rel=1e-12)
+        e = illuminance([[0, 0, 0]], [0, 0, 1], [lum])[0]
+        assert e == pytest.approx(1000.0 * factor / h**2, rel=1e-12)
+        assert lum.intensity_towards([[0, 0, 0]])[0] == pytest.approx(1000.0 * factor)
+    # with a flux override and a maintenance factor the tilt factor still multiplies once
+    lum = Luminaire(d, position=(0, 0, h), direction=(1, 0, -1), maintenance_factor=0.5,
+                    flux_lm=4 * math.pi * 500.0)
+    assert illuminance([[0, 0, 0]], [0, 0, 1], [lum])[0] == pytest.approx(
+        0.5 * 500.0 * 0.8 / h**2, rel=1e-6)
+    # a file without tilt data is not changed by the aim
+    plain = Luminaire(isotropic(1000.0), position=(0, 0, h), direction=(1, 0, -1))
+    assert plain.tilt_factor == 1.0 and plain.tilt_deg == pytest.approx(45.0)
+
+
+def test_tilt_factor_of_a_type_b_floodlight():
+    from luxkit.distribution import Metadata, Tilt
+
+    meta = Metadata("ies", "LM-63-2002",
+                    tilt=Tilt(3, np.array([0.0, 90.0]), np.array([1.0, 0.5])))
+    d = Distribution.from_arrays([0.0, 90.0], [-90.0, 0.0, 90.0], np.full((2, 3), 200.0),
+                                 photometric_type="B", meta=meta)
+    # type B photometric axis is -z: aimed 60 degrees from nadir -> factor 1 - 0.5 * 60 / 90
+    lum = Luminaire(d, position=(0, 0, 0), direction=(math.sin(math.radians(60)), 0,
+                                                      -math.cos(math.radians(60))))
+    assert lum.tilt_deg == pytest.approx(60.0)
+    e = illuminance([lum.aim_direction * 2.0], -lum.aim_direction, [lum])[0]
+    assert e == pytest.approx(200.0 * (1 - 0.5 * 60 / 90) / 4.0, rel=1e-12)
+
+
 # ---------------------------------------------------------------------------
 # the fast lookup agrees with Distribution.intensity_at
 # ---------------------------------------------------------------------------
@@ -365,6 +439,26 @@ def test_points_on_occluders_do_not_shadow_themselves():
     fp = np.array([[2.0, 2.0, 0.0], [-2.2, 1.0, 0.0]])
     np.testing.assert_array_equal(illuminance(fp, [0, 0, 1], [lum], [floor, box]),
                                   illuminance(fp, [0, 0, 1], [lum]))
+
+
+def test_numpy_fallback_far_from_the_origin_does_not_shadow_itself():
+    # survey-like coordinates: float32 rays would round the origins by centimetres
+    off = np.array([512345.6, 4123456.7, 12.0])
+    wall = trimesh.Trimesh(np.array([[0, 0, 0], [0, 10, 0], [0, 10, 3], [0, 0, 3.0]]) + off,
+                           [[0, 1, 2], [0, 2, 3]], process=False)
+    surf = MeshSurface(wall, at="faces", max_edge_m=1.0)
+    lum = Luminaire(isotropic(), position=off + (2.0, 5.0, 2.5))
+    free = illuminance(surf.points, surf.normals, [lum])
+    assert np.all(free > 0)
+    for use_embree in (None, False):
+        occ = Occluder([wall], use_embree=use_embree)
+        np.testing.assert_array_equal(illuminance(surf.points, surf.normals, [lum], occ), free)
+    # and a real blocker is still found there: a panel between the light and the wall
+    panel = trimesh.Trimesh(np.array([[1, 4, 1], [1, 6, 1], [1, 6, 2], [1, 4, 2.0]]) + off,
+                            [[0, 1, 2], [0, 2, 3]], process=False)
+    behind = illuminance([off + (0.0, 5.0, 1.0)], [1, 0, 0], [lum],
+                         Occluder([wall, panel], use_embree=False))
+    assert behind[0] == 0.0
 
 
 def test_occluder_behind_the_luminaire_does_not_shadow():

@@ -191,3 +191,29 @@ def test_shadow_of_a_box_against_rtrace(have_corpus, tmp_path):
     assert np.all(rad[umbra] < 1e-6 * rad.max())
     lit = (m > 1.05) & (rad > 0.01 * rad.max())
     np.testing.assert_allclose(ours[lit], rad[lit], rtol=0.01)
+
+
+def test_tilt_factor_of_a_vertical_lamp_against_rtrace(tmp_path):
+    # LM-63 TILT, lamp-to-luminaire geometry 1: ies2rad's tilt.cal reads the tilt as the
+    # angle of the luminaire axis from straight down, as luxkit does; 22.5 deg sits
+    # between the table's angles, so the linear interpolation is checked too
+    g = np.arange(0.0, 181.0, 10.0)
+    cd = 1000.0 + 300.0 * np.cos(np.radians(g))
+    text = "\n".join([
+        "IESNA:LM-63-2002", "[TEST] tilt", "TILT=INCLUDE", "1", "3", "0 45 90", "1.0 0.8 0.6",
+        f"1 -1 1 {len(g)} 1 1 2 0 0 0", "1 1 100", " ".join(f"{x:g}" for x in g), "0",
+        " ".join(f"{x:g}" for x in cd)]) + "\n"
+    path = tmp_path / "tilt.ies"
+    path.write_text(text)
+    dist = luxkit.read(path)
+    t = math.tan(math.radians(22.5))
+    for k, (direction, factor) in enumerate([((0.0, 0.0, -1.0), 1.0), ((1.0, 0.0, -1.0), 0.8),
+                                             ((0.0, t, -1.0), 0.9)]):
+        lum = Luminaire(dist, position=(0.0, 0.0, 3.0), direction=direction, spin_deg=10.0)
+        assert lum.tilt_factor == pytest.approx(factor, rel=1e-12)
+        pts, nrm = _receivers()
+        ours = illuminance(pts, nrm, [lum])
+        rad = radiance_illuminance(path, lum, pts, nrm, tmp_path / f"tilt{k}")
+        big = rad > 0.01 * rad.max()
+        assert big.sum() > 20
+        np.testing.assert_allclose(ours[big], rad[big], rtol=2e-3)

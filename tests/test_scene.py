@@ -114,6 +114,25 @@ at = "vertices"
     assert free.stats[0].area_m2 == pytest.approx(8.0)
 
 
+def test_semicylindrical_surface_faces_its_grid_normal(tmp_path):
+    sc = scene("""
+[[luminaire]]
+file = "a.ies"
+position = [0.0, 0.5, 3.0]
+[[surface]]
+name = "semi"
+grid = { origin = [2, 0, 1.0], u = [0, 1, 0], v = [0, 0, 0.5], spacing = 1.0, normal = [-1, 0, 0] }
+mode = "semicylindrical"
+""", tmp_path)
+    e = sc.compute().lux[0]
+    # one point (2, 0.5, 1.25), facing the luminaire's horizontal direction (phi = 0):
+    # E = I sin(eps) (1 + cos 0) / (pi d^2)
+    v = np.array([0.0, 0.5, 3.0]) - [2.0, 0.5, 1.25]
+    d = np.linalg.norm(v)
+    sin_eps = math.hypot(v[0], v[1]) / d
+    assert e.tolist() == pytest.approx([ISO_CD * sin_eps * 2 / (math.pi * d * d)], rel=1e-12)
+
+
 def test_cylindrical_surface(tmp_path):
     text = BASE + """
 [[surface]]
@@ -183,6 +202,12 @@ mode = "spherical"
 name = "m"
 file = "missing.obj"
 """, "scene.toml: [[mesh]] #1: mesh file"),
+    ("""[[surface]]
+name = "s"
+grid = { origin = [0, 0, 1.5], u = [1, 0, 0], v = [0, 1, 0] }
+mode = "semicylindrical"
+""", "scene.toml: [[surface]] #1: mode 'semicylindrical' needs facing directions across the "
+     "axis [0.0, 0.0, 1.0]; give the grid a 'normal'"),
     ("maintenance_factor = 'high'\n",
      "scene.toml: expected 'maintenance_factor' as a number, found 'high'"),
     ("lumnaire = 3\n", "scene.toml: unknown key 'lumnaire'"),
@@ -294,6 +319,37 @@ max_edge = 0.5
     assert 100.0 < st["e_max_lx"] <= 125.0
     m = trimesh.load(tmp_path / "o.ply", process=False)
     assert len(m.faces) == st["points"]
+
+
+@pytest.mark.parametrize("option, target", [("--out", "floor.ply"), ("--csv", "floor.ply"),
+                                            ("--csv", "lamb.ies"), ("--out", "s.toml")])
+def test_cli_scene_outputs_never_overwrite_the_scenes_inputs(tmp_path, option, target):
+    _lambertian_file(tmp_path)
+    floor_ply(tmp_path)
+    (tmp_path / "s.toml").write_text("""
+[[mesh]]
+name = "floor"
+file = "floor.ply"
+[[luminaire]]
+file = "lamb.ies"
+position = [2.0, 1.0, 2.0]
+[[surface]]
+name = "floor"
+mesh = "floor"
+""")
+    if target == "s.toml":
+        (tmp_path / "s.ply").symlink_to(tmp_path / "floor.ply")
+        target = "s.ply"                       # another name for the mesh file
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    res = CliRunner().invoke(__import__("cli.main").main.app,
+                             ["illuminance", str(tmp_path / "s.toml"), option,
+                              str(tmp_path / target)])
+    assert res.exit_code == 1
+    assert "refusing to overwrite" in res.output
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+    sc = load_scene(tmp_path / "s.toml")
+    assert {Path(p).resolve() for p in sc.files} == {
+        (tmp_path / n).resolve() for n in ("s.toml", "floor.ply", "lamb.ies")}
 
 
 def test_cli_quick_form(tmp_path):

@@ -343,6 +343,40 @@ def test_isolux_custom_levels_and_bad_input():
         viz.isolux_grid(d, height_m=2.0, extent_m=-3)
 
 
+def uplight(i0=500.0):
+    """I = i0 |cos g| above the horizon (gamma 90..180), nothing below."""
+    g = np.arange(0.0, 181.0, 5.0)
+    return Distribution.from_arrays([0.0], g, np.where(g >= 90.0, i0 * np.abs(
+        np.cos(np.radians(g))), 0.0)[None, :])
+
+
+def test_isolux_of_an_uplight_on_the_plane_above():
+    # below an uplight there is no light: a clear error, not a diagram of rounding noise
+    with pytest.raises(InputError, match="no light to the plane 3 m below.*negative height"):
+        viz.isolux_diagram(uplight(), height_m=3.0)
+    # a negative height is the plane that far above, facing down: E = I0 cos^4(g) / h^2
+    h = 1.5
+    grid = viz.isolux_grid(uplight(), height_m=-h, extent_m=4.0, n=41)
+    xx, yy = np.meshgrid(grid.x_m, grid.y_m)
+    cos_g = h / np.sqrt(xx ** 2 + yy ** 2 + h ** 2)
+    # the table is linear in gamma: compare where it is exact (on axis) and loosely elsewhere
+    assert grid.lux[20, 20] == pytest.approx(500.0 / h ** 2, rel=1e-12)
+    np.testing.assert_allclose(grid.lux, 500.0 * cos_g ** 4 / h ** 2, rtol=2e-3)
+    fig = viz.isolux_diagram(uplight(), height_m=-h)
+    assert "1.5 m above the luminaire" in fig._suptitle.get_text()
+    img = rgb(fig)
+    hot = pixels_near(img, band_colour(fig), tol=12)
+    hot[:, int(fig.bbox.width * 0.8):] = False
+    rows, cols = np.nonzero(hot)
+    assert len(rows) > 50
+    centre = to_pixel(fig, fig.axes[0], (0.0, 0.0))
+    assert cols.mean() == pytest.approx(centre[0], abs=3)
+    assert rows.mean() == pytest.approx(centre[1], abs=3)
+    # a downlight has nothing on the plane above
+    with pytest.raises(InputError, match="above it.*positive height"):
+        viz.isolux_diagram(lambertian(), height_m=-2.0)
+
+
 # -- photometric solid ------------------------------------------------------------------
 
 def colormap_values(img, cmap_name):
@@ -514,6 +548,7 @@ def invoke(runner, args):
     ("polar", [], (1050, 1200)),
     ("cartesian", ["--unit", "cd/klm"], (1350, 900)),
     ("isolux", ["--height", "3"], (1200, 1050)),
+    ("isolux", ["--height", "-2"], None),   # plane above: the downlight lights nothing there
     ("solid", ["--size", "400x300"], (400, 300)),
 ])
 def test_cli_plot_writes_each_kind(runner, downlight_file, tmp_path, kind, extra, size):
@@ -521,6 +556,10 @@ def test_cli_plot_writes_each_kind(runner, downlight_file, tmp_path, kind, extra
 
     out = tmp_path / f"{kind}.png"
     res = invoke(runner, ["plot", str(downlight_file), "--kind", kind, "-o", str(out), *extra])
+    if size is None:
+        assert res.exit_code == 1 and "no light to the plane 2 m above" in res.output
+        assert not out.exists()
+        return
     assert res.exit_code == 0, res.output
     with Image.open(out) as im:
         assert im.size == size
@@ -610,7 +649,7 @@ def test_render_brightest_floor_region_lies_under_the_luminaire():
     far_col, far_row = project(p, (3.5, 3.0, 0.0))
     p.close()
     assert img.shape == (480, 640, 3)
-    assert non_blank_fraction(img) > 0.15
+    assert non_blank_fraction(img) > 0.12  # the scene sits below the title and legend
     # the face values: the maximum is the closed form I0 / h^2 at the foot of the luminaire
     floor_lux = info["lux"]["floor"]
     assert floor_lux.max() == pytest.approx(1000.0 / 2.5 ** 2, rel=0.01)
@@ -638,6 +677,31 @@ def test_render_follows_the_luminaire_when_it_moves():
         hot = ok & (values > 0.7 * values[ok].max())
         means.append(np.nonzero(hot)[1].mean())
     assert means[1] > means[0] + 40  # moved along +x, which points right in the picture
+
+
+def test_render_luminaire_glyph_stays_visible_over_a_small_mesh():
+    # a 0.5 m tile lit from 3 m: the glyph is sized by the whole picture, not the tile
+    from luxkit.illuminance import Luminaire
+    from luxkit.scene import Scene
+
+    tile = quad((-0.25, -0.25, 0), (0.5, 0, 0), (0, 0.5, 0))
+    sc = Scene(meshes={"tile": tile}, occluders=[tile],
+               luminaires=[Luminaire(lambertian(i0=1000.0), position=(0, 0, 3.0))])
+    p = viz.scene_render(sc, size_px=(700, 500))
+    img = p.screenshot(return_img=True)
+    col, row = project(p, (0.0, 0.0, 3.0))
+    p.close()
+    glyph = pixels_near(img, np.array([0x18, 0xA0, 0xD8]), tol=30)
+    glyph[:90] = False  # the title and the legend line
+    rows, cols = np.nonzero(glyph)
+    # the arrow is a tenth of the picture's diagonal (about 0.3 m here): many pixels
+    # (a glyph sized by the tile alone, 6 cm, had none below the legend), and they start
+    # at the luminaire
+    assert len(rows) > 150
+    assert abs(np.median(cols) - col) < 10 and rows.min() < row + 5
+    # and the luminaire sits below the title and legend lines (fixed pixel sizes), not
+    # under them
+    assert row > 95
 
 
 def test_render_bad_input():
@@ -675,3 +739,15 @@ def test_cli_render_writes_a_picture(runner, tmp_path):
     assert res.exit_code == 1 and ".png" in res.output
     res = invoke(runner, ["render", str(tmp_path / "missing.toml"), "-o", str(out)])
     assert res.exit_code == 1 and "not found" in res.output
+
+
+def test_cd_per_klm_does_not_depend_on_the_ballast_factor():
+    from luxkit import Distribution, LampSet, Metadata
+    from luxkit.viz import intensity_unit_factor
+
+    m = Metadata("ies", "LM-63-2002", lamps=[LampSet(1, 2000.0)], ballast_factor=0.5)
+    d = Distribution.from_arrays([0.0], [0.0, 90.0], [[100.0, 0.0]], meta=m).with_ballast(True)
+    off = d.with_ballast(False)
+    # 100 cd for 2000 lm lamps = 50 cd/klm, with or without the ballast factor applied
+    assert d.max_intensity_cd * intensity_unit_factor(d, "cd/klm") == pytest.approx(50.0)
+    assert off.max_intensity_cd * intensity_unit_factor(off, "cd/klm") == pytest.approx(50.0)

@@ -462,3 +462,67 @@ def test_writer_refuses_non_finite_values():
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             format_ies(d, report=Report())
+
+
+# -- audit: keyword wrapping, zero-width openings, C0 != C360 --------------------------------
+
+def test_long_keyword_values_wrap_at_spaces_within_256_for_any_keyword_length():
+    # a user keyword shorter than [MORE] used to give 258-character [MORE] lines, and values
+    # were cut inside words
+    words = " ".join(f"w{k:03d}" for k in range(150))  # 749 characters
+    meta = relative_meta()
+    meta.keyword_lines = meta.keyword_lines + [("_X", words), ("OTHER", "z" * 300)]
+    d = Distribution.from_arrays([0.0], [0.0, 90.0], [[100.0, 0.0]], meta=meta)
+    rep = Report()
+    text = format_ies(d, report=rep)
+    lines = ies_lines(text)
+    assert max(len(ln) + 2 for ln in lines) <= 256
+    k = lines.index(next(ln for ln in lines if ln.startswith("[_X] ")))
+    chunk_lines = [lines[k]] + [ln for ln in lines[k + 1:k + 4] if ln.startswith("[MORE] ")]
+    pieces = [ln.split("] ", 1)[1] for ln in chunk_lines]
+    assert all(not p.startswith(" ") and not p.endswith(" ") for p in pieces)
+    back = parse(text)
+    # every break is at a space: the words are whole
+    assert back.meta.keywords["_X"].split() == words.split()
+    assert back.meta.keywords["_X"].replace("\n", " ") == words
+    assert back.meta.keywords["OTHER"].replace("\n", "") == "z" * 300
+    assert any("[_X]" in n and "[MORE]" in n for n in rep.notes)
+
+
+def test_lm63_2019_keeps_long_keyword_values_on_one_line():
+    long = "word " * 100 + "end"
+    meta = relative_meta()
+    meta.keyword_lines = meta.keyword_lines + [("LUMINAIRE", long)]
+    d = Distribution.from_arrays([0.0], [0.0, 90.0], [[100.0, 0.0]], meta=meta)
+    text = format_ies(d, version="2019", report=Report())
+    assert "[MORE]" not in text
+    assert parse(text).meta.keywords["LUMINAIRE"] == long
+
+
+@pytest.mark.parametrize("shape, height", [("rectangular", 0.0), ("box", 0.05)])
+def test_zero_width_opening_to_ldt_is_reported(shape, height):
+    # EULUMDAT line 17: width 0 means a circular luminous area
+    op = LuminousOpening(shape, 1.2, 0.0, height)
+    d = Distribution.from_arrays([0.0], [0.0, 90.0], [[100.0, 0.0]],
+                                 meta=relative_meta(opening=op))
+    rep = Report()
+    back = parse(format_ldt(d, report=rep), format="ldt")
+    assert back.meta.opening.shape == "circular"  # what any reader makes of it
+    assert any("width of 0" in w and "circular" in w for w in rep.warnings)
+    # a rectangle with a width is not reported
+    rep2 = Report()
+    d2 = Distribution.from_arrays([0.0], [0.0, 90.0], [[100.0, 0.0]],
+                                  meta=relative_meta(opening=LuminousOpening(shape, 1.2, 0.1,
+                                                                             height)))
+    format_ldt(d2, report=rep2)
+    assert not any("opening" in w for w in rep2.warnings)
+
+
+def test_differing_c0_and_c360_planes_going_to_ldt_are_a_warning():
+    h = np.arange(0.0, 361.0, 90.0)
+    vals = np.array([[100.0, 50.0], [80.0, 40.0], [60.0, 30.0], [80.0, 40.0], [120.0, 50.0]])
+    d = Distribution.from_arrays(h, [0.0, 90.0], vals, meta=relative_meta())
+    rep = Report()
+    back = parse(format_ldt(d, report=rep), format="ldt")
+    assert any("C0 and C360" in w for w in rep.warnings)
+    assert back.values_stored[0, 0] == pytest.approx(110.0 * 1000 / 2000)  # the mean, cd/klm

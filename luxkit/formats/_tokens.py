@@ -207,11 +207,12 @@ class TextReader:
             self._stream = _NumberStream(self, self.pos)
         return self._stream.rest()
 
-    def stream_position(self) -> tuple[int, int]:
-        """0-based (line index, column) of the next unread stream token."""
+    def stream_position(self, back: int = 0) -> tuple[int, int]:
+        """0-based (line index, column) of the next unread stream token, or of the
+        token ``back`` places before it (``back=1``: the last number read)."""
         if self._stream is None:
             return self.pos, 1
-        return self._stream.position(self._stream.cursor)
+        return self._stream.position(max(self._stream.cursor - int(back), 0))
 
 
 class _NumberStream:

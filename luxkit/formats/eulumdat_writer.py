@@ -180,8 +180,11 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
             report.note("Isym 3 with unevenly spaced planes: C270 is not plane 3Mc/4+1; "
                         "readers that locate the planes by index will misread them")
     if dist.symmetry == "none" and abs(dist.h_stored_deg[-1] - 360.0) < 1e-9 and target == "none":
-        if np.max(np.abs(dist.values_stored[0] - dist.values_stored[-1])) > 0:
-            report.note("the C0 and C360 planes differ; C0 written as their mean (as luxkit's "
+        diff = float(np.max(np.abs(dist.values_stored[0] - dist.values_stored[-1])))
+        if diff > 0:
+            # EULUMDAT has one plane for that direction: the file's two planes are not kept
+            report.warn(f"the C0 and C360 planes differ (by up to {diff:g} in stored units); "
+                        "EULUMDAT has one plane there: C0 written as their mean (as luxkit's "
                         "model uses)")
     gamma = np.asarray(p.v_deg, dtype=float)
     values = np.asarray(p.values, dtype=float)
@@ -367,6 +370,12 @@ def _area_from_opening(opening):
     L, W, H = opening.length_m, opening.width_m, opening.height_m
     s = opening.shape
     if s in ("rectangular", "box"):
+        if W <= 0.0 < L:
+            # line 17: b1 = 0 means a circular luminous area
+            return (L, W), H, (f"EULUMDAT reads a luminous-area width of 0 as a circular "
+                               f"area; the IES opening '{s}' of {L * 1000:g} x 0 mm, height "
+                               f"{H * 1000:g} mm is written with width 0 and reads back as a "
+                               f"disc of diameter {L * 1000:g} mm")
         return (L, W), H, None
     if s in ("circular", "vertical cylinder"):
         return (L, 0.0), H, None

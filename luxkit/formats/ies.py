@@ -49,19 +49,31 @@ VERSIONS = {"1986": "LM-63-1986", "1991": "LM-63-1991", "1995": "LM-63-1995",
             "2002": "LM-63-2002", "2019": "LM-63-2019"}
 
 _HEADER = re.compile(r"^\s*IES(?:NA)?\s*[:\s]?\s*(?:LM\s*-?\s*63\s*-?\s*)?(\d{2,4})\s*$", re.I)
+# a looser version line: an LM-63-YYYY tag, preceded by nothing but IES/IESNA (or ANSI/IES)
+# and perhaps followed by other text ("LM-63-2002", "ANSI/IES LM-63-2019", "IESNA:LM-63-1995 x")
+_HEADER_LOOSE = re.compile(r"^\s*(?:ANSI\s*/\s*)?(?:IES(?:NA)?\s*[:\s]?\s*)?"
+                           r"LM\s*-?\s*63\s*[-\s]?\s*(\d{4}|\d{2})(?!\d)(.*)$", re.I)
 _KEYWORD = re.compile(r"^\s*\[([^\]]*)\]\s?(.*)$")
 _TILT = re.compile(r"^\s*TILT\s*=\s*(.*?)\s*$", re.I)
+_EXACT_TAGS = {"1986": "(none)", "1991": "IESNA91", "1995": "IESNA:LM-63-1995",
+               "2002": "IESNA:LM-63-2002", "2019": "IES:LM-63-2019"}
 _FEET_M = 0.3048
 _TYPES = {1: "C", 2: "B", 3: "A"}
 
 
-def _version(first_line: str) -> str | None:
-    m = _HEADER.match(first_line.lstrip("\ufeff"))
+def _version(first_line: str) -> tuple[str | None, bool]:
+    """(year of the version line or None for LM-63-1986, True if the line is a loose form)."""
+    line = first_line.lstrip("\ufeff")
+    m = _HEADER.match(line)
+    loose = False
     if not m:
-        return None
+        m = _HEADER_LOOSE.match(line)
+        if not m:
+            return None, False
+        loose = True
     year = m.group(1)
     year = {"86": "1986", "91": "1991", "95": "1995", "02": "2002", "19": "2019"}.get(year, year)
-    return year
+    return year, loose
 
 
 def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
@@ -91,11 +103,16 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
 
     # -- version line ------------------------------------------------------
     first = r.lines[0]
-    year = _version(first)
+    year, loose = _version(first)
     if year is None:
         year = "1986"
     else:
         r.next_line("the version line")
+        if loose and year in VERSIONS:
+            # not the exact tag, but unmistakably one: reading it as LM-63-1986 would apply
+            # line 11's second value (2019: the file-generation type) as a factor
+            r.warn(f"expected the version line {_EXACT_TAGS[year]!r}, found {first.strip()!r}; "
+                   f"read as {VERSIONS[year]}", 0, 1)
         if year not in VERSIONS:
             r.problem(f"expected a version of LM-63-1986/1991/1995/2002/2019, found "
                       f"{first.strip()!r}", 0, 1, "read as LM-63-2002")
@@ -168,26 +185,29 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
     # -- the two number lines ---------------------------------------------
     line10 = r.numbers(10, "values of the lamp line (lamps, lm/lamp, multiplier, nV, nH, "
                            "type, units, width, length, height)")
-    n_lamps = _whole(r, line10[0], "the number of lamps", low=0)
+    n_lamps = _whole(r, line10[0], "the number of lamps", low=0, back=10)
     lumens_per_lamp = float(line10[1])
     multiplier = float(line10[2])
-    n_v = _whole(r, line10[3], "the number of vertical angles", low=1)
-    n_h = _whole(r, line10[4], "the number of horizontal angles", low=1)
-    ptype_code = _whole(r, line10[5], "the photometric type (1, 2 or 3)", low=1, high=3)
-    units = _whole(r, line10[6], "the units type (1 feet, 2 metres)", low=1, high=2)
+    multiplier_at = r.stream_position(back=8)
+    n_v = _whole(r, line10[3], "the number of vertical angles", low=1, back=7)
+    n_h = _whole(r, line10[4], "the number of horizontal angles", low=1, back=6)
+    ptype_code = _whole(r, line10[5], "the photometric type (1, 2 or 3)", low=1, high=3,
+                        back=5)
+    units = _whole(r, line10[6], "the units type (1 feet, 2 metres)", low=1, high=2, back=4)
     width, length, height = (float(x) for x in line10[7:10])
     line11 = r.numbers(3, "values of the ballast line (ballast factor, "
                           + ("ballast-lamp factor" if year in ("1986", "1991") else
                              "file-generation type" if year == "2019" else "future use")
                           + ", input watts)")
     ballast_factor, second, watts = (float(x) for x in line11)
+    ballast_at, second_at = r.stream_position(back=3), r.stream_position(back=2)
 
     if multiplier <= 0:
         r.problem(f"expected a candela multiplier > 0, found {multiplier:g}",
-                  *r.stream_position(), repair="used it as it is")
+                  *multiplier_at, repair="used it as it is")
     if ballast_factor <= 0:
         r.problem(f"expected a ballast factor > 0, found {ballast_factor:g}",
-                  *r.stream_position(), repair="used 1")
+                  *ballast_at, repair="used 1")
         ballast_factor = 1.0 if ballast_factor <= 0 else ballast_factor
 
     meta.candela_multiplier = multiplier
@@ -196,6 +216,9 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
     meta.units_type = units
     meta.lumens_per_lamp = lumens_per_lamp
     if year in ("1986", "1991"):
+        if second <= 0:
+            r.problem(f"expected a ballast-lamp photometric factor > 0, found {second:g}",
+                      *second_at, repair="used 1")
         meta.ballast_lamp_factor = second if second > 0 else 1.0
     elif year == "2019":
         meta.file_generation_type = second
@@ -253,16 +276,16 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
 # ---------------------------------------------------------------------------
 
 def _whole(r: TextReader, value: float, what: str, *, low: int | None = None,
-           high: int | None = None) -> int:
-    line, col = r.stream_position()
-    line = max(line - 1, 0) if col == 1 else line
+           high: int | None = None, back: int = 1) -> int:
+    """``value`` (the number read ``back`` tokens ago) as an int, checked against [low, high]."""
+    line, col = r.stream_position(back=back)
     if value != round(value):
-        r.problem(f"expected {what} as a whole number, found {value:g}", line,
+        r.problem(f"expected {what} as a whole number, found {value:g}", line, col,
                   repair=f"rounded to {round(value)}")
     n = int(round(value))
     if (low is not None and n < low) or (high is not None and n > high):
         rng = f"{low}..{high}" if high is not None else f">= {low}"
-        raise r.error(f"expected {what} in {rng}, found {value:g}", line)
+        raise r.error(f"expected {what} in {rng}, found {value:g}", line, col)
     return n
 
 

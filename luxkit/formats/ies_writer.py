@@ -21,7 +21,8 @@ What is written (standards.md section 1):
   360 (a full set always ends with a 360 plane equal to C0; a 90..270 or
   EULUMDAT Isym 3 set is written in full);
 - numbers in the shortest form that reads back to the same float, lines of
-  at most 256 characters including CR LF, CR LF line ends.
+  at most 256 characters including CR LF (except LM-63-2019 keyword values,
+  which that version lets run on one line), CR LF line ends.
 
 Anything the target cannot hold is reported through ``report.warn`` (see
 :func:`format_ies`).
@@ -238,16 +239,47 @@ def _keywords_from_ldt(dist: Distribution, report) -> list[tuple[str, str]]:
     return kw
 
 
-def _keyword_lines(kw: list[tuple[str, str]], version: str) -> list[str]:
+def _split_value(text: str, first_room: int, room: int) -> list[str]:
+    """``text`` in pieces of at most ``first_room`` (the first) and ``room`` characters,
+    broken at spaces where possible (the space at a break is dropped)."""
+    pieces = []
+    limit = first_room
+    while len(text) > limit:
+        cut = text.rfind(" ", 1, limit + 1)
+        if cut <= 0:  # one word longer than a line: break it
+            pieces.append(text[:limit])
+            text = text[limit:]
+        else:
+            pieces.append(text[:cut].rstrip())
+            text = text[cut + 1:].lstrip()
+        limit = room
+    pieces.append(text)
+    return pieces
+
+
+def _keyword_lines(kw: list[tuple[str, str]], version: str, report=None) -> list[str]:
+    """``[KEY] value`` lines; multi-line values continue with ``[MORE]``, and so do values
+    too long for one LM-63-2002 line (broken at spaces), each line <= 256 characters with
+    CR LF. LM-63-2019 sets no line length, so its long values stay on one line."""
     out = []
+    more_room = _MAX_LINE - len("[MORE] ")
     for key, value in kw:
         parts = str(value).splitlines() or [""]
         first = True
         for part in parts:
             part = part.strip()
             tag = key if first else "MORE"
-            room = _MAX_LINE - len(tag) - 3
-            chunks = [part[i:i + room] for i in range(0, len(part), room)] or [""]
+            room = _MAX_LINE - len(f"[{tag}] ")
+            if not part:
+                chunks = [""]
+            elif version == "2019":  # LM-63-2019 sets no line length: keep the value whole
+                chunks = [part]
+            else:
+                chunks = _split_value(part, room, more_room)
+            if len(chunks) > 1 and report is not None:
+                report.note(f"[{key}]: a value of {len(part)} characters continued on "
+                            f"{len(chunks) - 1} [MORE] line(s) (LM-63-2002 lines hold 256 "
+                            "characters); it reads back with line breaks there")
             for chunk in chunks:
                 out.append(f"[{tag}] {chunk}".rstrip() if chunk else f"[{tag}]")
                 tag = "MORE"
@@ -392,7 +424,7 @@ def format_ies(dist: Distribution, *, version: str | int | None = None,
             and meta.file_generation_type is not None:
         report.warn(f"LM-63-2002 has no file generation type; {meta.file_generation_type:.5f} "
                     "dropped")
-    lines = [HEADERS[v_out]] + _keyword_lines(kw, v_out)
+    lines = [HEADERS[v_out]] + _keyword_lines(kw, v_out, report)
 
     # -- TILT ------------------------------------------------------------------
     tilt = meta.tilt
