@@ -70,8 +70,10 @@ def main() -> None:
             flux = max(v[0] for v in vals)
             node = np.nanmax([v[1] for v in vals]) if any(np.isfinite(v[1]) for v in vals) \
                 else float("nan")
+            node_text = (f"{node:.2e}" if np.isfinite(node)
+                         else "n/a (resampled to C-gamma: no common nodes)")
             print(f"{name:15s} {kind:9s} files={len(vals):3d}  worst flux change={flux:.2e}  "
-                  f"worst node change={node:.2e}")
+                  f"worst node change={node_text}")
         print(f"{name:15s} mean time per written file: {1000 * np.mean(times):.1f} ms")
 
 
