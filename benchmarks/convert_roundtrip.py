@@ -31,11 +31,14 @@ def read(p):
 
 
 def node_change(a, b):
-    if a.photometric_type != "C" or b.photometric_type != "C":
+    """Largest intensity change at b's stored nodes, as a fraction of a's maximum.
+
+    NaN when the photometric type changed (resampled: the nodes are not common)."""
+    if a.photometric_type != b.photometric_type:
         return float("nan")
-    c, g = np.meshgrid(b.h_stored_deg % 360, b.v_stored_deg, indexing="ij")
+    h, v = np.meshgrid(b.h_stored_deg, b.v_stored_deg, indexing="ij")
     top = float(np.max(a.stored_cd)) or 1.0
-    return float(np.max(np.abs(a.intensity(c, g) - b.intensity(c, g)))) / top
+    return float(np.max(np.abs(a.intensity_native(h, v) - b.intensity_native(h, v)))) / top
 
 
 def main() -> None:
