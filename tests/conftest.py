@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import warnings
 from pathlib import Path
 
 import pytest
@@ -41,3 +42,22 @@ def corpus_params(*, broken: bool | None = False, fmt: str | None = None):
             continue
         out.append(pytest.param(CORPUS / row["file"], id=row["file"]))
     return out
+
+
+def read_quietly(path):
+    """luxkit.read with luxkit's Python warnings silenced (they are checked elsewhere)."""
+    import luxkit
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return luxkit.read(path)
+
+
+def try_read(path):
+    """read_quietly, or skip the test when the reader refuses the file."""
+    import luxkit
+
+    try:
+        return read_quietly(path)
+    except luxkit.ParseError as exc:  # the reader refuses it: nothing to compare
+        pytest.skip(f"reader refuses the file: {exc.one_line()}")

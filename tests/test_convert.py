@@ -4,7 +4,6 @@ the conversion report, atomic writes and the CLI."""
 from __future__ import annotations
 
 import os
-import warnings
 from pathlib import Path
 
 import numpy as np
@@ -16,24 +15,11 @@ from luxkit.convert import ConversionReport, convert, convert_many, write
 from luxkit.distribution import Distribution, LampSet, Metadata, Tilt
 from luxkit.errors import InputError, LuxkitWarning
 
-from conftest import corpus_params
+from conftest import corpus_params, read_quietly as read, try_read
 
 IES_FILES = corpus_params(fmt="ies")
 LDT_FILES = corpus_params(fmt="ldt")
 ALLOW = dict(lossy="allow")
-
-
-def read(path):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        return luxkit.read(path)
-
-
-def try_read(path):
-    try:
-        return read(path)
-    except luxkit.ParseError as exc:  # the reader refuses it: nothing to round-trip
-        pytest.skip(f"reader refuses the file: {exc.one_line()}")
 
 
 def flux(d):

@@ -14,7 +14,6 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
-import warnings
 from pathlib import Path
 
 import numpy as np
@@ -23,22 +22,9 @@ import pytest
 import luxkit
 from luxkit.convert import write
 
-from conftest import corpus_entries, corpus_params, CORPUS
+from conftest import CORPUS, corpus_entries, corpus_params, read_quietly as read, try_read
 
 ALLOW = dict(lossy="allow")
-
-
-def read(path):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        return luxkit.read(path)
-
-
-def try_read(path):
-    try:
-        return read(path)
-    except luxkit.ParseError as exc:
-        pytest.skip(f"reader refuses the file: {exc.one_line()}")
 
 
 # -- eulumdat-py ---------------------------------------------------------------------------
