@@ -78,7 +78,7 @@ def main() -> None:
           f"{best_us(integrals_only):9.1f} us")
 
     def cold():
-        ph._linear_weights_cached.cache_clear()
+        ph._clear_weight_caches()
         ph.summary(d.with_scale(d.scale))  # a new instance: no per-grid cache either
 
     def cold_instance():

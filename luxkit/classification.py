@@ -37,6 +37,7 @@ from .photometry import (
     _exact_down_up,
     _grid_cache,
     _model_c_product,
+    _pole_values,
     operating_lamp_flux_lm,
     _ratios,
     _rows_from,
@@ -334,13 +335,16 @@ class SpacingCriterion:
     diagonal: float | None
 
 
-def _sc_root(theta_deg: np.ndarray, prof: np.ndarray, k: float, i0: float) -> float | None:
+def _sc_root(theta_deg: np.ndarray, prof: np.ndarray, k: float, i0: float,
+             cos3: np.ndarray | None = None) -> float | None:
     th = np.radians(theta_deg)
-    g = k * prof * np.cos(th) ** 3 - i0
-    neg = np.nonzero(g < 0)[0]
-    if len(neg) == 0:
+    if cos3 is None:
+        cos3 = np.cos(th) ** 3
+    g = k * prof * cos3 - i0
+    below = g < 0
+    j = int(below.argmax())
+    if not below[j]:
         return None
-    j = int(neg[0])
     if j == 0:  # the planes' own nadir values are below the criterion: undefined
         return None
     a, b = float(th[j - 1]), float(th[j])
@@ -395,7 +399,7 @@ def spacing_criterion(dist) -> SpacingCriterion:
     c = _SC_PLANES_DEG
     if dist.photometric_type == "C":
         # the model on the axis is its pole value (what intensity(0, 0) returns)
-        i0 = float(dist._pole_values[0])
+        i0 = float(_pole_values(dist)[0])
     else:
         i0 = float(dist.intensity(0.0, 0.0))
     if not i0 > 0:
@@ -408,9 +412,13 @@ def spacing_criterion(dist) -> SpacingCriterion:
         if setup is None:
             v = dist.v_deg
             keep = np.nonzero((v <= 90.0) & np.concatenate([[True], np.diff(v) > 0]))[0]
-            setup = cache["spacing-criterion"] = (keep, v[keep], _rows_index(dist.h_deg, c))
-        keep, theta, rows = setup
-        prof = _rows_from(dist.intensity_cd[:, keep], rows)
+            theta = v[keep]
+            cos3 = np.cos(np.radians(theta)) ** 3
+            setup = cache["spacing-criterion"] = (keep, theta, _rows_index(dist.h_deg, c),
+                                                  cos3)
+        keep, theta, rows, cos3 = setup
+        # the eight planes first, then their gamma nodes (elementwise: the same values)
+        prof = _rows_from(dist.intensity_cd, rows)[:, keep]
     else:
         theta = np.arange(0.0, 90.0 + 1e-9, 0.25)
         # at exactly 0 the model gives the polar mean in every plane; use each
@@ -418,9 +426,10 @@ def spacing_criterion(dist) -> SpacingCriterion:
         at = theta.copy()
         at[0] = 1e-9
         prof = dist.intensity(c[:, None], at[None, :])
-    out = [_sc_root(theta, prof[0:2].mean(axis=0), 2.0, i0),
-           _sc_root(theta, prof[2:4].mean(axis=0), 2.0, i0),
-           _sc_root(theta, prof[4:8].mean(axis=0), 4.0, i0)]
+        cos3 = None
+    out = [_sc_root(theta, prof[0:2].mean(axis=0), 2.0, i0, cos3),
+           _sc_root(theta, prof[2:4].mean(axis=0), 2.0, i0, cos3),
+           _sc_root(theta, prof[4:8].mean(axis=0), 4.0, i0, cos3)]
     return SpacingCriterion(*out)
 
 
@@ -524,6 +533,30 @@ class LuminanceTable:
                 for c, row in zip(self.c_deg.tolist(), self.luminance_cd_m2.tolist())}
 
 
+def _luminous_area(dist, c, g):
+    """``(area > 0, area or 1 where 0)`` of :func:`projected_area_m2` on C x gamma.
+
+    Cached on the instance, keyed by the opening as it is now (the metadata
+    can be replaced, the cache cannot go stale).
+    """
+    op = dist.meta.opening
+    heights = dist.meta.luminous_heights_m
+    key = ("luminous-area", c.tobytes(), g.tobytes(), dist.meta.format,
+           None if op is None else (op.shape, float(op.length_m), float(op.width_m),
+                                    float(op.height_m)),
+           None if heights is None else tuple(float(x) for x in heights))
+    cache = _grid_cache(dist)
+    got = cache.get(key)
+    if got is None:
+        area = projected_area_m2(dist, c[:, None], g[None, :])
+        lit = area > 0
+        safe = np.where(lit, area, 1.0)
+        lit.setflags(write=False)
+        safe.setflags(write=False)
+        got = cache[key] = (lit, safe)
+    return got
+
+
 def luminance_table(dist, *, c_deg=(0.0, 90.0, 180.0, 270.0),
                     gamma_deg=(45.0, 50.0, 55.0, 60.0, 65.0, 70.0, 75.0, 80.0, 85.0)
                     ) -> LuminanceTable:
@@ -549,8 +582,8 @@ def luminance_table(dist, *, c_deg=(0.0, 90.0, 180.0, 270.0),
     _check_dist(dist)
     c = _angles(c_deg, "c_deg")
     g = _angles(gamma_deg, "gamma_deg")
-    area = projected_area_m2(dist, c[:, None], g[None, :])
-    if not np.any(area > 0):
+    lit, safe_area = _luminous_area(dist, c, g)
+    if not lit.any():
         raise InputError("the luminance table needs a luminous area; this file gives none "
                          "(a point source)")
     if dist.photometric_type == "C":
@@ -558,5 +591,5 @@ def luminance_table(dist, *, c_deg=(0.0, 90.0, 180.0, 270.0),
     else:
         cd = dist.intensity(c[:, None], g[None, :])
     with np.errstate(divide="ignore", invalid="ignore"):
-        lum = np.where(area > 0, cd / np.where(area > 0, area, 1.0), np.nan)
+        lum = np.where(lit, cd / safe_area, np.nan)
     return LuminanceTable(c, g, lum)

@@ -96,6 +96,12 @@ _ALL_EDGES_DEG = tuple(sorted(set(ZONE_EDGES_DEG) | set(FLUX_CODE_EDGES_DEG)))
 
 _TWO_PI = 2.0 * np.pi
 
+# the gamma zones (sin measure) and C ranges a type C summary integrates: each
+# set is computed with the others in one call
+_V_SETS_C = ((_ALL_EDGES_DEG[:-1], _ALL_EDGES_DEG[1:]), ((0.0, 90.0), (90.0, 180.0)),
+             ((0.0,), (180.0,)))
+_H_SETS_C = (((-90.0, 90.0), (90.0, 270.0)), ((0.0, 360.0),))
+
 
 # ---------------------------------------------------------------------------
 # exact weights of piecewise-linear functions
@@ -111,57 +117,106 @@ def _antiderivatives(x: np.ndarray, measure: str):
 
 
 _GL4_NODES, _GL4_WEIGHTS = np.polynomial.legendre.leggauss(4)
+_GL4_T = _GL4_NODES[:, None]
+_GL4_W = _GL4_WEIGHTS[:, None]
+
+# pieces narrower than this (radians) use Gauss-Legendre instead of the closed form
+_NARROW_RAD = 0.05
+
+
+def _piece_weights(a, b, p, q, measure: str):
+    """Weights (wa, wb) of the left/right samples of cells [a, b] for pieces [p, q] in them.
+
+    Elementwise on equal-shaped arrays (radians); 0 where the piece is empty or
+    the cell has no width. The closed form (standards.md 4.1) loses ~eps/h^2 to
+    cancellation, so narrow pieces (< 0.05 rad) use 4-point Gauss-Legendre
+    instead (exact for degree-7 polynomials; relative error < 1e-15 on such
+    pieces); the closed form is skipped when every piece is narrow. The linear
+    measure (horizontal angles) is written in cell-local form, exact always.
+    """
+    width = b - a
+    ok = (width > 0) & (q > p)
+    safe = np.where(width > 0, width, 1.0)
+    if measure == "lin":
+        wa = ((b - p) ** 2 - (b - q) ** 2) / (2.0 * safe)
+        wb = ((q - a) ** 2 - (p - a) ** 2) / (2.0 * safe)
+    else:
+        narrow = ok & (q - p < _NARROW_RAD)
+        if narrow.all():
+            wa = wb = None
+        else:
+            f0p, f1p = _antiderivatives(p, measure)
+            f0q, f1q = _antiderivatives(q, measure)
+            i0 = f0q - f0p  # integral of m over [p, q]
+            i1 = f1q - f1p  # integral of x m over [p, q]
+            wa = (b * i0 - i1) / safe  # weight of the cell's left sample
+            wb = (i1 - a * i0) / safe  # weight of its right sample
+        if narrow.any():
+            half = 0.5 * (q - p)
+            mid = 0.5 * (q + p)
+            xk = mid + half * _GL4_T  # (4, ...) nodes
+            mk = _GL4_W * half * (np.sin(xk) if measure == "sin" else np.cos(xk))
+            ta = mk * (b - xk) / safe
+            tb = mk * (xk - a) / safe
+            # summed node by node, as a running sum from 0
+            ga = (((0.0 + ta[0]) + ta[1]) + ta[2]) + ta[3]
+            gb = (((0.0 + tb[0]) + tb[1]) + tb[2]) + tb[3]
+            if wa is None:
+                wa, wb = ga, gb
+            else:
+                wa = np.where(narrow, ga, wa)
+                wb = np.where(narrow, gb, wb)
+    return np.where(ok, wa, 0.0), np.where(ok, wb, 0.0)
+
+
+@lru_cache(maxsize=64)
+def _cell_weights_cached(x_bytes: bytes, measure: str):
+    """``(x, wa, wb)``: radians and the weights of every whole cell ``[x_i, x_i+1]``."""
+    x = np.radians(np.frombuffer(x_bytes, dtype=float))
+    a, b = x[:-1], x[1:]
+    wa, wb = _piece_weights(a, b, a, b, measure)
+    for arr in (x, wa, wb):
+        arr.setflags(write=False)
+    return x, wa, wb
 
 
 @lru_cache(maxsize=64)
 def _linear_weights_cached(x_bytes: bytes, los: tuple, his: tuple, measure: str) -> np.ndarray:
-    x = np.radians(np.frombuffer(x_bytes, dtype=float))
-    n = len(x)
+    n = len(x_bytes) // 8
+    k = len(los)
+    w = np.zeros((n, k))
+    if n < 2:
+        w.setflags(write=False)
+        return w
+    # every cell's whole-cell weights once per grid; a zone takes them for the
+    # cells it covers and integrates only the cells its edges fall inside
+    # (the same operations on the same numbers: the result is the same)
+    x, wa_cell, wb_cell = _cell_weights_cached(x_bytes, measure)
     lo = np.radians(np.asarray(los, dtype=float))[None, :]
     hi = np.radians(np.asarray(his, dtype=float))[None, :]
-    w = np.zeros((n, lo.shape[1]))
-    if n < 2:
-        return w
     a = x[:-1, None]
     b = x[1:, None]
     p = np.minimum(np.maximum(lo, a), b)
     q = np.minimum(np.maximum(hi, a), b)
-    width = b - a
-    ok = (width > 0) & (q > p)
-    safe = np.where(width > 0, width, 1.0)
-    # closed form (standards.md 4.1); it loses ~eps/h^2 to cancellation, so
-    # narrow pieces (< 0.05 rad) use 4-point Gauss-Legendre instead (exact for
-    # degree-7 polynomials; relative error < 1e-15 on such pieces). The linear
-    # measure (horizontal angles) is written in cell-local form, exact always.
-    f0p, f1p = _antiderivatives(p, measure)
-    f0q, f1q = _antiderivatives(q, measure)
-    i0 = f0q - f0p  # integral of m over [p, q]
-    i1 = f1q - f1p  # integral of x m over [p, q]
-    wa = (b * i0 - i1) / safe  # weight of the cell's left sample
-    wb = (i1 - a * i0) / safe  # weight of its right sample
-    if measure == "lin":
-        wa = ((b - p) ** 2 - (b - q) ** 2) / (2.0 * safe)
-        wb = ((q - a) ** 2 - (p - a) ** 2) / (2.0 * safe)
-    narrow = ok & (q - p < 0.05)
-    if measure != "lin" and narrow.any():
-        half = 0.5 * (q - p)
-        mid = 0.5 * (q + p)
-        ga = np.zeros_like(wa)
-        gb = np.zeros_like(wb)
-        m_fn = np.sin if measure == "sin" else np.cos
-        for t, wt in zip(_GL4_NODES, _GL4_WEIGHTS):
-            xk = mid + half * t
-            mk = wt * half * m_fn(xk)
-            ga += mk * (b - xk) / safe
-            gb += mk * (xk - a) / safe
-        wa = np.where(narrow, ga, wa)
-        wb = np.where(narrow, gb, wb)
-    wa = np.where(ok, wa, 0.0)
-    wb = np.where(ok, wb, 0.0)
+    full = (p == a) & (q == b)
+    wa = np.where(full, wa_cell[:, None], 0.0)
+    wb = np.where(full, wb_cell[:, None], 0.0)
+    part = (q > p) & ~full
+    if part.any():
+        ci, zi = np.nonzero(part)
+        pa, pb = _piece_weights(x[ci], x[ci + 1], p[ci, zi], q[ci, zi], measure)
+        wa[ci, zi] = pa
+        wb[ci, zi] = pb
     w[:-1] += wa
     w[1:] += wb
     w.setflags(write=False)
     return w
+
+
+def _clear_weight_caches() -> None:
+    """Empty the module-level weight caches (benchmarks: the first use of a grid)."""
+    _linear_weights_cached.cache_clear()
+    _cell_weights_cached.cache_clear()
 
 
 def _linear_weights(x_deg: np.ndarray, los, his, measure: str) -> np.ndarray:
@@ -196,52 +251,121 @@ def _grid_cache(dist) -> dict:
     return cache
 
 
+def _pole_values(dist):
+    """``dist._pole_values`` (the model's value at each pole), without copying the grid.
+
+    Type C: the same span weights (cached per grid) and the same dot products
+    as :class:`~luxkit.distribution.Distribution` computes (its plane selection
+    keeps every expanded plane of a type C grid), on the candela columns
+    in place. Other types, and a value the instance already holds, come from
+    the instance.
+    """
+    got = dist.__dict__.get("_pole_values")
+    if got is not None or dist.photometric_type != "C":
+        return dist._pole_values if got is None else got
+    cache = _grid_cache(dist)
+    w = cache.get("pole-weights", False)
+    if w is False:
+        w = cache["pole-weights"] = _pole_weights(dist.h_deg)
+    if w is None:
+        return dist._pole_values
+    cd = dist.intensity_cd
+    if isinstance(w, str):  # a single plane
+        return cd[0, 0], cd[0, -1]
+    return float(w @ cd[:, 0]), float(w @ cd[:, -1])
+
+
+def _pole_weights(h):
+    """Span weights of ``Distribution._pole_values`` for a type C grid; "single" for one
+    plane, None when the instance's own computation is needed."""
+    if len(h) == 1 or h[-1] == h[0]:
+        return "single"
+    inside = (h >= h[0] - 1e-9) & (h <= h[-1] + 1e-9)
+    if not inside.all():
+        return None
+    span = np.zeros(len(h))
+    dh = np.diff(h)
+    span[:-1] += dh / 2
+    span[1:] += dh / 2
+    w = span / span.sum()
+    w.setflags(write=False)
+    return w
+
+
 def _v_weights(dist, los, his, measure: str) -> np.ndarray:
-    """``_linear_weights`` over ``dist.v_deg``, cached on the instance."""
+    """``_linear_weights`` over ``dist.v_deg``, cached on the instance.
+
+    The zone sets every type C summary needs are integrated in one call (each
+    zone's column is computed on its own, so the result is the same).
+    """
     key = ("v", tuple(los), tuple(his), measure)
     cache = _grid_cache(dist)
     w = cache.get(key)
     if w is None:
-        w = cache[key] = _linear_weights(dist.v_deg, los, his, measure)
+        sets = [(tuple(los), tuple(his))]
+        if measure == "sin" and sets[0] in _V_SETS_C:
+            sets = _V_SETS_C
+        allw = _linear_weights(dist.v_deg, [x for lo, _ in sets for x in lo],
+                               [x for _, hi in sets for x in hi], measure)
+        col = 0
+        for lo, hi in sets:
+            part = np.ascontiguousarray(allw[:, col:col + len(lo)])
+            part.setflags(write=False)
+            cache[("v", lo, hi, measure)] = part
+            col += len(lo)
+        w = cache[key]
     return w
 
 
 def _h_weights(dist, ranges_deg) -> np.ndarray:
     """Horizontal weights (n_h, k) for ranges of the horizontal angle (wrapped, radians).
 
-    Cached on the instance (read-only array).
+    Cached on the instance (read-only array); the range sets of a type C
+    summary are integrated in one call.
     """
     key = ("h", tuple((float(lo), float(hi)) for lo, hi in ranges_deg))
     cache = _grid_cache(dist)
     w = cache.get(key)
     if w is None:
-        w = _h_weights_uncached(dist, key[1])
-        w.setflags(write=False)
-        cache[key] = w
+        sets = _H_SETS_C if key[1] in _H_SETS_C else (key[1],)
+        for ranges, part in zip(sets, _h_weights_uncached(dist, sets)):
+            part.setflags(write=False)
+            cache[("h", ranges)] = part
+        w = cache[key]
     return w
 
 
-def _h_weights_uncached(dist, ranges_deg) -> np.ndarray:
+def _h_weights_uncached(dist, range_sets) -> list[np.ndarray]:
     h = dist.h_deg
     if len(h) == 1 or h[-1] == h[0]:
         # a single plane stands for every horizontal angle
-        w = np.array([[(hi - lo) for lo, hi in ranges_deg]]) * np.pi / 180.0
-        return np.repeat(w / len(h), len(h), axis=0)
+        out = []
+        for ranges_deg in range_sets:
+            w = np.array([[(hi - lo) for lo, hi in ranges_deg]]) * np.pi / 180.0
+            out.append(np.repeat(w / len(h), len(h), axis=0))
+        return out
     lo_h, hi_h = float(h[0]), float(h[-1])
     period = hi_h - lo_h
-    los, his, owner = [], [], []
-    for k, (lo, hi) in enumerate(ranges_deg):
-        for shift in (-period, 0.0, period):
-            a, b = max(lo + shift, lo_h), min(hi + shift, hi_h)
-            if b > a:
-                los.append(a)
-                his.append(b)
-                owner.append(k)
-    w = np.zeros((len(h), len(ranges_deg)))
-    if los:
-        parts = _linear_weights(h, los, his, "lin")
-        np.add.at(w.T, np.asarray(owner), parts.T)
-    return w
+    los, his, owners = [], [], []
+    for ranges_deg in range_sets:
+        owner = []
+        for k, (lo, hi) in enumerate(ranges_deg):
+            for shift in (-period, 0.0, period):
+                a, b = max(lo + shift, lo_h), min(hi + shift, hi_h)
+                if b > a:
+                    los.append(a)
+                    his.append(b)
+                    owner.append(k)
+        owners.append(owner)
+    parts = _linear_weights(h, los, his, "lin") if los else None
+    out, col = [], 0
+    for ranges_deg, owner in zip(range_sets, owners):
+        w = np.zeros((len(h), len(ranges_deg)))
+        if owner:
+            np.add.at(w.T, np.asarray(owner), parts[:, col:col + len(owner)].T)
+        col += len(owner)
+        out.append(w)
+    return out
 
 
 def _v_measure(dist) -> str:
@@ -436,7 +560,7 @@ def _model_c_product(dist, c_deg: np.ndarray, gamma_deg: np.ndarray) -> np.ndarr
     if outside is not None:
         out = np.where(outside, np.nan, out)
     if at_lo is not None:
-        lo, hi = dist._pole_values
+        lo, hi = _pole_values(dist)
         out = np.where(at_lo, lo, np.where(at_hi, hi, out))
     return out
 
@@ -696,89 +820,22 @@ class BeamAngles:
 
     def as_dict(self) -> dict[str, dict[str, float | None]]:
         """``{plane: {"beam_deg": ..., "field_deg": ...}}`` with None for NaN."""
-        b = np.where(np.isfinite(self.beam_deg), self.beam_deg, np.nan).tolist()
-        f = np.where(np.isfinite(self.field_deg), self.field_deg, np.nan).tolist()
-        return {p: {"beam_deg": None if x != x else x, "field_deg": None if y != y else y}
-                for p, x, y in zip(self.planes, b, f)}
+        return {p: {"beam_deg": x, "field_deg": y}
+                for p, x, y in zip(self.planes, _floats_or_none(self.beam_deg),
+                                   _floats_or_none(self.field_deg))}
+
+
+def _floats_or_none(x) -> list:
+    """``x`` as a list of Python floats, None where not finite."""
+    a = np.asarray(x, dtype=float)
+    out = a.tolist()
+    if not np.isfinite(a).all():
+        out = [v if v - v == 0.0 else None for v in out]
+    return out
 
 
 #: Definitions of :func:`beam_angles`: reference intensity ("max" or "centre").
 BEAM_DEFINITIONS = {"IES": "max", "CIE": "centre"}
-
-
-def _first_below(prof: np.ndarray, start, thr):
-    """Nearest samples below ``thr`` on each side of ``start``, for every row at once.
-
-    prof (n, m); start an int (every row) or (n,) int; thr a float or (n,).
-    Returns ``(k_up, has_up, k_dn, has_dn)``: the first column > start and the
-    last column < start where ``prof < thr`` (NaN never counts as below), and
-    whether there is one (where there is none the index is meaningless). A
-    compiled loop walks outwards from each start and stops at the first hit:
-    one pass over only the samples inside the beam.
-    """
-    n, m = prof.shape
-    starts = np.broadcast_to(np.asarray(start, dtype=np.intp), (n,))
-    thrs = np.broadcast_to(np.asarray(thr, dtype=np.float64), (n,))
-    ku = np.zeros(n, dtype=np.intp)
-    kd = np.zeros(n, dtype=np.intp)
-    has_up = np.zeros(n, dtype=np.bool_)
-    has_dn = np.zeros(n, dtype=np.bool_)
-    _crossing_kernel()(np.ascontiguousarray(prof, dtype=np.float64),
-                       np.ascontiguousarray(starts), np.ascontiguousarray(thrs),
-                       ku, has_up, kd, has_dn)
-    return ku, has_up, kd, has_dn
-
-
-def _walk_outwards(prof, starts, thrs, ku, has_up, kd, has_dn):  # pragma: no cover (numba)
-    n, m = prof.shape
-    for i in range(n):
-        s = starts[i]
-        t = thrs[i]
-        for k in range(s + 1, m):
-            if prof[i, k] < t:
-                ku[i] = k
-                has_up[i] = True
-                break
-        for k in range(s - 1, -1, -1):
-            if prof[i, k] < t:
-                kd[i] = k
-                has_dn[i] = True
-                break
-
-
-@lru_cache(maxsize=1)
-def _crossing_kernel():
-    """The crossing search compiled by numba (once; cached on disk)."""
-    import numba
-
-    return numba.njit(cache=True)(_walk_outwards)
-
-
-def _crossing_width(theta, prof, row, thr, ku, has_up, kd, has_dn) -> np.ndarray:
-    """Full angle between the interpolated crossings (linear between samples).
-
-    All arguments but ``theta`` and ``prof`` are (q,) arrays, ``row`` the
-    profile row of each search. Where a side has no sample below the
-    threshold, its edge of the angle range stands in.
-    """
-    m = prof.shape[1]
-    flat = prof.ravel()
-    base = row * m
-    # towards +theta: between the sample before the crossing and the crossing
-    k = np.where(has_up, ku, m - 1)
-    k0 = np.maximum(k - 1, 0)
-    p0, p1 = flat.take(base + k0), flat.take(base + k)
-    den = p0 - p1
-    t = np.clip(np.where(den > 0, (p0 - thr) / np.where(den > 0, den, 1.0), 0.0), 0.0, 1.0)
-    hi = np.where(has_up, theta[k0] + t * (theta[k] - theta[k0]), theta[-1])
-    # towards -theta
-    k = np.where(has_dn, kd, 0)
-    k1 = np.minimum(k + 1, m - 1)
-    p1, p0 = flat.take(base + k1), flat.take(base + k)
-    den = p1 - p0
-    t = np.clip(np.where(den > 0, (p1 - thr) / np.where(den > 0, den, 1.0), 0.0), 0.0, 1.0)
-    lo = np.where(has_dn, theta[k1] - t * (theta[k1] - theta[k]), theta[0])
-    return hi - lo
 
 
 def _plane_profiles(dist, planes_deg=None):
@@ -804,7 +861,7 @@ def _plane_profiles(dist, planes_deg=None):
         prof[:, nv:] = _rows_from(cd, right)
         prof[:, :nv] = _rows_from(cd, left)[:, ::-1]
         # the model's single value on the axis (intensity(0, 0): the pole value)
-        centre = float(dist._pole_values[0])
+        centre = float(_pole_values(dist)[0])
         return names, theta, prof, nv, centre
     # types A and B: the two principal planes through the axis (B: -z, A: +x)
     nodes = np.concatenate([dist.v_deg, dist.h_deg, 180.0 - dist.v_deg, -180.0 - dist.v_deg])
@@ -931,33 +988,90 @@ def beam_angles(dist, *, definition: str = "IES", planes_deg=None) -> BeamAngles
 def _beam_from_profiles(profiles, definitions) -> list[BeamAngles]:
     """Beam angles for several definitions from one set of plane profiles.
 
-    Every plane is searched at once (no loop over planes); the four crossings
-    of each definition (50 % and 10 %, both sides) share one mask per side, and
-    the interpolation of all crossings of all definitions is one pass.
+    One compiled pass (:func:`_beam_widths`) per call: for every definition
+    and plane it finds the reference and the start of the search, walks
+    outwards to the first samples below 50 % and 10 % and interpolates the
+    crossings linearly between the samples. Where a side has no sample below
+    the threshold, its end of the angle range stands in; NaN never counts as
+    below.
     """
     names, theta, prof, centre_idx, centre = profiles
-    n = prof.shape[0]
-    rows = np.arange(n)
-    row_parts, thr_parts, found = [], [], []
-    for definition in definitions:
-        if BEAM_DEFINITIONS[definition] == "max":
-            start = prof.argmax(axis=1)  # the first maximum
-            reference = prof[rows, start]
-        else:
-            start = centre_idx
-            reference = np.full(n, centre)
-        for frac in (0.5, 0.1):
-            thr = frac * reference
-            found.append(_first_below(prof, start, frac * centre if np.ndim(start) == 0
-                                      else thr))
-            row_parts.append(rows)
-            thr_parts.append(thr)
-    thr = np.concatenate(thr_parts)
-    parts = [np.concatenate(x) for x in zip(*found)]
-    width = _crossing_width(theta, prof, np.concatenate(row_parts), thr, *parts)
-    full = np.where(thr > 0, width, np.nan).reshape(len(definitions), 2, n)
+    modes = np.array([0 if BEAM_DEFINITIONS[d] == "max" else 1 for d in definitions],
+                     dtype=np.intp)
+    prof = np.ascontiguousarray(prof, dtype=np.float64)
+    full = np.empty((len(definitions), 2, prof.shape[0]))
+    # IES: the search starts at each plane's first maximum (a NaN counts as one)
+    first_max = (prof.argmax(axis=1) if modes.min() == 0
+                 else np.zeros(prof.shape[0], dtype=np.intp))
+    _beam_kernel()(prof, np.ascontiguousarray(theta, dtype=np.float64), modes,
+                   first_max.astype(np.intp, copy=False), int(centre_idx), float(centre),
+                   full)
     return [BeamAngles(tuple(names), full[i, 0], full[i, 1], d)
             for i, d in enumerate(definitions)]
+
+
+def _beam_widths(prof, theta, modes, first_max, centre_idx, centre, out):  # pragma: no cover (numba)
+    n, m = prof.shape
+    for d in range(len(modes)):
+        for i in range(n):
+            if modes[d] == 0:
+                s = first_max[i]
+                ref = prof[i, s]
+            else:
+                s = centre_idx
+                ref = centre
+            up0 = s + 1  # where the walks start
+            dn0 = s - 1
+            for f in range(2):
+                frac = 0.5 if f == 0 else 0.1
+                thr = frac * ref
+                # towards +theta: the first sample below, then the crossing
+                has = False
+                k = m - 1
+                for kk in range(up0, m):
+                    if prof[i, kk] < thr:
+                        k = kk
+                        has = True
+                        break
+                # every sample before it is >= the 50 % threshold >= the 10 % one
+                # (ref >= 0): the 10 % walk goes on from there
+                if ref >= 0.0:
+                    up0 = k if has else m
+                k0 = k - 1 if k >= 1 else 0
+                p0 = prof[i, k0]
+                p1 = prof[i, k]
+                den = p0 - p1
+                t = (p0 - thr) / den if den > 0 else 0.0
+                if not np.isnan(t):  # np.clip(t, 0, 1): NaN stays, -0.0 becomes 0.0
+                    t = min(t, 1.0) if t > 0.0 else 0.0
+                hi = theta[k0] + t * (theta[k] - theta[k0]) if has else theta[m - 1]
+                # towards -theta
+                has = False
+                k = 0
+                for kk in range(dn0, -1, -1):
+                    if prof[i, kk] < thr:
+                        k = kk
+                        has = True
+                        break
+                if ref >= 0.0:
+                    dn0 = k if has else -1
+                k1 = k + 1 if k + 1 < m else m - 1
+                p1 = prof[i, k1]
+                p0 = prof[i, k]
+                den = p1 - p0
+                t = (p1 - thr) / den if den > 0 else 0.0
+                if not np.isnan(t):
+                    t = min(t, 1.0) if t > 0.0 else 0.0
+                lo = theta[k1] - t * (theta[k1] - theta[k]) if has else theta[0]
+                out[d, f, i] = hi - lo if thr > 0 else np.nan
+
+
+@lru_cache(maxsize=1)
+def _beam_kernel():
+    """:func:`_beam_widths` compiled by numba (once; cached on disk)."""
+    import numba
+
+    return numba.njit(cache=True)(_beam_widths)
 
 
 # ---------------------------------------------------------------------------
