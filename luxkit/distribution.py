@@ -224,10 +224,8 @@ def _interp_rows(x_query: np.ndarray, x: np.ndarray, rows: np.ndarray) -> np.nda
     """Linear interpolation of rows (n, m) at x_query (k,) along axis 0."""
     if len(x) == 1:
         return np.repeat(rows[:1], len(x_query), axis=0)
-    i = np.clip(np.searchsorted(x, x_query, side="left") - 1, 0, len(x) - 2)
-    dx = x[i + 1] - x[i]
-    t = np.where(dx > 0, (x_query - x[i]) / np.where(dx > 0, dx, 1.0), 0.0)
-    t = np.clip(t, 0.0, 1.0)[:, None]
+    i, t = cell_search(x, x_query)
+    t = t[:, None]
     return (1.0 - t) * rows[i] + t * rows[i + 1]
 
 
@@ -309,18 +307,33 @@ def expand(photometric_type: str, symmetry: str, h_stored: np.ndarray, v_stored:
     return h, v, grid
 
 
+def cell_search(grid: np.ndarray, x) -> tuple[np.ndarray, np.ndarray]:
+    """Cell index ``i`` and fraction ``t`` of ``x`` in a non-decreasing ``grid``.
+
+    The model between ``grid[i]`` and ``grid[i + 1]`` is ``(1 - t) f[i] + t f[i + 1]``.
+    A repeated angle is a step (a zero-width cell gets ``t = 0``); at a knot the
+    cell to its left is used, so ``t = 1`` there. A one-angle grid gives ``i = 0,
+    t = 0``. Every evaluator of the model (here, photometry, the illuminance
+    kernel's tables) uses this search.
+
+    >>> i, t = cell_search(np.array([0.0, 10.0, 30.0]), np.array([5.0, 10.0, 20.0]))
+    >>> i.tolist(), t.tolist()
+    ([0, 0, 1], [0.5, 1.0, 0.5])
+    """
+    x = np.asarray(x, dtype=float)
+    n = len(grid)
+    if n == 1:
+        return np.zeros(x.shape, dtype=np.intp), np.zeros(x.shape)
+    i = np.clip(np.searchsorted(grid, x, side="left") - 1, 0, n - 2)
+    d = grid[i + 1] - grid[i]
+    t = np.clip(np.where(d > 0, (x - grid[i]) / np.where(d > 0, d, 1.0), 0.0), 0, 1)
+    return i, t
+
+
 def _bilinear(h_grid, v_grid, grid, h, v):
-    nh, nv = grid.shape
-    if nh == 1:
-        i = np.zeros(np.shape(h), dtype=np.intp)
-        t = np.zeros(np.shape(h))
-    else:
-        i = np.clip(np.searchsorted(h_grid, h, side="left") - 1, 0, nh - 2)
-        dh = h_grid[i + 1] - h_grid[i]
-        t = np.clip(np.where(dh > 0, (h - h_grid[i]) / np.where(dh > 0, dh, 1.0), 0.0), 0, 1)
-    j = np.clip(np.searchsorted(v_grid, v, side="left") - 1, 0, nv - 2)
-    dv = v_grid[j + 1] - v_grid[j]
-    u = np.clip(np.where(dv > 0, (v - v_grid[j]) / np.where(dv > 0, dv, 1.0), 0.0), 0, 1)
+    nh = grid.shape[0]
+    i, t = cell_search(h_grid, h)
+    j, u = cell_search(v_grid, v)
     i1 = np.minimum(i + 1, nh - 1)
     return ((1 - t) * ((1 - u) * grid[i, j] + u * grid[i, j + 1])
             + t * ((1 - u) * grid[i1, j] + u * grid[i1, j + 1]))

@@ -61,6 +61,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from .distribution import cell_search
 from .errors import InputError
 
 __all__ = [
@@ -567,18 +568,9 @@ def _model_c_product(dist, c_deg: np.ndarray, gamma_deg: np.ndarray) -> np.ndarr
 
 def _product_indices(h_grid, v_grid, c, g):
     """The searches of ``distribution._bilinear`` for C (k,) x gamma (l,), broadcastable."""
-    nh, nv = len(h_grid), len(v_grid)
-    h = np.mod(c, 360.0)
-    if nh == 1:
-        i = np.zeros(len(h), dtype=np.intp)
-        t = np.zeros(len(h))
-    else:
-        i = np.clip(np.searchsorted(h_grid, h, side="left") - 1, 0, nh - 2)
-        dh = h_grid[i + 1] - h_grid[i]
-        t = np.clip(np.where(dh > 0, (h - h_grid[i]) / np.where(dh > 0, dh, 1.0), 0.0), 0, 1)
-    j = np.clip(np.searchsorted(v_grid, g, side="left") - 1, 0, nv - 2)
-    dv = v_grid[j + 1] - v_grid[j]
-    u = np.clip(np.where(dv > 0, (g - v_grid[j]) / np.where(dv > 0, dv, 1.0), 0.0), 0, 1)
+    nh = len(h_grid)
+    i, t = cell_search(h_grid, np.mod(c, 360.0))
+    j, u = cell_search(v_grid, g)
     i1 = np.minimum(i + 1, nh - 1)
     shape = (len(c), len(g))
     outside = (g < 0.0) | (g > 180.0)
@@ -597,22 +589,17 @@ def _grid_plane_indices(h: np.ndarray, v: np.ndarray, g: np.ndarray):
     weight from the same search, and ``rows`` None unless every weight is
     exactly 0 or 1 (then ``(1-t) A + t B`` is exactly A or B for finite data).
     """
-    nh, nv = len(h), len(v)
-    hq = np.mod(h, 360.0)
+    nh = len(h)
     if nh == 1:
         rows = np.zeros(nh, dtype=np.intp)
     else:
-        i = np.clip(np.searchsorted(h, hq, side="left") - 1, 0, nh - 2)
-        dh = h[i + 1] - h[i]
-        t = np.clip(np.where(dh > 0, (hq - h[i]) / np.where(dh > 0, dh, 1.0), 0.0), 0, 1)
+        i, t = cell_search(h, np.mod(h, 360.0))
         i1 = np.minimum(i + 1, nh - 1)
         if not np.all((t == 0.0) | (t == 1.0)):
             rows = None
         else:
             rows = np.where(t == 1.0, i1, i)
-    j = np.clip(np.searchsorted(v, g, side="left") - 1, 0, nv - 2)
-    dv = v[j + 1] - v[j]
-    u = np.clip(np.where(dv > 0, (g - v[j]) / np.where(dv > 0, dv, 1.0), 0.0), 0, 1)
+    j, u = cell_search(v, g)
     return rows, j, u
 
 
