@@ -87,7 +87,18 @@ def stderr_is_tty() -> bool:
     return sys.stderr.isatty()
 
 
+def _print_version(value: bool) -> None:
+    if value:
+        import luxkit
+
+        typer.echo(f"luxkit {luxkit.__version__}")
+        raise typer.Exit()
+
+
 @app.callback()
-def _root() -> None:
+def _root(
+    version: bool = typer.Option(False, "--version", callback=_print_version, is_eager=True,
+                                 help="Print the version and exit."),
+) -> None:
     """Goniometric luminaire toolkit: read IES/EULUMDAT files, compute photometric
     quantities, convert units and files, and compute illuminance on meshes."""

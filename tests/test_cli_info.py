@@ -100,3 +100,10 @@ def test_info_on_broken_corpus_file_fails_cleanly(path):
     lenient = runner.invoke(app, ["info", str(path), "--lenient", "--json"])
     assert lenient.exit_code == 0, lenient.stderr
     assert json.loads(lenient.stdout)["warnings"]
+
+
+def test_version_option():
+    import luxkit
+
+    res = runner.invoke(app, ["--version"])
+    assert res.exit_code == 0 and res.stdout.strip() == f"luxkit {luxkit.__version__}"
