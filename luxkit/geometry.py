@@ -47,10 +47,10 @@ for type A, local +x) and a **spin** about that axis:
    when the aim is exactly opposite the local axis (a downlight aimed straight
    up) the rotation is the half turn about the world x axis (about y for type A),
    so C0 stays on +x;
-2. then a rotation by ``spin_deg`` about the aim direction, counterclockwise
-   seen from behind the luminaire looking along the aim (right-hand rule about
-   the aim vector). For a downlight aimed straight down, seen from above,
-   spin 90 puts C0 on -y... see the worked example below.
+2. then a rotation by ``spin_deg`` about the aim direction (right-hand rule
+   about the aim vector: counterclockwise when you look back at the luminaire
+   from the lit side). For a downlight aimed straight down, spin 90 takes C0
+   from +x to -y (see the worked example below).
 
 Worked example: a type C downlight at (0, 0, 3) aimed at (0, 0, 0), spin 0:
 R = identity, so the point (1, 0, 0) on the floor is lit by I(C=0, gamma=18.43).
