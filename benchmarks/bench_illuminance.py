@@ -184,7 +184,8 @@ def case_scene(ies_dir: Path, scenes: Path, n_rt: int, rad, tmp: Path) -> None:
 
     sc = load_scene(scenes / "office.toml")
     wp = next(s for s in sc.surfaces if s.name == "work plane")
-    wp.surface = Grid(wp.surface.origin, wp.surface.u, wp.surface.v, spacing_m=0.01)
+    wp.surface = Grid(wp.surface.origin, wp.surface.u, wp.surface.v, spacing_m=0.01,
+                      border_m=wp.surface.border_m)
     occ = Occluder(sc.occluders)
     pts = np.vstack([s.surface.points for s in sc.surfaces if s.mode == "planar"])
     nrm = np.vstack([np.asarray(s.surface.normals) for s in sc.surfaces if s.mode == "planar"])

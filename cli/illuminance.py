@@ -3,8 +3,14 @@
 Two forms:
 
 - ``luxkit illuminance SCENE.toml [--json] [--csv FILE] [--out FILE.vtk|.ply]
-  [--imperial] [--no-shadows]``: per surface the area, points, Emin, Eavg, Emax,
-  U0 = Emin/Eavg and Ud = Emin/Emax;
+  [--imperial] [--no-shadows]``: the luminaire schedule (file, count, flux,
+  watts, mounting height, aim per ``[[luminaire]]`` table, the total power),
+  then per surface the area, points, Emin, Eavg, Emax, U0 = Emin/Eavg,
+  Ud = Emin/Emax and the power density (W/m², and W/m² per 100 lx of Eavg;
+  standards brief section 6.4). JSON: ``luminaires`` stays the number of placed
+  luminaires; the schedule is ``luminaire_schedule``, with ``total_power_w``
+  (null if any file gives no watts) and per surface ``power_density_w_m2`` and
+  ``power_density_w_m2_per_100lx`` (SI also with ``--imperial``);
 - ``luxkit illuminance --luminaire FILE --position X,Y,Z [--aim X,Y,Z |
   --direction X,Y,Z] [--spin DEG] --points FILE.csv [--json]``: the CSV holds
   ``x,y,z,nx,ny,nz`` per line; prints one illuminance per line (or JSON
@@ -144,7 +150,7 @@ def illuminance_command(
     if luminaire is not None or points is not None or position is not None:
         raise InputError("give a scene file or the quick form (--luminaire, --position, "
                          "--points), not both")
-    from luxkit.scene import load_scene
+    from luxkit.scene import load_scene, power_density
     from luxkit.surfaces import write_surfaces
 
     sc = load_scene(scene)
@@ -168,6 +174,8 @@ def illuminance_command(
         refuse_overwrite(out, inputs)
         write_surfaces(out, [s.surface for s in result.surfaces],
                        [lux * factor for lux in result.lux], unit=unit)
+    schedule = sc.schedule()
+    total_w = sc.total_power_w
     rows = []
     for st in result.stats:
         d = st.as_dict()
@@ -175,32 +183,59 @@ def illuminance_command(
             d = {"name": st.name, "area_ft2": st.area_m2 / M2_PER_FT2, "points": st.points,
                  "e_min_fc": st.e_min_lx * factor, "e_avg_fc": st.e_avg_lx * factor,
                  "e_max_fc": st.e_max_lx * factor, "u0": st.u0, "ud": st.ud}
+        density, per_100lx = power_density(total_w, st.area_m2, st.e_avg_lx)
+        d["power_density_w_m2"] = density
+        d["power_density_w_m2_per_100lx"] = per_100lx
         rows.append(d)
     if json:
         print_json({"scene": str(scene), "unit": unit, "maintenance_factor":
                     sc.maintenance_factor, "luminaires": len(sc.luminaires),
-                    "shadows": bool(sc.occluders) and not no_shadows, "surfaces": rows})
+                    "shadows": bool(sc.occluders) and not no_shadows,
+                    "luminaire_schedule": [r.as_dict() for r in schedule],
+                    "total_power_w": total_w, "surfaces": rows})
         return
-    _print_table(rows, imperial, sc, scene)
+    _print_tables(rows, imperial, sc, scene, schedule, total_w)
 
 
-def _print_table(rows, imperial, sc, scene) -> None:
+def _num(value, fmt: str) -> str:
+    return "-" if value is None or np.isnan(value) else format(value, fmt)
+
+
+def _print_tables(rows, imperial, sc, scene, schedule, total_w) -> None:
     from rich.console import Console
     from rich.table import Table
+
+    console = Console(width=max(100, Console().width or 100))
+    h = "ft" if imperial else "m"
+    to_len = 1.0 / 0.3048 if imperial else 1.0
+    power = "unknown (a file gives no watts)" if total_w is None else f"{total_w:g} W"
+    lums = Table(title=f"{scene.name}: {len(sc.luminaires)} luminaires, total power {power}")
+    for col in ("luminaire", "file", "count", "lm each", "W each", "W", f"z {h}", "aim",
+                "tilt°", "MF"):
+        lums.add_column(col, justify="left" if col in ("luminaire", "file", "aim") else "right")
+    for r in schedule:
+        aim = ",".join(f"{x + 0.0:.3g}" for x in np.round(r.aim_direction, 3) + 0.0)
+        lums.add_row(r.name, Path(r.file).name, str(r.count), f"{r.flux_lm:.0f}",
+                     _num(r.input_watts, "g"), _num(r.power_w, "g"),
+                     f"{r.mounting_height_m * to_len:.2f}", aim, f"{r.tilt_deg:.0f}",
+                     f"{r.maintenance_factor:g}")
+    console.print(lums)
 
     u = "fc" if imperial else "lx"
     a = "ft²" if imperial else "m²"
     table = Table(title=f"{scene.name}: {len(sc.luminaires)} luminaires, maintenance factor "
                         f"{sc.maintenance_factor:g}")
     for col in ("surface", f"area {a}", "points", f"Emin {u}", f"Eavg {u}", f"Emax {u}", "U0",
-                "Ud"):
+                "Ud", "W/m²", "W/m²/100lx"):
         table.add_column(col, justify="left" if col == "surface" else "right")
     for r in rows:
         vals = list(r.values())
         table.add_row(str(vals[0]), f"{vals[1]:.2f}", str(vals[2]),
                       *(f"{v:.1f}" if u == "lx" else f"{v:.2f}" for v in vals[3:6]),
-                      *("-" if v != v else f"{v:.2f}" for v in vals[6:8]))
-    Console(width=max(100, Console().width or 100)).print(table)
+                      *("-" if v != v else f"{v:.2f}" for v in vals[6:8]),
+                      _num(r["power_density_w_m2"], ".2f"),
+                      _num(r["power_density_w_m2_per_100lx"], ".2f"))
+    console.print(table)
 
 
 def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out, factor,

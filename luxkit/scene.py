@@ -27,8 +27,12 @@ scene file)::
 
     [[surface]]
     name = "work plane"
-    grid = { origin = [0.5, 0.5, 0.8], u = [5, 0, 0], v = [0, 4, 0], spacing = 0.25 }
+    grid = { origin = [0.0, 0.0, 0.8], u = [6, 0, 0], v = [0, 5, 0], spacing = 0.25 }
     # spacing = "auto" (or omitted): EN 12464-1's spacing; optional normal = [0, 0, 1]
+    border = 0.5                        # optional (m, default 0; also allowed inside
+                                        # grid = {...}): leave out a band this wide
+                                        # along all four sides (EN 12464-1); the
+                                        # auto spacing and area_m2 are of the rest
     mode = "planar"                     # or "cylindrical", "semicylindrical"
     # axis = [0, 0, 1]                  # the cylinders' axis (cylindrical modes)
     # semicylindrical: the grid's normal is the direction the half-cylinders face,
@@ -44,6 +48,11 @@ scene file)::
 Every problem is an :class:`~luxkit.InputError` naming the file, the table and
 the key, e.g. ``scene.toml: [[luminaire]] #2: expected 'position' as 3
 numbers, found 'abc'``.
+
+:meth:`Scene.schedule` gives the luminaire schedule of standards brief section
+6.4 (file, count, flux, watts, mounting height, aim per ``[[luminaire]]``
+table) and :attr:`Scene.total_power_w` the installed power;
+:func:`power_density` turns that into W/m^2 and W/m^2 per 100 lx.
 """
 
 from __future__ import annotations
@@ -62,13 +71,15 @@ from .errors import InputError, LuxkitError
 from .illuminance import MODES, Luminaire, illuminance
 from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
 
-__all__ = ["Scene", "SceneSurface", "SceneResult", "load_scene", "parse_scene"]
+__all__ = ["Scene", "SceneSurface", "SceneResult", "LuminaireEntry", "ScheduleRow",
+           "load_scene", "parse_scene", "input_watts", "power_density"]
 
 _MESH_KEYS = {"name", "file", "transform", "casts_shadows"}
 _LUM_KEYS = {"name", "file", "position", "aim", "direction", "spin_deg", "flux_lm", "flux",
              "array", "maintenance_factor"}
-_SURF_KEYS = {"name", "grid", "mesh", "mode", "axis", "at", "max_edge", "flip", "normal"}
-_GRID_KEYS = {"origin", "u", "v", "spacing", "normal"}
+_SURF_KEYS = {"name", "grid", "mesh", "mode", "axis", "at", "max_edge", "flip", "normal",
+              "border"}
+_GRID_KEYS = {"origin", "u", "v", "spacing", "normal", "border"}
 _ARRAY_KEYS = {"count", "spacing"}
 
 
@@ -80,6 +91,146 @@ class SceneSurface:
     surface: Grid | MeshSurface
     mode: str = "planar"
     axis: tuple = (0.0, 0.0, 1.0)
+
+
+def input_watts(dist) -> float | None:
+    """Input power of one luminaire (W) as its file declares it, None if unknown.
+
+    IES: line 11's input watts (``meta.input_watts``); EULUMDAT: the first lamp
+    set's wattage including ballast (line 26f, ``meta.lamps[0].watts``). A
+    missing, zero or negative value is unknown.
+
+    >>> from luxkit.distribution import Distribution
+    >>> d = Distribution.from_arrays([0.0], [0.0, 90.0, 180.0], [[1.0, 1.0, 1.0]])
+    >>> d.meta.input_watts = 19.0
+    >>> input_watts(d)
+    19.0
+    """
+    meta = getattr(dist, "meta", None)
+    if meta is None:
+        return None
+    if getattr(meta, "format", "") == "ldt":
+        lamps = getattr(meta, "lamps", None) or []
+        w = lamps[0].watts if lamps else None
+    else:
+        w = getattr(meta, "input_watts", None)
+    if w is None:
+        return None
+    w = float(w)
+    return w if (w > 0 and math.isfinite(w)) else None
+
+
+def _luminaire_flux_lm(lum: Luminaire) -> float:
+    """Initial luminaire flux (lm): the override if given, else the file's integrated flux."""
+    if lum.flux_lm is not None:
+        return float(lum.flux_lm)
+    from .photometry import luminous_flux
+
+    return float(luminous_flux(lum.dist))
+
+
+@dataclass(frozen=True, eq=False)
+class LuminaireEntry:
+    """One ``[[luminaire]]`` table of a scene: a file placed once or as an array.
+
+    ``file`` is the path as the scene file writes it; ``luminaires`` are the
+    placed copies (items of :attr:`Scene.luminaires`).
+    """
+
+    name: str
+    file: str
+    luminaires: tuple
+
+    @property
+    def count(self) -> int:
+        return len(self.luminaires)
+
+
+@dataclass(frozen=True)
+class ScheduleRow:
+    """One line of the luminaire schedule (standards brief section 6.4).
+
+    Attributes
+    ----------
+    name, file : str
+        The entry's name and luminaire file (as written in the scene file).
+    count : int
+        Luminaires placed by the entry.
+    positions : tuple of (x, y, z)
+        Each placed luminaire's photometric centre (m); ``positions[0]`` is the
+        entry's ``position``.
+    mounting_height_m : float
+        z of the photometric centre (m; the highest if the copies differ).
+    aim_direction : (x, y, z)
+        Unit world direction of the photometric axis (of the first copy).
+    tilt_deg, spin_deg : float
+        Tilt of the luminaire's vertical axis from the world vertical, and the
+        spin about the photometric axis (degrees).
+    flux_lm : float
+        Initial luminaire flux of one luminaire (lm): the ``flux_lm`` override
+        if given, else :func:`luxkit.photometry.luminous_flux` of the file
+        (its ballast factor etc. applied), before the maintenance and TILT
+        factors.
+    input_watts : float or None
+        Input power of one luminaire (W, :func:`input_watts`), None if unknown.
+    power_w : float or None
+        ``count * input_watts``.
+    maintenance_factor : float
+        The factor applied to this entry's luminaires.
+    """
+
+    name: str
+    file: str
+    count: int
+    positions: tuple
+    mounting_height_m: float
+    aim_direction: tuple
+    tilt_deg: float
+    spin_deg: float
+    flux_lm: float
+    input_watts: float | None
+    power_w: float | None
+    maintenance_factor: float
+
+    def as_dict(self) -> dict:
+        return {"name": self.name, "file": self.file, "count": self.count,
+                "position": list(self.positions[0]),
+                "positions": [list(p) for p in self.positions],
+                "mounting_height_m": self.mounting_height_m,
+                "aim_direction": list(self.aim_direction), "tilt_deg": self.tilt_deg,
+                "spin_deg": self.spin_deg, "flux_lm": self.flux_lm,
+                "input_watts": self.input_watts, "power_w": self.power_w,
+                "maintenance_factor": self.maintenance_factor}
+
+
+def _schedule_row(name: str, file: str, lums) -> ScheduleRow:
+    first = lums[0]
+    watts = input_watts(first.dist)
+    positions = tuple(tuple(float(x) for x in lum.position) for lum in lums)
+    return ScheduleRow(
+        name=name, file=file, count=len(lums), positions=positions,
+        mounting_height_m=max(p[2] for p in positions),
+        aim_direction=tuple(float(x) for x in first.aim_direction),
+        tilt_deg=float(first.tilt_deg), spin_deg=float(first.spin_deg),
+        flux_lm=_luminaire_flux_lm(first), input_watts=watts,
+        power_w=None if watts is None else watts * len(lums),
+        maintenance_factor=float(first.maintenance_factor))
+
+
+def power_density(total_power_w: float | None, area_m2: float, e_avg_lx: float
+                  ) -> tuple[float | None, float | None]:
+    """Power density (W/m^2) and power density per 100 lx of average illuminance.
+
+    ``(P / A, (P / A) / (E_avg / 100))``; None where the power is unknown or
+    E_avg is not positive.
+
+    >>> power_density(152.0, 15.0, 400.0)
+    (10.133333333333333, 2.533333333333333)
+    """
+    if total_power_w is None or not area_m2 > 0:
+        return None, None
+    d = float(total_power_w) / float(area_m2)
+    return d, (d / (float(e_avg_lx) / 100.0) if e_avg_lx > 0 else None)
 
 
 @dataclass(eq=False)
@@ -98,6 +249,8 @@ class Scene:
     meshes: dict = field(default_factory=dict)
     occluders: list = field(default_factory=list)
     luminaires: list[Luminaire] = field(default_factory=list)
+    #: The ``[[luminaire]]`` tables, each with its placed luminaires.
+    entries: list[LuminaireEntry] = field(default_factory=list)
     surfaces: list[SceneSurface] = field(default_factory=list)
     maintenance_factor: float = 1.0
     source: str = "<scene>"
@@ -108,6 +261,30 @@ class Scene:
     @property
     def n_points(self) -> int:
         return sum(len(s.surface.points) for s in self.surfaces)
+
+    def schedule(self) -> list[ScheduleRow]:
+        """The luminaire schedule: one :class:`ScheduleRow` per ``[[luminaire]]`` table.
+
+        Luminaires added to :attr:`luminaires` outside any entry get a row each.
+        """
+        rows = [_schedule_row(e.name, e.file, e.luminaires) for e in self.entries
+                if e.luminaires]
+        listed = {id(lum) for e in self.entries for lum in e.luminaires}
+        for lum in self.luminaires:
+            if id(lum) not in listed:
+                rows.append(_schedule_row(lum.name, str(lum.dist.meta.source), (lum,)))
+        return rows
+
+    @property
+    def total_power_w(self) -> float | None:
+        """Sum of the placed luminaires' input watts; None if any is unknown."""
+        total = 0.0
+        for lum in self.luminaires:
+            w = input_watts(lum.dist)
+            if w is None:
+                return None
+            total += w
+        return total
 
     def compute(self, *, shadows: bool = True, progress=None) -> SceneResult:
         """Illuminance on every surface (lux), with shadows from ``casts_shadows`` meshes.
@@ -312,15 +489,18 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
         name = lum.get("name", Path(str(lum["file"])).stem)
         if not isinstance(name, str):
             raise ctx.error(where, f"expected 'name' as a string, found {_fmt(name)}")
+        placed = []
         for n_off, off in enumerate(offsets):
             try:
-                scene.luminaires.append(Luminaire(
+                placed.append(Luminaire(
                     dist, position=pos + off, aim=None if aim is None else aim + off,
                     direction=direction, spin_deg=spin, flux_lm=flux,
                     maintenance_factor=lmf,
                     name=name if len(offsets) == 1 else f"{name}[{n_off}]"))
             except InputError as exc:
                 raise ctx.error(where, str(exc)) from None
+        scene.luminaires.extend(placed)
+        scene.entries.append(LuminaireEntry(name, str(lum["file"]), tuple(placed)))
 
     for k, s in enumerate(_table_list(ctx, doc, "surface"), 1):
         where = _where("surface", k)
@@ -348,18 +528,24 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
                 else:
                     spacing = _number(ctx, where, "grid.spacing", spacing, positive=True)
                 normal = g.get("normal", s.get("normal"))
+                if "border" in g and "border" in s:
+                    raise ctx.error(where, "give 'border' once (in the grid or the surface)")
+                border = _number(ctx, where, "border", g.get("border", s.get("border", 0.0)),
+                                 low=0.0)
                 surf = Grid(_numbers(ctx, where, "grid.origin", g["origin"]),
                             _numbers(ctx, where, "grid.u", g["u"]),
                             _numbers(ctx, where, "grid.v", g["v"]), spacing_m=spacing,
                             normal=None if normal is None else
-                            _numbers(ctx, where, "normal", normal), name=name)
+                            _numbers(ctx, where, "normal", normal), name=name,
+                            border_m=border)
             else:
                 mname = _string(ctx, where, "mesh", s["mesh"])
                 if mname not in scene.meshes:
                     known = ", ".join(map(repr, scene.meshes)) or "none"
                     raise ctx.error(where, f"unknown mesh {mname!r} (meshes: {known})")
-                if "normal" in s:
-                    raise ctx.error(where, "'normal' applies to grids only")
+                for key in ("normal", "border"):
+                    if key in s:
+                        raise ctx.error(where, f"{key!r} applies to grids only")
                 at = s.get("at", "faces")
                 if at not in ("faces", "vertices"):
                     raise ctx.error(where, f"expected 'at' as 'faces' or 'vertices', found "

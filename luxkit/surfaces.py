@@ -3,9 +3,11 @@
 A calculation surface is a set of points with normals and area weights:
 
 - :class:`Grid`: a rectangle given by an origin and two edge vectors ``u`` and
-  ``v``, divided into cells no larger than a spacing (or EN 12464-1's automatic
-  spacing, standards brief section 6.1); one point at the centre of each cell;
-  one normal for all (``u x v`` unless given).
+  ``v``, optionally shrunk by a border band on all four sides (EN 12464-1's
+  0.5 m band at the walls), divided into cells no larger than a spacing (or
+  EN 12464-1's automatic spacing of the reduced rectangle, standards brief
+  section 6.1); one point at the centre of each cell; one normal for all
+  (``u x v`` unless given).
 - :class:`MeshSurface`: the faces (centroids, face normals, face areas) or the
   vertices (vertex normals, one third of the adjacent face areas) of a mesh.
 
@@ -51,6 +53,35 @@ def en12464_spacing(length_m: float, width_m: float) -> float:
     return min(10.0, 0.2 * 5.0 ** math.log10(d))
 
 
+def _shrunk(origin, u, v, border_m, name: str):
+    """The parallelogram (origin, u, v) shrunk by a band ``border_m`` wide on every side.
+
+    The band is measured perpendicular to each side: a side moves inwards by
+    ``border_m / sin(angle between u and v)`` along the other edge vector.
+    """
+    where = f"grid {name!r}" if name else "grid"
+    if isinstance(border_m, bool):
+        raise InputError(f"{where}: border must be a number in m, found {border_m!r}")
+    try:
+        b = float(border_m)
+    except (TypeError, ValueError):
+        raise InputError(f"{where}: border must be a number in m, found {border_m!r}") from None
+    if not (b >= 0 and math.isfinite(b)):
+        raise InputError(f"{where}: border must be >= 0 m, found {border_m!r}")
+    if b == 0:
+        return origin, u, v, 0.0
+    lu, lv = float(np.linalg.norm(u)), float(np.linalg.norm(v))
+    sin = float(np.linalg.norm(np.cross(u, v))) / (lu * lv)
+    step = b / sin  # along each edge direction
+    width_u, width_v = lu * sin, lv * sin  # distances between opposite sides
+    if 2 * step >= lu * (1 - 1e-12) or 2 * step >= lv * (1 - 1e-12):
+        raise InputError(f"{where}: a border of {b:g} m on every side leaves nothing of the "
+                         f"{width_u:g} m x {width_v:g} m area (needs < "
+                         f"{min(width_u, width_v) / 2:g} m)")
+    eu, ev = u / lu, v / lv
+    return (origin + step * (eu + ev), u * (1 - 2 * step / lu), v * (1 - 2 * step / lv), b)
+
+
 @dataclass(frozen=True, eq=False)
 class Grid:
     """A rectangular calculation grid with points at the cell centres.
@@ -62,17 +93,35 @@ class Grid:
     u, v : (3,) float
         The two edge vectors from ``origin`` (m); they should be perpendicular.
     spacing_m : float or None
-        Maximum point spacing; each side is cut into ``ceil(length / spacing)``
-        equal cells. None: EN 12464-1's automatic spacing.
+        Maximum point spacing; each side of the calculation area is cut into
+        ``ceil(length / spacing)`` equal cells. None: EN 12464-1's automatic
+        spacing of the calculation area.
     normal : (3,) float, optional
         Normal of the receiving surface; default ``u x v`` (unit).
     name : str
+    border_m : float
+        Width of a band left out along all four sides (m, default 0): the
+        calculation area is the rectangle shrunk by ``border_m`` on every side
+        (EN 12464-1: "a 0.5 m band at the walls is excluded"). The band is
+        measured perpendicular to each side.
+
+    Attributes
+    ----------
+    area_origin, area_u, area_v : (3,) float
+        The calculation area (``origin``, ``u``, ``v`` shrunk by the border);
+        :attr:`points`, :attr:`area_m2`, :attr:`spacing` and :meth:`mesh`
+        refer to it. ``origin``, ``u`` and ``v`` stay as given.
+    shape : (int, int)
+        Cells along ``u`` and ``v``.
 
     Examples
     --------
     >>> g = Grid((0, 0, 0.8), (4, 0, 0), (0, 3, 0), spacing_m=0.5)
     >>> g.shape, g.points[0].tolist(), g.normal.tolist()
     ((8, 6), [0.25, 0.25, 0.8], [0.0, 0.0, 1.0])
+    >>> b = Grid((0, 0, 0.8), (11, 0, 0), (0, 9, 0), border_m=0.5)  # 10 m x 8 m: p = 1 m
+    >>> b.shape, b.points[0].tolist(), b.area_m2
+    ((10, 8), [1.0, 1.0, 0.8], 80.0)
     """
 
     origin: np.ndarray
@@ -81,7 +130,11 @@ class Grid:
     spacing_m: float | None = None
     normal: np.ndarray | None = None
     name: str = ""
+    border_m: float = 0.0
     shape: tuple[int, int] = field(init=False)
+    area_origin: np.ndarray = field(init=False, repr=False)
+    area_u: np.ndarray = field(init=False, repr=False)
+    area_v: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self):
         o = as_vector3(self.origin, "grid origin")
@@ -93,6 +146,9 @@ class Grid:
         cross = np.cross(u, v)
         if np.linalg.norm(cross) < 1e-9 * lu * lv:
             raise InputError("grid edge vectors u and v must not be parallel")
+        outer = (o, u, v)
+        o, u, v, border = _shrunk(o, u, v, self.border_m, self.name)
+        lu, lv = float(np.linalg.norm(u)), float(np.linalg.norm(v))
         if self.spacing_m is None:
             p = en12464_spacing(lu, lv)
         else:
@@ -112,7 +168,9 @@ class Grid:
         if not np.any(n):
             raise InputError("grid normal must be non-zero")
         n = n / np.linalg.norm(n)
-        for name, val in (("origin", o), ("u", u), ("v", v), ("normal", n)):
+        for name, val in (("origin", outer[0]), ("u", outer[1]), ("v", outer[2]),
+                          ("normal", n), ("border_m", border), ("area_origin", o),
+                          ("area_u", u), ("area_v", v)):
             object.__setattr__(self, name, val)
         object.__setattr__(self, "shape", (nu, nv))
 
@@ -122,7 +180,8 @@ class Grid:
         nu, nv = self.shape
         a = (np.arange(nu) + 0.5) / nu
         b = (np.arange(nv) + 0.5) / nv
-        return (self.origin + a[:, None, None] * self.u + b[None, :, None] * self.v).reshape(-1, 3)
+        return (self.area_origin + a[:, None, None] * self.area_u
+                + b[None, :, None] * self.area_v).reshape(-1, 3)
 
     @property
     def normals(self) -> np.ndarray:
@@ -130,7 +189,8 @@ class Grid:
 
     @property
     def area_m2(self) -> float:
-        return float(np.linalg.norm(np.cross(self.u, self.v)))
+        """Area of the calculation area (m^2), the border band excluded."""
+        return float(np.linalg.norm(np.cross(self.area_u, self.area_v)))
 
     @property
     def weights(self) -> np.ndarray:
@@ -141,8 +201,8 @@ class Grid:
     @property
     def spacing(self) -> tuple[float, float]:
         """Actual spacing along u and v (m)."""
-        return (float(np.linalg.norm(self.u)) / self.shape[0],
-                float(np.linalg.norm(self.v)) / self.shape[1])
+        return (float(np.linalg.norm(self.area_u)) / self.shape[0],
+                float(np.linalg.norm(self.area_v)) / self.shape[1])
 
     location = "faces"
 
@@ -153,7 +213,8 @@ class Grid:
         nu, nv = self.shape
         a = np.arange(nu + 1) / nu
         b = np.arange(nv + 1) / nv
-        verts = (self.origin + a[:, None, None] * self.u + b[None, :, None] * self.v).reshape(-1, 3)
+        verts = (self.area_origin + a[:, None, None] * self.area_u
+                 + b[None, :, None] * self.area_v).reshape(-1, 3)
         i, j = np.meshgrid(np.arange(nu), np.arange(nv), indexing="ij")
         v00 = (i * (nv + 1) + j).ravel()
         v10 = v00 + nv + 1

@@ -540,3 +540,99 @@ def test_write_vtk_and_ply(tmp_path):
     assert len(m.faces) == 28
     with pytest.raises(InputError):
         write_surfaces(tmp_path / "a.obj", [g], [lux[0]])
+
+
+# ---------------------------------------------------------------------------
+# EN 12464-1 border band (standards.md 6.1)
+# ---------------------------------------------------------------------------
+
+def test_grid_border_shrinks_the_area_and_the_auto_spacing_follows():
+    # a 6 m x 4 m floor with a 0.5 m band left out: the calculation area is 5 m x 3 m;
+    # d = 5 m (ratio 5/3 < 2) -> p = 0.2 * 5**log10(5) = 0.616 m -> ceil(5/p) = 9 cells along
+    # x and ceil(3/p) = 5 along y, points at the cell centres of the reduced rectangle
+    g = Grid((0.0, 0.0, 0.8), (6.0, 0, 0), (0, 4.0, 0), border_m=0.5, name="work plane")
+    p = 0.2 * 5 ** math.log10(5.0)
+    assert 5 / p == pytest.approx(8.117, abs=1e-3) and 3 / p == pytest.approx(4.870, abs=1e-3)
+    assert g.shape == (9, 5)
+    assert g.area_m2 == pytest.approx(15.0) and g.weights.sum() == pytest.approx(15.0)
+    assert g.spacing == pytest.approx((5 / 9, 0.6))
+    xs = sorted(set(np.round(g.points[:, 0], 12)))
+    ys = sorted(set(np.round(g.points[:, 1], 12)))
+    np.testing.assert_allclose(xs, [0.5 + (i + 0.5) * 5 / 9 for i in range(9)], atol=1e-12)
+    np.testing.assert_allclose(ys, [0.8, 1.4, 2.0, 2.6, 3.2], atol=1e-12)
+    assert np.all(g.points[:, 2] == 0.8)
+    # the given rectangle is kept; the mesh (for --out) is the calculation area only
+    assert g.origin.tolist() == [0, 0, 0.8] and g.u.tolist() == [6, 0, 0]
+    assert g.area_origin.tolist() == [0.5, 0.5, 0.8] and g.border_m == 0.5
+    m = g.mesh()
+    assert m.area == pytest.approx(15.0)
+    np.testing.assert_allclose(m.bounds, [[0.5, 0.5, 0.8], [5.5, 3.5, 0.8]], atol=1e-12)
+    # without the band the full 6 m x 4 m floor has another spacing: d = 6 -> p = 0.70 m
+    assert Grid((0.0, 0.0, 0.8), (6.0, 0, 0), (0, 4.0, 0)).shape == (9, 6)
+
+
+@pytest.mark.parametrize("side, other, d, p, shape", [
+    (2.0, 1.6, 1.0, 0.2, (5, 3)),        # 1 m x 0.6 m: p(1 m) = 0.20
+    (11.0, 9.0, 10.0, 1.0, (10, 8)),     # 10 m x 8 m: p(10 m) = 1.00
+    (101.0, 61.0, 100.0, 5.0, (20, 12)),  # 100 m x 60 m: p(100 m) = 5.00
+    (6.0, 2.0, 1.0, 0.2, (25, 5)),       # 5 m x 1 m: ratio >= 2, the shorter side d = 1 m
+])
+def test_grid_border_standards_spot_values(side, other, d, p, shape):
+    g = Grid((0, 0, 0), (side, 0, 0), (0, other, 0), border_m=0.5)
+    assert g.shape == shape
+    assert g.area_m2 == pytest.approx((side - 1) * (other - 1))
+    assert g.spacing[0] == pytest.approx((side - 1) / shape[0])
+    assert g.spacing[0] <= p * (1 + 1e-12) and g.spacing[1] <= p * (1 + 1e-12)
+    # the first point: half a cell in from the band on both sides
+    np.testing.assert_allclose(g.points[0], [0.5 + g.spacing[0] / 2,
+                                             0.5 + g.spacing[1] / 2, 0], atol=1e-12)
+    assert en12464_spacing(side - 1, other - 1) == pytest.approx(p)
+
+
+def test_grid_border_on_a_parallelogram_is_measured_perpendicular_to_the_sides():
+    u, v, b = np.array([4.0, 0, 0]), np.array([2.0, 2.0, 0]), 0.25
+    g = Grid((0, 0, 0), u, v, border_m=b, spacing_m=0.5)
+    corners = [g.area_origin, g.area_origin + g.area_u, g.area_origin + g.area_v,
+               g.area_origin + g.area_u + g.area_v]
+
+    def dist(pt, a, direction):     # distance from pt to the line a + t direction (in xy)
+        w = pt[:2] - np.asarray(a)[:2]
+        dd = np.asarray(direction)[:2]
+        return abs(w[0] * dd[1] - w[1] * dd[0]) / np.linalg.norm(dd)
+
+    for c in corners:
+        to_sides = [dist(c, (0, 0), u), dist(c, v, u), dist(c, (0, 0), v), dist(c, u, v)]
+        assert min(to_sides) == pytest.approx(b)
+        assert sorted(to_sides)[1] == pytest.approx(b)      # each corner touches two bands
+    # area: the strip between the u-sides is 2 - 2b high, each u-side 4 - 2b / sin45 long
+    assert g.area_m2 == pytest.approx((4 - 2 * b * math.sqrt(2)) * (2 - 2 * b))
+
+
+def test_grid_border_mean_illuminance_is_that_of_the_inner_square():
+    # a 3.4 m square with a 0.2 m band is the 3 m square of the closed-form test above
+    i, h, a, b = 1000.0, 2.0, 1.5, 0.2
+    lum = Luminaire(isotropic(i), position=(0, 0, h))
+    g = Grid((-a - b, -a - b, 0), (2 * (a + b), 0, 0), (0, 2 * (a + b), 0), spacing_m=0.01,
+             border_m=b)
+    st = surface_stats(illuminance(g.points, g.normals, [lum]), g.weights)
+    omega = 4 * math.asin(a * a / (a * a + h * h))
+    assert st.e_avg_lx == pytest.approx(i * omega / (2 * a) ** 2, rel=1e-4)
+
+
+@pytest.mark.parametrize("border, match", [
+    (-0.1, r"grid 'desk': border must be >= 0 m"),
+    (float("nan"), r"grid 'desk': border must be >= 0 m"),
+    ("wide", r"grid 'desk': border must be a number"),
+    (True, r"grid 'desk': border must be a number"),
+    (1.0, r"grid 'desk': a border of 1 m on every side leaves nothing of the 6 m x 2 m"),
+    (1.5, r"leaves nothing"),
+])
+def test_grid_border_errors_name_the_surface(border, match):
+    with pytest.raises(InputError, match=match):
+        Grid((0, 0, 0), (6.0, 0, 0), (0, 2.0, 0), border_m=border, name="desk")
+
+
+def test_grid_border_just_below_half_the_short_side_leaves_one_row():
+    g = Grid((0, 0, 0), (6.0, 0, 0), (0, 2.0, 0), border_m=0.99, spacing_m=0.5)
+    assert g.shape == (9, 1) and g.area_m2 == pytest.approx(4.02 * 0.02)   # 4.02 / 0.5 = 8.04
+    np.testing.assert_allclose(g.points[:, 1], 1.0)

@@ -280,7 +280,7 @@ def test_cli_sample_scene_table_json_csv_out(tmp_path):
     s = {r["name"]: r for r in doc["surfaces"]}
     wp = s["work plane"]
     assert set(wp) == {"name", "area_m2", "points", "e_min_lx", "e_avg_lx", "e_max_lx", "u0",
-                       "ud"}
+                       "ud", "power_density_w_m2", "power_density_w_m2_per_100lx"}
     assert wp["e_min_lx"] <= wp["e_avg_lx"] <= wp["e_max_lx"]
     assert wp["u0"] == pytest.approx(wp["e_min_lx"] / wp["e_avg_lx"])
     rows = (tmp_path / "p.csv").read_text().splitlines()
@@ -398,3 +398,193 @@ def test_cli_errors_are_one_line(tmp_path, args, message):
                              ["illuminance", "--luminaire", str(lum), "--position", "0,0,3",
                               "--points", str(bad)])
     assert res.exit_code == 1 and "bad.csv:2: expected 6 numbers" in res.output
+
+
+# ---------------------------------------------------------------------------
+# grid border band (EN 12464-1, standards.md 6.1)
+# ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("where", ["grid", "surface"])
+def test_scene_grid_border_in_the_grid_or_the_surface_table(tmp_path, where):
+    grid = 'grid = { origin = [0, 0, 0.8], u = [6, 0, 0], v = [0, 4, 0]%s }'
+    text = BASE.split("[[surface]]")[0] + '[[surface]]\nname = "wp"\n' + (
+        grid % ", border = 0.5" if where == "grid" else grid % "" + "\nborder = 0.5")
+    sc = scene(text, tmp_path)
+    g = sc.surfaces[0].surface
+    # 5 m x 3 m left: auto spacing of d = 5 m is 0.616 m -> 9 x 5 cells
+    assert g.border_m == 0.5 and g.shape == (9, 5) and g.area_m2 == pytest.approx(15.0)
+    np.testing.assert_allclose(sorted(set(np.round(g.points[:, 1], 9))),
+                               [0.8, 1.4, 2.0, 2.6, 3.2])
+    assert sc.compute().stats[0].area_m2 == pytest.approx(15.0)
+
+
+@pytest.mark.parametrize("extra, match", [
+    ("grid = { origin = [0, 0, 0], u = [2, 0, 0], v = [0, 2, 0], border = -0.5 }",
+     r"\[\[surface\]\] #1: expected 'border' >= 0"),
+    ("grid = { origin = [0, 0, 0], u = [2, 0, 0], v = [0, 2, 0], border = 'x' }",
+     r"\[\[surface\]\] #1: expected 'border' as a number"),
+    ("grid = { origin = [0, 0, 0], u = [2, 0, 0], v = [0, 2, 0], border = 1.0 }",
+     r"\[\[surface\]\] #1: grid 'plane': a border of 1 m on every side leaves nothing"),
+    ("grid = { origin = [0, 0, 0], u = [2, 0, 0], v = [0, 2, 0], border = 0.1 }\nborder = 0.1",
+     r"give 'border' once"),
+])
+def test_scene_grid_border_errors(tmp_path, extra, match):
+    text = BASE.split("[[surface]]")[0] + '[[surface]]\nname = "plane"\n' + extra + "\n"
+    with pytest.raises(InputError, match=r"^scene\.toml: .*" + match):
+        scene(text, tmp_path)
+
+
+def test_scene_border_on_a_mesh_surface_is_an_error(tmp_path):
+    floor_ply(tmp_path)
+    text = ('[[mesh]]\nname = "floor"\nfile = "floor.ply"\n[[surface]]\nname = "f"\n'
+            'mesh = "floor"\nborder = 0.5\n')
+    with pytest.raises(InputError, match=r"'border' applies to grids only"):
+        scene(text, tmp_path)
+
+
+def test_sample_scene_work_plane_is_the_floor_minus_the_band():
+    sc = load_scene(SCENES / "office.toml", reader=iso)
+    wp = next(s for s in sc.surfaces if s.name == "work plane").surface
+    # the 6 m x 4 m room with its 0.5 m band at the walls: 5 m x 3 m at 0.8 m
+    assert wp.border_m == 0.5 and wp.area_m2 == pytest.approx(15.0) and wp.shape == (9, 5)
+    lo, hi = wp.points.min(axis=0), wp.points.max(axis=0)
+    np.testing.assert_allclose(lo, [0.5 + 5 / 18, 0.8, 0.8], atol=1e-12)
+    np.testing.assert_allclose(hi, [5.5 - 5 / 18, 3.2, 0.8], atol=1e-12)
+
+
+# ---------------------------------------------------------------------------
+# luminaire schedule and power (standards.md 6.4)
+# ---------------------------------------------------------------------------
+
+def test_input_watts_rules():
+    from luxkit.distribution import LampSet
+    from luxkit.scene import input_watts
+
+    d = iso()
+    d.meta.format = "ies"
+    assert input_watts(d) is None
+    d.meta.input_watts = 38.0
+    assert input_watts(d) == 38.0
+    d.meta.input_watts = 0.0                      # 0 in a file means unknown
+    assert input_watts(d) is None
+    d.meta.format = "ldt"
+    d.meta.lamps = [LampSet(2, 4000.0, 54.0), LampSet(1, 1000.0, 9.0)]
+    assert input_watts(d) == 54.0                 # set 1's watts (line 26f)
+    d.meta.lamps = [LampSet(1, 1000.0, 0.0)]
+    assert input_watts(d) is None
+    d.meta.lamps = []
+    assert input_watts(d) is None
+
+
+def test_power_density():
+    from luxkit.scene import power_density
+
+    assert power_density(152.0, 15.0, 400.0) == pytest.approx((152 / 15, 152 / 15 / 4))
+    assert power_density(None, 15.0, 400.0) == (None, None)
+    assert power_density(100.0, 10.0, 0.0) == (10.0, None)
+
+
+@pytest.mark.skipif(not (SAMPLES / "downlight.ies").is_file(), reason="sample files not built")
+def test_cli_sample_scene_schedule_and_power():
+    import luxkit
+    from luxkit.photometry import luminous_flux
+
+    doc = json.loads(_run(["illuminance", str(SCENES / "office.toml"), "--json"]).output)
+    # the existing keys are unchanged
+    assert doc["luminaires"] == 7 and doc["maintenance_factor"] == 0.8
+    sched = {r["name"]: r for r in doc["luminaire_schedule"]}
+    assert list(sched) == ["downlight", "desk light"]
+    down, desk = sched["downlight"], sched["desk light"]
+    assert down["file"] == "../ies_samples/downlight.ies" and down["count"] == 6
+    assert down["position"] == [1.0, 1.0, 2.75]
+    # array count [3, 2], spacing [2, 2] from (1, 1): x in 1, 3, 5 and y in 1, 3
+    assert sorted(map(tuple, down["positions"])) == sorted(
+        (x, y, 2.75) for x in (1.0, 3.0, 5.0) for y in (1.0, 3.0))
+    assert down["mounting_height_m"] == 2.75 and desk["mounting_height_m"] == 2.2
+    # straight down: direction (0, 0, -1), and desk light aimed from z 2.2 at (3, 2, 0.75)
+    for r in (down, desk):
+        np.testing.assert_allclose(r["aim_direction"], [0, 0, -1], atol=1e-12)
+        assert r["tilt_deg"] == pytest.approx(0.0, abs=1e-9)
+        assert r["maintenance_factor"] == 0.8
+    # make_samples.py: 2000 lm x 85 % LOR = 1700 lm at 19 W; 5000 lm x 90 % = 4500 lm at 38 W
+    assert down["input_watts"] == 19.0 and down["power_w"] == 6 * 19.0
+    assert desk["input_watts"] == 38.0 and desk["power_w"] == 38.0
+    assert down["flux_lm"] == pytest.approx(1700.0, rel=1e-4)
+    assert desk["flux_lm"] == pytest.approx(4500.0, rel=2e-3)
+    assert desk["flux_lm"] == luminous_flux(luxkit.read(SAMPLES / "office.ies"))
+    assert doc["total_power_w"] == 6 * 19.0 + 38.0 == 152.0
+    s = {r["name"]: r for r in doc["surfaces"]}
+    wp = s["work plane"]
+    assert wp["area_m2"] == pytest.approx(15.0)
+    assert wp["power_density_w_m2"] == pytest.approx(152.0 / 15.0)
+    assert wp["power_density_w_m2_per_100lx"] == pytest.approx(
+        152.0 / 15.0 / (wp["e_avg_lx"] / 100.0))
+    assert s["floor"]["power_density_w_m2"] == pytest.approx(152.0 / 24.0)
+    # the human output: a luminaire table above the surface table
+    out = _run(["illuminance", str(SCENES / "office.toml")]).output
+    assert "total power 152 W" in out
+    assert out.index("downlight.ies") < out.index("work plane")
+    row = next(line for line in out.splitlines() if "downlight.ies" in line)
+    cells = [c.strip() for c in row.strip("│ ").split("│")]
+    assert cells[:7] == ["downlight", "downlight.ies", "6", "1700", "19", "114", "2.75"]
+    wp_row = next(line for line in out.splitlines() if "work plane" in line)
+    assert f"{152 / 15:.2f}" in wp_row
+
+
+def test_cli_scene_with_a_file_without_watts(tmp_path):
+    import luxkit
+    from luxkit.photometry import luminous_flux
+
+    _lambertian_file(tmp_path)                  # written without input watts
+    sample = (tmp_path / "w.ies")
+    d = Distribution.from_arrays([0.0], [0.0, 90.0, 180.0], [[100.0, 100.0, 0.0]])
+    d.meta.input_watts = 25.0
+    _write_ies(sample, d)
+    (tmp_path / "s.toml").write_text("""
+maintenance_factor = 0.9
+[[luminaire]]
+name = "lamb"
+file = "lamb.ies"
+position = [1.0, 1.0, 3.0]
+[[luminaire]]
+name = "boosted"
+file = "lamb.ies"
+position = [2.0, 1.0, 2.5]
+aim = [3.0, 1.0, 1.5]
+flux_lm = 3000
+maintenance_factor = 0.7
+[[luminaire]]
+name = "w"
+file = "w.ies"
+position = [0.0, 0.0, 2.0]
+array = { count = [2, 1], spacing = [1.0, 1.0] }
+[[surface]]
+name = "plane"
+grid = { origin = [0, 0, 0], u = [4, 0, 0], v = [0, 2, 0], spacing = 1.0 }
+""")
+    res = _run(["illuminance", str(tmp_path / "s.toml"), "--json"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.output)
+    sched = {r["name"]: r for r in doc["luminaire_schedule"]}
+    lamb, boost, w = sched["lamb"], sched["boosted"], sched["w"]
+    assert lamb["input_watts"] is None and lamb["power_w"] is None
+    # 500 cos(g) cd over the lower hemisphere: pi * 500 lm (the file's linear model: 0.06 %)
+    assert lamb["flux_lm"] == pytest.approx(math.pi * 500.0, rel=1e-3)
+    assert lamb["flux_lm"] == luminous_flux(luxkit.read(tmp_path / "lamb.ies"))
+    assert boost["flux_lm"] == 3000.0 and boost["maintenance_factor"] == 0.7
+    # aimed 45 degrees down towards +x
+    np.testing.assert_allclose(boost["aim_direction"], [2 ** -0.5, 0, -(2 ** -0.5)])
+    assert boost["tilt_deg"] == pytest.approx(45.0)
+    assert lamb["maintenance_factor"] == 0.9
+    assert w["count"] == 2 and w["input_watts"] == 25.0 and w["power_w"] == 50.0
+    assert w["positions"] == [[0.0, 0.0, 2.0], [1.0, 0.0, 2.0]]
+    # 100 cd below the horizon, linear in gamma to 0 at the zenith:
+    # 2 pi 100 [int_0^90 sin g dg + int_0^90 (1 - t / 90) cos t dt] = 200 pi + 400 lm
+    assert w["flux_lm"] == pytest.approx(200 * math.pi + 400, rel=1e-9)
+    assert doc["luminaires"] == 4 and doc["total_power_w"] is None
+    st = doc["surfaces"][0]
+    assert st["power_density_w_m2"] is None and st["power_density_w_m2_per_100lx"] is None
+    out = _run(["illuminance", str(tmp_path / "s.toml")]).output
+    assert "total power unknown" in out
+    row = next(line for line in out.splitlines() if "│ lamb " in line)
+    assert [c.strip() for c in row.strip("│ ").split("│")][4:6] == ["-", "-"]
