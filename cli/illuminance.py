@@ -30,10 +30,11 @@ import typer
 from cli._app import command, print_json
 from luxkit._io import refuse_overwrite, write_atomic
 from luxkit.errors import InputError
+from luxkit.units import FOOT_M, UNITS
 
-#: lux per foot-candle (1 fc = 1 lm/ft^2, 1 ft = 0.3048 m exactly)
-LUX_PER_FC = 1.0 / 0.3048 ** 2
-M2_PER_FT2 = 0.3048 ** 2
+#: lux per foot-candle and square metres per square foot, from luxkit's unit table
+LUX_PER_FC = UNITS["fc"].factor
+M2_PER_FT2 = FOOT_M ** 2
 
 
 def _triple(text: str | None, option: str) -> np.ndarray | None:
@@ -207,7 +208,7 @@ def _print_tables(rows, imperial, sc, scene, schedule, total_w) -> None:
 
     console = Console(width=max(100, Console().width or 100))
     h = "ft" if imperial else "m"
-    to_len = 1.0 / 0.3048 if imperial else 1.0
+    to_len = 1.0 / FOOT_M if imperial else 1.0
     power = "unknown (a file gives no watts)" if total_w is None else f"{total_w:g} W"
     lums = Table(title=f"{scene.name}: {len(sc.luminaires)} luminaires, total power {power}")
     for col in ("luminaire", "file", "count", "lm each", "W each", "W", f"z {h}", "aim",

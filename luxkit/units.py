@@ -93,9 +93,12 @@ __all__ = [
     "parse_duration",
     "list_units",
     "solid_angle_of_cone",
+    "FOOT_M",
 ]
 
-_FT = 0.3048  # m, exact
+#: One foot in metres (exact, by definition).
+FOOT_M = 0.3048
+_FT = FOOT_M
 _IN = 0.0254  # m, exact
 
 

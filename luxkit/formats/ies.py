@@ -40,6 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from ..distribution import Distribution, LampSet, LuminousOpening, Metadata, Tilt, infer_symmetry
+from ..units import FOOT_M
 from ._tokens import TextReader, decode
 
 __all__ = ["parse_ies", "VERSIONS"]
@@ -57,7 +58,6 @@ _KEYWORD = re.compile(r"^\s*\[([^\]]*)\]\s?(.*)$")
 _TILT = re.compile(r"^\s*TILT\s*=\s*(.*?)\s*$", re.I)
 _EXACT_TAGS = {"1986": "(none)", "1991": "IESNA91", "1995": "IESNA:LM-63-1995",
                "2002": "IESNA:LM-63-2002", "2019": "IES:LM-63-2019"}
-_FEET_M = 0.3048
 _TYPES = {1: "C", 2: "B", 3: "A"}
 
 
@@ -234,7 +234,7 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
                    "(LM-63 writes -1 for that)")
         lamp = LampSet(n_lamps, None, meta.input_watts, meta.keywords.get("LAMP", ""))
     meta.lamps = [lamp]
-    to_m = _FEET_M if units == 1 else 1.0
+    to_m = FOOT_M if units == 1 else 1.0
     meta.opening = luminous_opening(width * to_m, length * to_m, height * to_m, year)
 
     # -- angles and values ---------------------------------------------------

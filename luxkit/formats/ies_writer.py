@@ -37,6 +37,7 @@ import numpy as np
 
 from ..distribution import Distribution, LuminousOpening
 from ..errors import InputError, LuxkitWarning
+from ..units import FOOT_M
 
 __all__ = ["format_ies", "encode_ies", "format_number", "ies_version", "HEADERS",
            "REQUIRED_KEYWORDS", "LDT_KEYWORDS"]
@@ -55,7 +56,6 @@ LDT_KEYWORDS = {
 _MAX_LINE = 254  # LM-63-2002: 256 characters including CR LF
 #: LM-63-1995 keywords that LM-63-2002/2019 do not have and that make readers open files.
 _RETIRED = ("LUMINOUSGEOMETRY",)
-_FEET_M = 0.3048
 
 
 # ---------------------------------------------------------------------------
@@ -299,7 +299,7 @@ def opening_fields(opening: LuminousOpening | None, *, units_type: int) -> tuple
     """
     if opening is None:
         return 0.0, 0.0, 0.0
-    k = 1.0 / _FEET_M if units_type == 1 else 1.0
+    k = 1.0 / FOOT_M if units_type == 1 else 1.0
     L, W, H = (clean_number(abs(x) * k) for x in (opening.length_m, opening.width_m,
                                                  opening.height_m))
     s = opening.shape
