@@ -37,7 +37,6 @@ from .photometry import (
     _exact_down_up,
     _grid_cache,
     _model_c_product,
-    _pole_values,
     operating_lamp_flux_lm,
     _ratios,
     _rows_from,
@@ -399,7 +398,7 @@ def spacing_criterion(dist) -> SpacingCriterion:
     c = _SC_PLANES_DEG
     if dist.photometric_type == "C":
         # the model on the axis is its pole value (what intensity(0, 0) returns)
-        i0 = float(_pole_values(dist)[0])
+        i0 = float(dist._pole_values[0])
     else:
         i0 = float(dist.intensity(0.0, 0.0))
     if not i0 > 0:

@@ -477,15 +477,19 @@ class Distribution:
             lo = -hs[-1] if self.symmetry == "lateral" else hs[0]
             hi = hs[-1]
         inside = (h >= lo - 1e-9) & (h <= hi + 1e-9)
-        hh, cc = h[inside], cd[inside]
+        # the two pole columns only (no copy of the grid)
+        if inside.all():
+            hh, first, last = h, cd[:, 0], cd[:, -1]
+        else:
+            hh, first, last = h[inside], cd[inside, 0], cd[inside, -1]
         if len(hh) == 1 or hh[-1] == hh[0]:
-            return float(cc[0, 0]), float(cc[0, -1])
+            return float(first[0]), float(last[0])
         span = np.zeros(len(hh))
         dh = np.diff(hh)
         span[:-1] += dh / 2
         span[1:] += dh / 2
         w = span / span.sum()
-        return float(w @ cc[:, 0]), float(w @ cc[:, -1])
+        return float(w @ first), float(w @ last)
 
     def intensity_native(self, h_deg, v_deg) -> np.ndarray:
         """Intensity in cd at angles of the file's own photometric type, broadcast.

@@ -252,47 +252,6 @@ def _grid_cache(dist) -> dict:
     return cache
 
 
-def _pole_values(dist):
-    """``dist._pole_values`` (the model's value at each pole), without copying the grid.
-
-    Type C: the same span weights (cached per grid) and the same dot products
-    as :class:`~luxkit.distribution.Distribution` computes (its plane selection
-    keeps every expanded plane of a type C grid), on the candela columns
-    in place. Other types, and a value the instance already holds, come from
-    the instance.
-    """
-    got = dist.__dict__.get("_pole_values")
-    if got is not None or dist.photometric_type != "C":
-        return dist._pole_values if got is None else got
-    cache = _grid_cache(dist)
-    w = cache.get("pole-weights", False)
-    if w is False:
-        w = cache["pole-weights"] = _pole_weights(dist.h_deg)
-    if w is None:
-        return dist._pole_values
-    cd = dist.intensity_cd
-    if isinstance(w, str):  # a single plane
-        return cd[0, 0], cd[0, -1]
-    return float(w @ cd[:, 0]), float(w @ cd[:, -1])
-
-
-def _pole_weights(h):
-    """Span weights of ``Distribution._pole_values`` for a type C grid; "single" for one
-    plane, None when the instance's own computation is needed."""
-    if len(h) == 1 or h[-1] == h[0]:
-        return "single"
-    inside = (h >= h[0] - 1e-9) & (h <= h[-1] + 1e-9)
-    if not inside.all():
-        return None
-    span = np.zeros(len(h))
-    dh = np.diff(h)
-    span[:-1] += dh / 2
-    span[1:] += dh / 2
-    w = span / span.sum()
-    w.setflags(write=False)
-    return w
-
-
 def _v_weights(dist, los, his, measure: str) -> np.ndarray:
     """``_linear_weights`` over ``dist.v_deg``, cached on the instance.
 
@@ -561,7 +520,7 @@ def _model_c_product(dist, c_deg: np.ndarray, gamma_deg: np.ndarray) -> np.ndarr
     if outside is not None:
         out = np.where(outside, np.nan, out)
     if at_lo is not None:
-        lo, hi = _pole_values(dist)
+        lo, hi = dist._pole_values
         out = np.where(at_lo, lo, np.where(at_hi, hi, out))
     return out
 
@@ -848,7 +807,7 @@ def _plane_profiles(dist, planes_deg=None):
         prof[:, nv:] = _rows_from(cd, right)
         prof[:, :nv] = _rows_from(cd, left)[:, ::-1]
         # the model's single value on the axis (intensity(0, 0): the pole value)
-        centre = float(_pole_values(dist)[0])
+        centre = float(dist._pole_values[0])
         return names, theta, prof, nv, centre
     # types A and B: the two principal planes through the axis (B: -z, A: +x)
     nodes = np.concatenate([dist.v_deg, dist.h_deg, 180.0 - dist.v_deg, -180.0 - dist.v_deg])
