@@ -61,16 +61,10 @@ def info_dict(dist: luxkit.Distribution) -> dict:
             "luminous_heights_m": m.luminous_heights_m, "conversion_factor": m.conversion_factor,
             "measurement_tilt_deg": m.measurement_tilt_deg, "direct_ratios": m.direct_ratios,
         }
-    out.update(_metrics(dist))
+    out.update(luxkit.summary(dist))
     return out
 
 
-def _metrics(dist) -> dict:
-    try:
-        from luxkit import photometry
-    except ImportError:  # pragma: no cover - photometry lands with issue 3
-        return {}
-    return photometry.summary(dist)
 
 
 @command("info")
@@ -85,9 +79,7 @@ def info(
     """Show what a photometric file holds: format, lamps, angles, symmetry, metrics."""
     dist = luxkit.read(file, strict=not lenient)
     if lumens is not None:
-        from luxkit import photometry
-
-        dist = photometry.rescale(dist, luminaire_flux_lm=lumens)
+        dist = luxkit.rescale(dist, luminaire_flux_lm=lumens)
     data = info_dict(dist)
     if json:
         print_json(data)

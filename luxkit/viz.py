@@ -111,27 +111,6 @@ class IsoluxGrid(NamedTuple):
 # units and labels
 # ---------------------------------------------------------------------------
 
-def _luminaire_flux_lm(dist) -> float:
-    """Total luminaire flux in lm (luxkit.photometry when present, else a 1 deg midpoint sum)."""
-    try:
-        from .photometry import luminous_flux  # written alongside viz
-    except ImportError:
-        luminous_flux = None
-    if luminous_flux is not None:
-        result = luminous_flux(dist)
-        for name in ("total_lm", "flux_lm", "total"):
-            if hasattr(result, name):
-                return float(getattr(result, name))
-        return float(result)
-    step = 1.0
-    g = np.arange(step / 2, 180.0, step)
-    c = np.arange(step / 2, 360.0, step)
-    cc, gg = np.meshgrid(c, g, indexing="ij")
-    cd = np.nan_to_num(dist.intensity(cc, gg))
-    dw = np.radians(step) ** 2 * np.sin(np.radians(gg))
-    return float(np.sum(cd * dw))
-
-
 def intensity_unit_factor(dist, unit: str = "cd") -> float:
     """The factor that turns candela into ``unit`` (``"cd"`` or ``"cd/klm"``).
 
@@ -160,12 +139,12 @@ def intensity_unit_factor(dist, unit: str = "cd") -> float:
     if unit == "cd":
         return 1.0
     if unit == "cd/klm":
-        from .photometry import operating_lamp_flux_lm
+        from .photometry import luminous_flux, operating_lamp_flux_lm
 
         # the lamps under the same operating factors as the candela (ballast factor)
         flux = operating_lamp_flux_lm(dist)
         if flux is None or not flux > 0:
-            flux = _luminaire_flux_lm(dist)
+            flux = luminous_flux(dist)
         if not (np.isfinite(flux) and flux > 0):
             raise InputError("cannot express intensity in cd/klm: the distribution emits no "
                              "flux")
