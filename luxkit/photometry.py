@@ -69,6 +69,7 @@ __all__ = [
     "BEAM_DEFINITIONS",
     "ZONE_EDGES_DEG",
     "luminous_flux",
+    "input_watts",
     "operating_lamp_flux_lm",
     "zonal_lumens",
     "OutputRatios",
@@ -1024,13 +1025,28 @@ def _beam_kernel():
 # efficacy and scaling
 # ---------------------------------------------------------------------------
 
-def _input_watts(dist) -> float | None:
-    w = dist.meta.input_watts
-    if w is None and dist.meta.lamps:
-        w = dist.meta.lamps[0].watts
-    if w is None or not np.isfinite(w) or w <= 0:
+def input_watts(dist) -> float | None:
+    """Input power of the luminaire in W as its file declares it, None if unknown.
+
+    IES: line 11's input watts (``meta.input_watts``); EULUMDAT: the first lamp
+    set's wattage including ballast (line 26f, ``meta.lamps[0].watts``). A
+    distribution built by hand without input watts falls back to its first lamp
+    set. A missing, zero, negative or non-finite value is unknown.
+
+    >>> from luxkit.distribution import Distribution
+    >>> d = Distribution.from_arrays([0.0], [0.0, 90.0, 180.0], [[1.0, 1.0, 1.0]])
+    >>> d.meta.input_watts = 19.0
+    >>> input_watts(d)
+    19.0
+    """
+    meta = dist.meta
+    w = None if meta.format == "ldt" else meta.input_watts
+    if w is None and meta.lamps:
+        w = meta.lamps[0].watts
+    if w is None:
         return None
-    return float(w)
+    w = float(w)
+    return w if (w > 0 and np.isfinite(w)) else None
 
 
 def efficacy_lm_per_w(dist, *, flux_lm: float | None = None) -> float | None:
@@ -1054,7 +1070,7 @@ def efficacy_lm_per_w(dist, *, flux_lm: float | None = None) -> float | None:
     31.4159
     """
     _check_dist(dist)
-    w = _input_watts(dist)
+    w = input_watts(dist)
     if w is None:
         return None
     f = luminous_flux(dist) if flux_lm is None else float(flux_lm)
@@ -1245,8 +1261,8 @@ def summary(dist) -> dict:
         "bug_rating": str(bug),
         "bug_zone_lumens": dict(bug.zone_lumens),
         "zonal_lumens": _zonal_from_table(table),
-        "efficacy_lm_per_w": (None if _input_watts(dist) is None
-                              else ratios.flux_lm / _input_watts(dist)),
+        "efficacy_lm_per_w": (None if input_watts(dist) is None
+                              else ratios.flux_lm / input_watts(dist)),
         "cutoff_class": cls.cutoff_class(dist, flux_lm=ratios.flux_lm),
         "spacing_criterion": sc_dict,
         "luminance_cd_m2": luminance,

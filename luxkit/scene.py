@@ -69,6 +69,7 @@ import numpy as np
 
 from .errors import InputError, LuxkitError
 from .illuminance import MODES, Luminaire, illuminance
+from .photometry import input_watts
 from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
 
 __all__ = ["Scene", "SceneSurface", "SceneResult", "LuminaireEntry", "ScheduleRow",
@@ -91,33 +92,6 @@ class SceneSurface:
     surface: Grid | MeshSurface
     mode: str = "planar"
     axis: tuple = (0.0, 0.0, 1.0)
-
-
-def input_watts(dist) -> float | None:
-    """Input power of one luminaire (W) as its file declares it, None if unknown.
-
-    IES: line 11's input watts (``meta.input_watts``); EULUMDAT: the first lamp
-    set's wattage including ballast (line 26f, ``meta.lamps[0].watts``). A
-    missing, zero or negative value is unknown.
-
-    >>> from luxkit.distribution import Distribution
-    >>> d = Distribution.from_arrays([0.0], [0.0, 90.0, 180.0], [[1.0, 1.0, 1.0]])
-    >>> d.meta.input_watts = 19.0
-    >>> input_watts(d)
-    19.0
-    """
-    meta = getattr(dist, "meta", None)
-    if meta is None:
-        return None
-    if getattr(meta, "format", "") == "ldt":
-        lamps = getattr(meta, "lamps", None) or []
-        w = lamps[0].watts if lamps else None
-    else:
-        w = getattr(meta, "input_watts", None)
-    if w is None:
-        return None
-    w = float(w)
-    return w if (w > 0 and math.isfinite(w)) else None
 
 
 def _luminaire_flux_lm(lum: Luminaire) -> float:
@@ -172,7 +146,7 @@ class ScheduleRow:
         (its ballast factor etc. applied), before the maintenance and TILT
         factors.
     input_watts : float or None
-        Input power of one luminaire (W, :func:`input_watts`), None if unknown.
+        Input power of one luminaire (W, :func:`luxkit.photometry.input_watts`), None if unknown.
     power_w : float or None
         ``count * input_watts``.
     maintenance_factor : float
