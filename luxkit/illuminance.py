@@ -65,7 +65,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from . import geometry
+from . import _jit, geometry
 from .distribution import Distribution
 from .errors import InputError
 from .geometry import as_vector3
@@ -572,21 +572,22 @@ def _kernels():
     except ImportError:  # pragma: no cover - numba is a dependency
         raise InputError("luxkit.illuminance needs numba: pip install numba") from None
     prange = numba.prange
-    # error_model="numpy": no ZeroDivisionError checks, so the loops vectorise
-    jit = functools.partial(numba.njit, cache=True, error_model="numpy")
-    _segment = jit(inline="always")(_segment)
-    _atan2 = jit(inline="always")(_atan2)
-    _angles_c = jit(inline="always")(_angles_c)
-    _angles_b = jit(inline="always")(_angles_b)
-    _angles_a = jit(inline="always")(_angles_a)
-    _angles = jit()(_angles)
-    _geometry = jit()(_geometry)
-    _block_angles = jit()(_block_angles)
-    _interp = jit(inline="always")(_interp)
-    _block_lookup = jit()(_block_lookup)
-    illum = jit(parallel=True)(_illum)
-    directions = jit()(_directions_cd)
-    rays = jit()(_shadow_rays)
+    # error_model="numpy": no ZeroDivisionError checks, so the loops vectorise; the disk
+    # cache lives in the user's cache folder, never in the package (luxkit._jit)
+    jit = functools.partial(_jit.njit, error_model="numpy")
+    _segment = jit(_segment, inline="always")
+    _atan2 = jit(_atan2, inline="always")
+    _angles_c = jit(_angles_c, inline="always")
+    _angles_b = jit(_angles_b, inline="always")
+    _angles_a = jit(_angles_a, inline="always")
+    _angles = jit(_angles)
+    _geometry = jit(_geometry)
+    _block_angles = jit(_block_angles)
+    _interp = jit(_interp, inline="always")
+    _block_lookup = jit(_block_lookup)
+    illum = jit(_illum, parallel=True)
+    directions = jit(_directions_cd)
+    rays = jit(_shadow_rays)
     _KERNELS = (illum, directions, rays)
     return _KERNELS
 

@@ -61,6 +61,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from . import _jit
 from .distribution import cell_search
 from .errors import InputError
 
@@ -1016,9 +1017,7 @@ def _beam_widths(prof, theta, modes, first_max, centre_idx, centre, out):  # pra
 @lru_cache(maxsize=1)
 def _beam_kernel():
     """:func:`_beam_widths` compiled by numba (once; cached on disk)."""
-    import numba
-
-    return numba.njit(cache=True)(_beam_widths)
+    return _jit.njit(_beam_widths)
 
 
 # ---------------------------------------------------------------------------

@@ -1,0 +1,83 @@
+"""Compiling luxkit's numba kernels, with their on-disk cache in the user's cache folder.
+
+numba's default cache lives next to the source (``luxkit/__pycache__/*.nbi``,
+``*.nbc``) and is loaded with pickle: whoever can write into the installed
+package folder could then run code in every luxkit process, and the cache
+files left in ``site-packages/luxkit/`` make an empty package folder that
+shadows a later editable install. So luxkit compiles its kernels with the
+cache in a folder of the user's own:
+
+1. ``$LUXKIT_CACHE_DIR`` if set, else
+2. ``$XDG_CACHE_HOME/luxkit/numba``, else ``~/.cache/luxkit/numba``.
+
+The folder is created with mode 0700 and used only if it is a real folder
+(not a symbolic link) owned by the current user and not writable by others;
+otherwise the kernels are compiled without a disk cache (slower start, never
+unsafe). numba's global setting ``numba.config.CACHE_DIR`` is set only for the
+duration of each luxkit decoration, so other libraries' caches are unaffected.
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+from pathlib import Path
+from typing import Any, Callable
+
+__all__ = ["cache_dir", "njit"]
+
+
+def _candidate() -> Path:
+    explicit = os.environ.get("LUXKIT_CACHE_DIR")
+    if explicit:
+        return Path(explicit)
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "luxkit" / "numba"
+
+
+def _safe_folder(path: Path) -> bool:
+    """True if ``path`` is a real folder of ours that nobody else can write to."""
+    try:
+        st = os.lstat(path)
+    except OSError:
+        return False
+    if not stat.S_ISDIR(st.st_mode):
+        return False
+    if hasattr(os, "getuid") and st.st_uid != os.getuid():
+        return False
+    return not st.st_mode & (stat.S_IWGRP | stat.S_IWOTH)
+
+
+def cache_dir() -> Path | None:
+    """The folder for compiled kernels (created 0700), or None if no safe one can be had.
+
+    >>> import os, tempfile
+    >>> os.environ["LUXKIT_CACHE_DIR"] = tempfile.mkdtemp() + "/kernels"
+    >>> cache_dir().name
+    'kernels'
+    >>> del os.environ["LUXKIT_CACHE_DIR"]
+    """
+    path = _candidate()
+    try:
+        path.mkdir(mode=0o700, parents=True, exist_ok=True)
+    except OSError:
+        return None
+    return path if _safe_folder(path) else None
+
+
+def njit(func: Callable, **options: Any) -> Any:
+    """``numba.njit(**options)(func)`` with the disk cache in :func:`cache_dir`.
+
+    Without a safe cache folder the kernel is compiled in memory only.
+    """
+    import numba
+
+    folder = cache_dir()
+    if folder is None:
+        return numba.njit(cache=False, **options)(func)
+    previous = numba.config.CACHE_DIR
+    numba.config.CACHE_DIR = str(folder)
+    try:
+        return numba.njit(cache=True, **options)(func)
+    finally:
+        numba.config.CACHE_DIR = previous
