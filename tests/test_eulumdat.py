@@ -14,6 +14,7 @@ from luxkit.formats._tokens import decode
 from luxkit.formats.eulumdat import parse_ldt
 
 from conftest import CORPUS, corpus_entries, corpus_params
+from fuzzing import ldt_mutation
 
 
 # ---------------------------------------------------------------------------
@@ -656,40 +657,6 @@ def _fuzz_sources():
     return texts
 
 
-def _mutate(rng, text):
-    if not text:
-        return text
-    kind = rng.randrange(5)
-    if kind == 0:  # truncate
-        return text[:rng.randrange(len(text) + 1)]
-    lines = text.split("\n")
-    if kind == 1:  # a random token -> text
-        i = rng.randrange(len(lines))
-        toks = lines[i].split()
-        word = rng.choice(["abc", "", "1e999", "-5", "nan", "0", "1,2,3", "--", "1e-999",
-                           "99999999999999999999", "\x00"])
-        if toks:
-            toks[rng.randrange(len(toks))] = word
-            lines[i] = " ".join(toks)
-        else:
-            lines[i] = word
-        return "\n".join(lines)
-    if kind == 2:  # change Mc (line 4) or Ng (line 6) or Isym (line 3) or n (line 26)
-        i = rng.choice([2, 3, 5, 25])
-        if i < len(lines):
-            lines[i] = str(rng.choice([0, -1, 1, 2, 3, 4, 5, 7, 13, 36, 10 ** 12,
-                                       rng.randrange(200)]))
-        return "\n".join(lines)
-    if kind == 3:  # delete or duplicate a line
-        i = rng.randrange(len(lines))
-        if rng.random() < 0.5:
-            del lines[i]
-        else:
-            lines.insert(i, lines[i])
-        return "\n".join(lines)
-    # replace a random character
-    i = rng.randrange(len(text))
-    return text[:i] + rng.choice(" \n,.-+eE0\r\t;x") + text[i + 1:]
 
 
 def test_fuzz_only_luxkit_errors():
@@ -697,9 +664,9 @@ def test_fuzz_only_luxkit_errors():
     sources = _fuzz_sources()
     n_ok = n_err = 0
     for k in range(1500):
-        text = _mutate(rng, rng.choice(sources))
+        text = ldt_mutation(rng, rng.choice(sources))
         if rng.random() < 0.3:
-            text = _mutate(rng, text)
+            text = ldt_mutation(rng, text)
         for strict in (True, False):
             try:
                 d = parse_ldt(text, source="fuzz.ldt", strict=strict)

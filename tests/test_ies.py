@@ -12,6 +12,7 @@ import luxkit
 from luxkit.formats.ies import luminous_opening, parse_ies
 
 from conftest import CORPUS, corpus_entries, corpus_params
+from fuzzing import ies_mutations
 
 
 def ies_text(h, v, cd, *, header="IESNA:LM-63-2002", keywords=None, tilt="NONE",
@@ -440,26 +441,6 @@ def test_parse_error_pickles():
 
 # -- fuzzing: nothing but ParseError, never a hang ------------------------------------
 
-def _mutations(text: str, rng: random.Random, n: int):
-    tokens = text.split(" ")
-    for _ in range(n):
-        kind = rng.randrange(4)
-        if kind == 0:
-            yield text[: rng.randrange(len(text))]
-        elif kind == 1:
-            t = list(tokens)
-            t[rng.randrange(len(t))] = rng.choice(["abc", "", "-", "1e999", "nan", "[X]", "1_0"])
-            yield " ".join(t)
-        elif kind == 2:
-            t = list(tokens)
-            i = rng.randrange(len(t))
-            t[i] = str(rng.choice([0, -1, 1, 2, 3, 99999, 10 ** 9]))
-            yield " ".join(t)
-        else:
-            lines = text.splitlines()
-            if len(lines) > 2:
-                del lines[rng.randrange(len(lines))]
-            yield "\n".join(lines)
 
 
 def test_fuzzed_corpus_files_raise_only_parse_errors():
@@ -471,7 +452,7 @@ def test_fuzzed_corpus_files_raise_only_parse_errors():
     count = 0
     for path in files:
         text = path.read_text(encoding="latin-1")
-        for mutated in _mutations(text, rng, 25):
+        for mutated in ies_mutations(text, rng, 25):
             for strict in (True, False):
                 try:
                     d = parse_ies(mutated, strict=strict)
