@@ -54,7 +54,8 @@ def convert_command(
     gamma_step: Annotated[Optional[float], typer.Option(
         "--gamma-step", help="gamma step in degrees for that resampling.")] = None,
     force: Annotated[bool, typer.Option(
-        "--force", help="Allow writing onto the input file.")] = False,
+        "--force", help="Allow replacing a read-only output, and (one file) writing onto "
+                    "its input; a batch never writes onto its inputs.")] = False,
     lenient: Annotated[bool, typer.Option(
         "--lenient", help="Read irregular input files, reporting each repair.")] = False,
     json: Annotated[bool, typer.Option("--json", help="Print the report(s) as JSON.")] = False,
@@ -62,7 +63,10 @@ def convert_command(
 ) -> None:
     """Convert IES <-> EULUMDAT (or IES 2002 <-> 2019), reporting what cannot be kept.
 
-    Outputs are written atomically; a failed file leaves no output. Warnings name
+    Outputs are written atomically; a failed file leaves no output. An output that is
+    a link, device, FIFO or folder is refused; an existing file keeps its permissions.
+    A batch plans every output first and fails any input whose output would be an
+    input of the batch or the output of another input. Warnings name
     whatever the target format cannot hold (LORL/DFF to IES, TILT or type B to
     EULUMDAT, ...). With a folder or glob the exit code is 1 if any file failed.
     """

@@ -28,7 +28,7 @@ import numpy as np
 import typer
 
 from cli._app import command, print_json
-from luxkit._io import refuse_overwrite, write_atomic
+from luxkit._io import check_outputs, write_atomic
 from luxkit.errors import InputError
 from luxkit.units import FOOT_M, UNITS
 
@@ -78,11 +78,6 @@ def read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray]:
         raise InputError(f"{path}: no points")
     a = np.array(rows)
     return a[:, :3], a[:, 3:]
-
-
-def _write_text_atomic(path: Path, text: str, inputs: list[Path]) -> None:
-    refuse_overwrite(path, inputs)
-    write_atomic(path, text)
 
 
 class _Progress:
@@ -155,10 +150,9 @@ def illuminance_command(
     from luxkit.surfaces import write_surfaces
 
     sc = load_scene(scene)
-    inputs = [scene, *sc.files]  # the scene, its meshes and luminaire files
-    for path in (csv_out, out):
-        if path is not None:
-            refuse_overwrite(path, inputs)  # before the (possibly long) computation
+    # no output may be the scene, a mesh, a luminaire or TILT file, or the other output;
+    # checked before the (possibly long) computation
+    check_outputs([p for p in (csv_out, out) if p is not None], [scene, *sc.input_files])
     total = sc.n_points * len(sc.luminaires)
     with _Progress(total, enabled=True) as bar:
         result = sc.compute(shadows=not no_shadows, progress=bar)
@@ -170,9 +164,8 @@ def illuminance_command(
             name = s.name.replace('"', "'")
             for (x, y, z), (a, b, c), e in zip(p, n, lux * factor):
                 lines.append(f'{x:.9g},{y:.9g},{z:.9g},{a:.9g},{b:.9g},{c:.9g},{e:.9g},"{name}"')
-        _write_text_atomic(csv_out, "\n".join(lines) + "\n", inputs)
+        write_atomic(csv_out, "\n".join(lines) + "\n")
     if out is not None:
-        refuse_overwrite(out, inputs)
         write_surfaces(out, [s.surface for s in result.surfaces],
                        [lux * factor for lux in result.lux], unit=unit)
     schedule = sc.schedule()
@@ -243,6 +236,7 @@ def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out
            unit) -> None:
     import luxkit
     from luxkit.illuminance import Luminaire, illuminance
+    from luxkit.scene import tilt_files
 
     if luminaire is None or position is None or points is None:
         raise InputError("give a scene file, or --luminaire FILE --position X,Y,Z "
@@ -255,6 +249,8 @@ def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out
     lum = Luminaire(dist, position=_triple(position, "--position"),
                     aim=_triple(aim, "--aim"), direction=_triple(direction, "--direction"),
                     spin_deg=spin)
+    if csv_out is not None:
+        check_outputs([csv_out], [points, luminaire, *tilt_files([dist])])
     pts, nrm = read_points_csv(points)
     with _Progress(len(pts), enabled=True) as bar:
         lux = illuminance(pts, nrm, [lum], progress=bar) * factor
@@ -262,7 +258,7 @@ def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out
         lines = [f"x,y,z,nx,ny,nz,{'lux' if unit == 'lx' else unit}"]
         lines += [f"{x:.9g},{y:.9g},{z:.9g},{a:.9g},{b:.9g},{c:.9g},{e:.9g}"
                   for (x, y, z), (a, b, c), e in zip(pts, nrm, lux)]
-        _write_text_atomic(csv_out, "\n".join(lines) + "\n", [points, luminaire])
+        write_atomic(csv_out, "\n".join(lines) + "\n")
     if json:
         print_json({"unit": unit, "lux" if unit == "lx" else "fc": lux})
         return

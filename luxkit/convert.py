@@ -6,8 +6,14 @@
   the temporary file is removed and the target is untouched), and refuses to
   overwrite the file the distribution was read from unless ``force=True``.
 - :func:`convert` reads a file and writes it in another format or version.
-- :func:`convert_many` converts a folder or a glob; a failing file never stops
-  the batch and never leaves a partial output.
+- :func:`convert_many` converts a folder or a glob. It plans every output
+  before writing any: an output that is an input of the batch, or the output of
+  two inputs, fails those inputs and nothing is written there; an input is never
+  overwritten. A failing file (of any error) never stops the batch and never
+  leaves a partial output.
+
+An existing target is replaced only if it is a regular file; a read-only one
+only with ``force=True`` (see :func:`luxkit._io.check_target`).
 
 Every conversion returns a :class:`ConversionReport`. Its ``warnings`` list
 whatever the target cannot hold (LORL/DFF going to IES, TILT going to
@@ -29,7 +35,8 @@ from pathlib import Path
 import numpy as np
 
 from .distribution import Distribution
-from ._io import same_file, write_atomic
+from ._io import (check_target, is_temp_name, output_conflicts, remove_stale_temps,
+                  same_file, write_atomic)
 from .errors import InputError, LuxkitError, LuxkitWarning
 
 __all__ = ["write", "convert", "convert_many", "expand_inputs", "ConversionReport",
@@ -186,7 +193,9 @@ def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = N
     c_step_deg, gamma_step_deg : float, optional
         Grid for resampling type A/B data to C-gamma (EULUMDAT output).
     force : bool
-        Allow ``path`` to be the file the distribution was read from.
+        Allow ``path`` to be the file the distribution was read from, or a
+        read-only file. A symbolic link, device, FIFO or folder is refused
+        whatever ``force`` says.
     lossy : {"warn", "error", "allow"}
         What to do when the target cannot hold everything: issue each report
         warning as a :class:`~luxkit.errors.LuxkitWarning` (default), raise
@@ -218,8 +227,7 @@ def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = N
     if not force and target.exists() and _same_file(src, target):
         raise InputError(f"{target}: refusing to overwrite the input file (use force=True / "
                          "--force)")
-    if target.is_dir():
-        raise InputError(f"{target}: is a folder, expected a file name")
+    check_target(target, force=force)  # before the work; checked again at the rename
     report = ConversionReport(str(src) if src and not str(src).startswith("<") else None,
                               str(target), fmt)
     data = format_text(dist, fmt, report, version=version, symmetry=symmetry,
@@ -230,7 +238,7 @@ def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = N
     if report.warnings and lossy == "error":
         raise InputError(f"{target}: not written, the target cannot hold everything: "
                          + "; ".join(report.warnings))
-    write_atomic(target, data)
+    write_atomic(target, data, force=force)
     report.written = True
     if lossy == "warn":
         for w in report.warnings:
@@ -315,14 +323,28 @@ _PHOTOMETRIC_EXT = (".ies", ".ldt", ".eul")
 
 
 def expand_inputs(spec: str | os.PathLike) -> list[Path]:
-    """The photometric files a folder (its ``.ies``/``.ldt``/``.eul`` files, not
-    recursive) or a glob pattern names, sorted."""
+    """The photometric files a folder or a glob pattern names, sorted.
+
+    A folder gives its ``.ies``/``.ldt``/``.eul`` files (not recursive), hidden
+    ones (names starting with ``.``) skipped; a glob gives the files it matches
+    except luxkit's temporary files (:func:`luxkit._io.is_temp_name`), which a
+    killed run may have left; a file name gives that file.
+
+    >>> import tempfile, pathlib
+    >>> d = pathlib.Path(tempfile.mkdtemp())
+    >>> for name in ("a.ies", ".b.ies", ".a.ies.x1y2z3w4.luxkit-tmp", "c.txt"):
+    ...     _ = (d / name).write_text("")
+    >>> [p.name for p in expand_inputs(d)], [p.name for p in expand_inputs(f"{d}/.*")]
+    (['a.ies'], ['.b.ies'])
+    """
     s = str(spec)
     p = Path(s)
     if p.is_dir():
-        files = [f for f in p.iterdir() if f.is_file() and f.suffix.lower() in _PHOTOMETRIC_EXT]
+        files = [f for f in p.iterdir() if not f.name.startswith(".")
+                 and f.suffix.lower() in _PHOTOMETRIC_EXT and f.is_file()]
     elif any(ch in s for ch in "*?["):
-        files = [Path(f) for f in _glob.glob(s, recursive=True) if Path(f).is_file()]
+        files = [Path(f) for f in _glob.glob(s, recursive=True)
+                 if not is_temp_name(f) and Path(f).is_file()]
     elif p.is_file():
         files = [p]
     else:
@@ -334,9 +356,16 @@ def convert_many(sources, out_dir: str | os.PathLike, *, to: str, strict: bool =
                  progress=None, **options) -> BatchResult:
     """Convert many files into ``out_dir`` (created if needed) as ``to`` ("ies"/"ldt").
 
-    ``sources`` is a folder, a glob pattern or a list of paths. Each output is
-    ``out_dir / (input stem + extension)``. A file that fails is listed in
-    ``failed`` with a one-line reason and leaves no output; the others go on.
+    ``sources`` is a folder, a glob pattern or a list of paths (see
+    :func:`expand_inputs`). Each output is ``out_dir / (input stem +
+    extension)``. Every output is planned before any is written: an input
+    whose output would be an input of the batch (itself included), or the
+    output of another input too, fails with the reason and nothing is written
+    there, ``force`` or not (``force`` only allows replacing read-only
+    outputs). A file that fails for any reason (an ``Exception``; an interrupt
+    still stops the batch) is listed in ``failed`` with a one-line reason and
+    leaves no output; the others go on. Stale temporary files of killed runs
+    in ``out_dir`` are removed first (:func:`luxkit._io.remove_stale_temps`).
     ``progress(path)`` is called after each file. Losses are only recorded in
     each report (``lossy="allow"`` unless given).
 
@@ -352,6 +381,9 @@ def convert_many(sources, out_dir: str | os.PathLike, *, to: str, strict: bool =
     ['a.ldt']
     >>> [pathlib.Path(f).name for f, _ in res.failed]
     ['b.ies']
+    >>> res = convert_many(tmp, tmp, to="ies")  # the outputs would be the inputs
+    >>> [why.split(";")[0] for _, why in res.failed][0].endswith("is this input file")
+    True
     """
     fmt = _target_format(Path("x"), to)
     files = expand_inputs(sources) if isinstance(sources, (str, os.PathLike)) else \
@@ -360,23 +392,37 @@ def convert_many(sources, out_dir: str | os.PathLike, *, to: str, strict: bool =
     if out.exists() and not out.is_dir():
         raise InputError(f"{out}: expected an output folder, found a file")
     out.mkdir(parents=True, exist_ok=True)
+    remove_stale_temps(out)
     options.setdefault("lossy", "allow")
+    targets = [out / (f.stem + FORMATS[fmt]) for f in files]
+    refused = _refusals(files, targets)
     result = BatchResult()
-    taken: dict[Path, Path] = {}
-    for f in files:
-        dst = out / (f.stem + FORMATS[fmt])
-        key = dst.resolve()
+    for k, (f, dst) in enumerate(zip(files, targets)):
         try:
-            if key in taken:
-                raise InputError(f"output {dst} is also the output of {taken[key]}; "
-                                 "rename one of them")
-            taken[key] = f
+            if k in refused:
+                raise InputError(refused[k])
             result.converted.append(convert(f, dst, strict=strict, **options))
-        except (LuxkitError, OSError, ValueError) as exc:
+        except Exception as exc:  # noqa: BLE001 - one file's error never stops the batch
             result.failed.append((str(f), _one_line(exc)))
         if progress is not None:
             progress(f)
     return result
+
+
+def _refusals(files: list[Path], targets: list[Path]) -> dict[int, str]:
+    """Why the planned output of input ``k`` may not be written, by ``k``."""
+    why = {}
+    for c in output_conflicts(targets, files):
+        dst = targets[c.index]
+        if c.input is not None and same_file(c.input, files[c.index]):
+            why[c.index] = f"output {dst} is this input file; not overwritten (write to " \
+                           "another folder)"
+        elif c.input is not None:
+            why[c.index] = f"output {dst} is the input {c.input} of this batch; not overwritten"
+        else:
+            why[c.index] = f"output {dst} is also the output of {files[c.other]}; rename " \
+                           "one of them"
+    return why
 
 
 def _one_line(exc: BaseException) -> str:
@@ -386,5 +432,7 @@ def _one_line(exc: BaseException) -> str:
         return exc.one_line()
     if isinstance(exc, OSError):
         return f"{exc.filename + ': ' if exc.filename else ''}{exc.strerror or exc}"
-    text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-    return text
+    text = str(exc).splitlines()[0] if str(exc) else ""
+    if isinstance(exc, LuxkitError):
+        return text or type(exc).__name__
+    return f"unexpected {type(exc).__name__} (a luxkit bug){': ' + text if text else ''}"

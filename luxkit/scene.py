@@ -216,6 +216,16 @@ class SceneResult:
     stats: list[SurfaceStats]
 
 
+def tilt_files(dists) -> list[Path]:
+    """The TILT files (LM-63 ``TILT=<file>``) the distributions were read with, each once."""
+    found = {}
+    for d in dists:
+        tilt = d.meta.tilt
+        if tilt is not None and tilt.source != "INCLUDE":
+            found.setdefault(tilt.source, Path(tilt.source))
+    return list(found.values())
+
+
 @dataclass(eq=False)
 class Scene:
     """Meshes, luminaires and calculation surfaces, as loaded from a scene file."""
@@ -231,6 +241,11 @@ class Scene:
     #: Every file the scene reads (the scene file itself, meshes, luminaire files):
     #: outputs must not overwrite them.
     files: list = field(default_factory=list)
+
+    @property
+    def input_files(self) -> list:
+        """:attr:`files` and the luminaires' TILT files: every file the scene read."""
+        return [*self.files, *tilt_files(lum.dist for lum in self.luminaires)]
 
     @property
     def n_points(self) -> int:

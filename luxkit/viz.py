@@ -39,6 +39,7 @@ display; nothing else is needed on a machine with Mesa's EGL libraries.
 
 from __future__ import annotations
 
+import io
 import os
 import sys
 from pathlib import Path
@@ -1096,8 +1097,10 @@ def save(picture, path, *, close: bool = True) -> Path:
     plotter = _is_plotter(picture)
     fmt = check_output_path(path, three_d=plotter)
     with atomic_output(path) as tmp:
-        if plotter:
-            picture.screenshot(tmp)
+        if plotter:  # pyvista picks the format from a file name's suffix: give it a buffer
+            buf = io.BytesIO()
+            picture.screenshot(buf)
+            Path(tmp).write_bytes(buf.getvalue())
             if close:
                 picture.close()
         else:
