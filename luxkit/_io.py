@@ -82,7 +82,7 @@ def check_target(path: str | os.PathLike, *, force: bool = False) -> int:
     >>> check_target(f)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    luxkit.errors.InputError: ...a.ies: refusing to replace a read-only file (use force=True / --force)
+    luxkit.errors.InputError: ...a.ies: refusing to replace a read-only file (make it writable, ...)
     """
     path = Path(path)
     try:
@@ -97,8 +97,8 @@ def check_target(path: str | os.PathLike, *, force: bool = False) -> int:
             raise InputError(f"{path}: is {kind}, not a regular file; luxkit writes only "
                              "regular files")
     if not force and _is_read_only(path, st):
-        raise InputError(f"{path}: refusing to replace a read-only file (use force=True / "
-                         "--force)")
+        raise InputError(f"{path}: refusing to replace a read-only file (make it writable, "
+                         "or use force=True / --force)")
     return stat.S_IMODE(st.st_mode) & 0o777
 
 

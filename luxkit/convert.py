@@ -382,7 +382,7 @@ def convert_many(sources, out_dir: str | os.PathLike, *, to: str, strict: bool =
     >>> [pathlib.Path(f).name for f, _ in res.failed]
     ['b.ies']
     >>> res = convert_many(tmp, tmp, to="ies")  # the outputs would be the inputs
-    >>> [why.split(";")[0] for _, why in res.failed][0].endswith("is this input file")
+    >>> "a.ies is this input file; not overwritten" in res.failed[0][1]
     True
     """
     fmt = _target_format(Path("x"), to)
