@@ -92,8 +92,9 @@ def plot(
                          "pair C c / C c+180. Default 0,90.")] = None,
     unit: Annotated[Unit, typer.Option("--unit", help="Intensity unit.")] = Unit.cd,
     height: Annotated[Optional[float], typer.Option(
-        "--height", help="Isolux: mounting height above the plane, m (negative: the plane "
-                         "lies that far above the luminaire, for uplights).")] = None,
+        "--height", help="Isolux: mounting height above the plane, m, 1e-6 to 1e7 in size "
+                         "(negative: the plane lies that far above the luminaire, for "
+                         "uplights).")] = None,
     extent: Annotated[Optional[float], typer.Option(
         "--extent", help="Isolux: half width of the plotted square, m (default: automatic).")
     ] = None,

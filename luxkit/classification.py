@@ -106,7 +106,7 @@ def cie_flux_code(dist) -> CIEFluxCode:
     --------
     >>> import numpy as np
     >>> from luxkit.distribution import Distribution
-    >>> iso = Distribution.from_arrays([0.0], [0.0, 90.0, 90.0, 180.0], [[1, 1, 0, 0.0]])
+    >>> iso = Distribution.from_arrays([0.0], [0.0, 90.0], [[1.0, 1.0]])  # none above 90
     >>> str(cie_flux_code(iso))   # equal solid angles: 25, 50, 75 %
     '25 50 75 100 100'
     """

@@ -36,7 +36,8 @@ from . import geometry
 from .errors import InputError, ParseWarning
 
 __all__ = ["Distribution", "Metadata", "LampSet", "Tilt", "LuminousOpening", "SYMMETRIES",
-           "expand"]
+           "expand", "MAX_INTENSITY_CD", "ANGLE_RANGES", "increasing_problem",
+           "angle_range_problem", "intensity_problem"]
 
 #: Symmetry names, per photometric type.
 #:
@@ -51,6 +52,89 @@ SYMMETRIES = {
     "B": ("none", "lateral"),
     "A": ("none", "lateral"),
 }
+
+
+#: The largest luminous intensity luxkit accepts, in cd: 25 times the brightest
+#: searchlight built (the Luxor Sky Beam, about 4e10 cd). Far enough below float
+#: overflow that fluxes (x 4 pi), ratios and illuminances (I / d^2 with d >= 1e-6 m)
+#: of any accepted distribution stay finite. The candela multiplier, ballast
+#: factors, lamp flux and scale must keep the largest stored value under it.
+MAX_INTENSITY_CD = 1e12
+
+#: Range (degrees) of each stored angle list, by photometric type and axis. A type C
+#: horizontal list may also be -90..90 (EULUMDAT Isym 3: C270 -> C0 -> C90).
+ANGLE_RANGES = {
+    ("C", "vertical"): (0.0, 180.0), ("C", "horizontal"): (0.0, 360.0),
+    ("B", "vertical"): (-90.0, 90.0), ("B", "horizontal"): (-180.0, 180.0),
+    ("A", "vertical"): (-90.0, 90.0), ("A", "horizontal"): (-180.0, 180.0),
+}
+
+
+def increasing_problem(name: str, angles) -> str | None:
+    """What is wrong with the order of an angle list, or None if strictly increasing.
+
+    The readers and :meth:`Distribution.from_arrays` word it alike.
+
+    >>> increasing_problem("vertical", np.array([0.0, 10.0, 5.0]))
+    'expected increasing vertical angles, found 5 after 10'
+    >>> increasing_problem("vertical", np.array([0.0, 10.0])) is None
+    True
+    """
+    a = np.asarray(angles, dtype=float)
+    bad = np.flatnonzero(np.diff(a) <= 0)
+    if not bad.size:
+        return None
+    k = int(bad[0]) + 1
+    return f"expected increasing {name} angles, found {a[k]:g} after {a[k - 1]:g}"
+
+
+def angle_range_problem(photometric_type: str, name: str, angles, lo: float | None = None,
+                        hi: float | None = None) -> str | None:
+    """What is wrong with the range of an increasing angle list, or None.
+
+    ``lo``/``hi`` default to :data:`ANGLE_RANGES` (1e-9 degree tolerance).
+
+    >>> angle_range_problem("C", "vertical", np.array([0.0, 200.0]))
+    'expected type C vertical angles within 0..180, found 0..200'
+    """
+    a = np.asarray(angles, dtype=float)
+    dlo, dhi = ANGLE_RANGES[(photometric_type, name)]
+    lo = dlo if lo is None else lo
+    hi = dhi if hi is None else hi
+    if a[0] < lo - 1e-9 or a[-1] > hi + 1e-9:
+        return (f"expected type {photometric_type} {name} angles within {lo:g}..{hi:g}, found "
+                f"{a[0]:g}..{a[-1]:g}")
+    return None
+
+
+def intensity_problem(max_stored: float, factor: float) -> str | None:
+    """Why stored values up to ``max_stored`` times ``factor`` leave 0..MAX_INTENSITY_CD cd.
+
+    None when the largest intensity is finite, >= 0 and at most
+    :data:`MAX_INTENSITY_CD`. The readers call it where the factors enter.
+
+    >>> intensity_problem(1000.0, 1e300)  # doctest: +ELLIPSIS
+    'expected a largest intensity of at most 1e+12 cd, found 1000 x 1e+300 = 1e+303 cd ...'
+    """
+    with np.errstate(over="ignore", invalid="ignore"):
+        peak = float(max_stored) * float(factor)
+    if 0.0 <= peak <= MAX_INTENSITY_CD:
+        return None
+    return (f"expected a largest intensity of at most {MAX_INTENSITY_CD:g} cd, found "
+            f"{float(max_stored):g} x {float(factor):g} = {peak:g} cd (largest stored value x "
+            "candela multiplier, ballast factor and lamp flux factors)")
+
+
+def _check_factor(name: str, value, *, zero: bool = False) -> float:
+    """A finite factor > 0 (>= 0 with ``zero``), or InputError."""
+    try:
+        f = float(value)
+    except (TypeError, ValueError):
+        f = np.nan
+    if not np.isfinite(f) or f < 0 or (f == 0 and not zero):
+        raise InputError(f"{name} must be a finite number {'>=' if zero else '>'} 0, found "
+                         f"{value!r}")
+    return f
 
 
 @dataclass(frozen=True)
@@ -404,6 +488,15 @@ class Distribution:
         if vals.shape != (len(h), len(v)):
             raise InputError(f"values_stored must have shape ({len(h)}, {len(v)}), found "
                              f"{vals.shape}")
+        factor = (_check_factor("candela_factor", self.candela_factor)
+                  * _check_factor("operating_factor", self.operating_factor)
+                  * _check_factor("scale", self.scale, zero=True))
+        values_problem = _values_problem(vals)
+        if values_problem:
+            raise InputError(values_problem)
+        problem = intensity_problem(vals.max() if vals.size else 0.0, factor)
+        if problem:
+            raise InputError(problem)
         object.__setattr__(self, "h_stored_deg", h)
         object.__setattr__(self, "v_stored_deg", v)
         object.__setattr__(self, "values_stored", vals)
@@ -414,13 +507,41 @@ class Distribution:
                     symmetry: str | None = None, meta: Metadata | None = None) -> "Distribution":
         """A distribution from angle lists and a candela table (n_h, n_v).
 
+        Checked as the readers check files: each angle list finite, strictly
+        increasing and within :data:`ANGLE_RANGES` for the photometric type (a
+        type C horizontal list may also be -90..90); ``candela`` finite, >= 0,
+        one row per horizontal angle, at most :data:`MAX_INTENSITY_CD`.
         ``symmetry`` defaults to what the horizontal angles imply, as in IES.
+
+        Raises
+        ------
+        InputError
+            Saying what was expected and what was found.
+
+        >>> Distribution.from_arrays([0.0], [90.0, 0.0], [[1.0, 2.0]])
+        Traceback (most recent call last):
+        ...
+        luxkit.errors.InputError: expected increasing vertical angles, found 0 after 90
         """
-        h = np.atleast_1d(np.asarray(h_deg, dtype=float))
-        v = np.atleast_1d(np.asarray(v_deg, dtype=float))
+        if photometric_type not in SYMMETRIES:
+            raise InputError(f"photometric type must be 'A', 'B' or 'C', found "
+                             f"{photometric_type!r}")
+        h = _angle_list(photometric_type, "horizontal", h_deg)
+        v = _angle_list(photometric_type, "vertical", v_deg)
+        try:
+            cd = np.asarray(candela, dtype=float)
+        except (TypeError, ValueError):
+            raise InputError("expected candela values as an array of numbers (n_h, n_v)") \
+                from None
+        if cd.shape != (len(h), len(v)):
+            raise InputError(f"expected candela values of shape ({len(h)}, {len(v)}) (one row "
+                             f"of {len(v)} per horizontal angle), found {cd.shape}")
+        problem = _values_problem(cd)
+        if problem:
+            raise InputError(problem)
         if symmetry is None:
             symmetry = infer_symmetry(photometric_type, h)
-        return cls(photometric_type, symmetry, h, v, np.asarray(candela, dtype=float),
+        return cls(photometric_type, symmetry, h, v, cd,
                    meta=meta or Metadata("ies", "LM-63-2002"))
 
     # -- the expanded model -------------------------------------------------
@@ -558,6 +679,40 @@ class Distribution:
         if "_expanded" in self.__dict__:
             new.__dict__["_expanded"] = self.__dict__["_expanded"]
         return new
+
+
+def _angle_list(photometric_type: str, name: str, angles) -> np.ndarray:
+    """A stored angle list checked like a file's: finite, increasing, in range."""
+    try:
+        a = np.atleast_1d(np.asarray(angles, dtype=float))
+    except (TypeError, ValueError):
+        raise InputError(f"expected {name} angles as numbers, found {angles!r}") from None
+    if a.ndim != 1 or a.size == 0:
+        raise InputError(f"expected {name} angles as a non-empty list, found shape {a.shape}")
+    if not np.isfinite(a).all():
+        bad = a[~np.isfinite(a)][0]
+        raise InputError(f"expected finite {name} angles, found {bad:g}")
+    problem = increasing_problem(name, a)
+    if problem is None:
+        lo = -90.0 if (photometric_type, name) == ("C", "horizontal") and a[0] < 0 else None
+        hi = 90.0 if lo is not None else None
+        problem = angle_range_problem(photometric_type, name, a, lo, hi)
+    if problem:
+        raise InputError(problem)
+    return a
+
+
+def _values_problem(values: np.ndarray) -> str | None:
+    """'expected candela values ...' when a value is not finite or is negative, else None."""
+    if not values.size:
+        return None
+    finite = np.isfinite(values)
+    if not finite.all():
+        return f"expected finite candela values, found {values[~finite][0]:g}"
+    low = float(values.min())
+    if low < 0:
+        return f"expected candela values >= 0, found {low:g}"
+    return None
 
 
 def infer_symmetry(photometric_type: str, h_deg: np.ndarray) -> str:

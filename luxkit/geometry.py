@@ -76,7 +76,15 @@ __all__ = [
     "aim_rotation",
     "rotation_about",
     "as_vector3",
+    "unit_vector",
+    "unit_rows",
+    "as_point3",
+    "MAX_COORDINATE_M",
 ]
+
+#: Largest world coordinate luxkit accepts (m): 10,000 km covers any site in projected
+#: (e.g. UTM) coordinates, and squared distances stay far from float overflow.
+MAX_COORDINATE_M = 1e7
 
 
 def as_vector3(value, what: str) -> np.ndarray:
@@ -94,6 +102,59 @@ def as_vector3(value, what: str) -> np.ndarray:
     if a.shape != (3,) or not np.all(np.isfinite(a)):
         raise InputError(f"{what} must be 3 finite numbers, found {value!r}")
     return a
+
+
+def as_point3(value, what: str) -> np.ndarray:
+    """A world point: :func:`as_vector3` within +-MAX_COORDINATE_M, or an InputError.
+
+    >>> as_point3([0, 0, 1e308], "position")
+    Traceback (most recent call last):
+    ...
+    luxkit.errors.InputError: position must lie within +-1e+07 m, found [0.0, 0.0, 1e+308]
+    """
+    from .errors import InputError
+
+    a = as_vector3(value, what)
+    if np.abs(a).max() > MAX_COORDINATE_M:
+        raise InputError(f"{what} must lie within +-{MAX_COORDINATE_M:g} m, found {a.tolist()}")
+    return a
+
+
+def unit_rows(a, what: str, offset: int = 0) -> np.ndarray:
+    """Rows of ``a`` (n, 3) scaled to unit length; InputError naming ``what`` for a zero row.
+
+    Each row is divided by its largest component first, so a direction of any
+    finite size, 1e-320 or 1e308, gives its unit vector (a plain norm would
+    underflow to 0 or overflow to inf).
+
+    >>> unit_rows(np.array([[0.0, 0.0, 1e-320], [3e307, 4e307, 0.0]]), "axis").tolist()
+    [[0.0, 0.0, 1.0], [0.6, 0.8, 0.0]]
+    """
+    from .errors import InputError
+
+    a = np.atleast_2d(np.asarray(a, dtype=float))
+    big = np.abs(a).max(axis=1)
+    ok = (big > 0) & np.isfinite(big)
+    if not ok.all():
+        bad = int(np.flatnonzero(~ok)[0])
+        raise InputError(f"{what} must be finite non-zero vectors; row {bad + offset} is "
+                         f"{a[bad].tolist()}")
+    b = a / big[:, None]
+    return np.ascontiguousarray(b / np.linalg.norm(b, axis=1)[:, None])
+
+
+def unit_vector(value, what: str) -> np.ndarray:
+    """``value`` (3 finite numbers, not all 0) as a unit (3,) vector, or an InputError.
+
+    >>> unit_vector([0, 0, 1e-320], "axis").tolist()
+    [0.0, 0.0, 1.0]
+    """
+    from .errors import InputError
+
+    a = as_vector3(value, what)
+    if not np.any(a):
+        raise InputError(f"{what} must be a non-zero vector, found {a.tolist()}")
+    return unit_rows(a, what)[0]
 
 
 def _stack(x, y, z):
@@ -233,13 +294,7 @@ def aim_rotation(aim_direction, spin_deg: float = 0.0, photometric_type: str = "
     >>> ((aim_rotation([0, 0, -1], 90.0) @ [1, 0, 0]).round(12) + 0.0).tolist()
     [0.0, -1.0, 0.0]
     """
-    a = np.asarray(aim_direction, dtype=float)
-    n = np.linalg.norm(a)
-    if not np.isfinite(n) or n == 0.0:
-        from .errors import InputError
-
-        raise InputError(f"aim direction must be a non-zero finite vector, found {a.tolist()}")
-    a = a / n
+    a = unit_vector(aim_direction, "aim direction")
     local = photometric_axis(photometric_type)
     c = float(np.dot(local, a))
     if c > 1.0 - 1e-15:

@@ -66,9 +66,9 @@ from typing import Callable, Sequence
 import numpy as np
 
 from . import geometry
-from .distribution import Distribution
+from .distribution import MAX_INTENSITY_CD, Distribution
 from .errors import InputError
-from .geometry import as_vector3
+from .geometry import as_point3, as_vector3, unit_rows, unit_vector
 
 __all__ = ["Luminaire", "illuminance", "MODES", "Occluder"]
 
@@ -88,14 +88,23 @@ _GEO_WEIGHTS = {0: (1.0, 0.0), 1: (0.0, 1.0 / math.pi), 2: (1.0 / math.pi, 1.0 /
 # placed luminaires
 # ---------------------------------------------------------------------------
 
-def _non_negative(value, what: str) -> float:
-    """A finite number >= 0, or InputError naming ``what``."""
+#: Nearer than this (m) to a luminaire's photometric centre a point gets no light from
+#: it: the point-source model (E = I / d^2) means nothing there, and E stays finite
+#: (at most MAX_INTENSITY_CD / MIN_DISTANCE_M^2 = 1e24 lx).
+MIN_DISTANCE_M = 1e-6
+
+
+def _number_in(value, what: str, low: float, high: float, *, low_open: bool = True) -> float:
+    """A finite number in (low, high] (or [low, high]), or InputError naming ``what``."""
     try:
         x = float(value)
     except (TypeError, ValueError):
         x = math.nan
-    if isinstance(value, bool) or not math.isfinite(x) or x < 0:
-        raise InputError(f"{what} must be a finite number >= 0, found {value!r}")
+    above = x > low if low_open else x >= low
+    if isinstance(value, bool) or not math.isfinite(x) or not above or x > high:
+        rng = f"{'>' if low_open else '>='} {low:g}" + (f" and <= {high:g}"
+                                                         if math.isfinite(high) else "")
+        raise InputError(f"{what} must be a finite number {rng}, found {value!r}")
     return x
 
 
@@ -127,7 +136,7 @@ class Luminaire:
         for relative and absolute files alike; the maintenance and tilt factors
         then multiply it).
     maintenance_factor : float
-        Multiplies every intensity (0 < MF <= 1 typically).
+        Multiplies every intensity, 0 < MF <= 1.
     name : str
         A label for reports.
 
@@ -179,12 +188,12 @@ class Luminaire:
         if not isinstance(self.dist, Distribution):
             raise InputError(f"dist must be a luxkit Distribution, found "
                              f"{type(self.dist).__name__}")
-        pos = as_vector3(self.position, "position")
+        pos = as_point3(self.position, "position")
         object.__setattr__(self, "position", pos)
         if self.aim is not None and self.direction is not None:
             raise InputError("give either aim (a target point) or direction, not both")
         if self.aim is not None:
-            target = as_vector3(self.aim, "aim")
+            target = as_point3(self.aim, "aim")
             object.__setattr__(self, "aim", target)
             axis = target - pos
             if not np.any(axis):
@@ -203,16 +212,20 @@ class Luminaire:
         object.__setattr__(self, "spin_deg", spin)
         rot = geometry.aim_rotation(axis, spin, self.dist.photometric_type)
         object.__setattr__(self, "rotation", rot)
-        mf = _non_negative(self.maintenance_factor, "maintenance_factor")
+        mf = _number_in(self.maintenance_factor, "maintenance_factor", 0.0, 1.0)
         scale = mf
         if self.flux_lm is not None:
-            flux = _non_negative(self.flux_lm, "flux_lm")
+            flux = _number_in(self.flux_lm, "flux_lm", 0.0, math.inf)
             from .photometry import luminous_flux
 
             base = luminous_flux(self.dist)
             if base <= 0:
                 raise InputError("cannot override the flux of a distribution that emits nothing")
             scale *= flux / base
+            peak = self.dist.max_intensity_cd * scale
+            if not peak <= MAX_INTENSITY_CD:
+                raise InputError(f"flux_lm {flux:g} lm gives a largest intensity of {peak:g} "
+                                 f"cd, above {MAX_INTENSITY_CD:g} cd")
         # LM-63 TILT: the factor of the installed tilt, the angle of the luminaire's
         # vertical axis (local z) from the world vertical; for types B and C that is the
         # angle of the aim from straight down
@@ -417,6 +430,9 @@ def _angles(ptype, x, y, z):
     return _angles_a(x, y, z)
 
 
+_MIN_D2 = MIN_DISTANCE_M ** 2
+
+
 def _geometry(px, py, pz, nx, ny, nz, s0, m, lum, rot, cn, cs, axis, gg, lx, ly, lz):
     """Per point of a block: geometric factor / d^2 (0 if none) and the local direction.
 
@@ -436,7 +452,7 @@ def _geometry(px, py, pz, nx, ny, nz, s0, m, lum, rot, cn, cs, axis, gg, lx, ly,
         wy = qy - py[p]
         wz = qz - pz[p]
         d2 = wx * wx + wy * wy + wz * wz
-        inv_d = 1.0 / math.sqrt(d2) if d2 > 0.0 else 0.0
+        inv_d = 1.0 / math.sqrt(d2) if d2 > _MIN_D2 else 0.0
         nw = (nx[p] * wx + ny[p] * wy + nz[p] * wz) * inv_d
         aw = (ax * wx + ay * wy + az * wz) * inv_d
         s2 = 1.0 - aw * aw
@@ -718,7 +734,8 @@ def _blocked_numpy(triangles, origins, directions, t_max, *, budget: int = 1 << 
 # the public computation
 # ---------------------------------------------------------------------------
 
-def _as_points(points, what: str) -> np.ndarray:
+def _as_points(points, what: str, *, coordinates: bool = True) -> np.ndarray:
+    """(n, 3) finite floats; with ``coordinates`` also within geometry.MAX_COORDINATE_M."""
     try:
         a = np.asarray(points, dtype=float)
     except (TypeError, ValueError):
@@ -730,15 +747,13 @@ def _as_points(points, what: str) -> np.ndarray:
     if not np.all(np.isfinite(a)):
         bad = int(np.nonzero(~np.isfinite(a).all(axis=1))[0][0])
         raise InputError(f"{what} must be finite; row {bad} is {a[bad].tolist()}")
+    if coordinates and a.size and np.abs(a).max() > geometry.MAX_COORDINATE_M:
+        bad = int(np.nonzero((np.abs(a) > geometry.MAX_COORDINATE_M).any(axis=1))[0][0])
+        raise InputError(f"{what} must lie within +-{geometry.MAX_COORDINATE_M:g} m; row "
+                         f"{bad} is {a[bad].tolist()}")
     return np.ascontiguousarray(a)
 
 
-def _unit_rows(a: np.ndarray, what: str, offset: int = 0) -> np.ndarray:
-    n = np.linalg.norm(a, axis=1)
-    if np.any(n == 0):
-        bad = int(np.nonzero(n == 0)[0][0]) + offset
-        raise InputError(f"{what} must be non-zero vectors; row {bad} is zero")
-    return np.ascontiguousarray(a / n[:, None])
 
 
 def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "planar",
@@ -790,10 +805,7 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
     cn, cs = _GEO_WEIGHTS[code]
     pts = _as_points(points, "points")
     n = len(pts)
-    ax = as_vector3(axis, "axis")
-    if not np.any(ax):
-        raise InputError("axis must be a non-zero vector")
-    ax = ax / np.linalg.norm(ax)
+    ax = unit_vector(axis, "axis")
     # normals stay as given (one vector, or (n, 3)); they are made unit per chunk so
     # memory stays O(chunk) besides the inputs
     if normals is None:
@@ -803,7 +815,7 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
     else:
         nrm = np.asarray(normals, dtype=float)
         if nrm.shape != (3,):
-            nrm = _as_points(nrm, "normals")
+            nrm = _as_points(nrm, "normals", coordinates=False)
             if len(nrm) != n:
                 raise InputError(f"normals must have one row per point: {n} points, "
                                  f"{len(nrm)} normals")
@@ -821,7 +833,7 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
         what = ("semicylinder facing directions (perpendicular to the axis)" if code == 2
                 else "normals")
         q = np.atleast_2d(q)
-        q = _unit_rows(q, what, start if len(q) > 1 else 0)
+        q = unit_rows(q, what, start if len(q) > 1 else 0)
         return np.broadcast_to(q, (stop - start, 3)) if len(q) == 1 else q
 
     if n:
@@ -870,6 +882,10 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
         done += (stop - start) * len(luminaires)
         if progress is not None:
             progress(done, total)
+    if not np.isfinite(out).all():  # the ranges above should make this unreachable
+        bad = int(np.flatnonzero(~np.isfinite(out))[0])
+        raise InputError(f"illuminance at point {bad} {pts[bad].tolist()} is not finite "
+                         f"({out[bad]:g})")
     return out
 
 

@@ -735,7 +735,12 @@ def _ratios(dist, down: float, up: float) -> OutputRatios:
     dff = down / total if total > 0 else None
     if lamp is None or not lamp > 0:
         return OutputRatios(None, None, None, dff, total, down, up, None)
-    return OutputRatios(total / lamp, down / lamp, up / lamp, dff, total, down, up,
+    with np.errstate(over="ignore", invalid="ignore"):
+        lor = total / lamp
+    if not (np.isfinite(lamp) and np.isfinite(lor)):
+        raise InputError(f"expected a lamp flux that gives a finite light output ratio, found "
+                         f"{total:g} lm over {lamp:g} lm (rated lamp flux x ballast factor)")
+    return OutputRatios(lor, down / lamp, up / lamp, dff, total, down, up,
                         float(dist.lamp_flux_lm))
 
 

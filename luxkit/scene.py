@@ -68,6 +68,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import InputError, LuxkitError
+from .geometry import unit_vector
 from .illuminance import MODES, Luminaire, illuminance
 from .photometry import input_watts
 from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
@@ -319,16 +320,26 @@ def _numbers(ctx, where, key, value, count: int | None = 3) -> np.ndarray:
     return np.asarray(value, dtype=float)
 
 
-def _number(ctx, where, key, value, *, low: float | None = None, positive=False) -> float:
+def _number(ctx, where, key, value, *, low: float | None = None, positive=False,
+            high: float | None = None) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or \
             not math.isfinite(float(value)):
         raise ctx.error(where, f"expected {key!r} as a number, found {_fmt(value)}")
     x = float(value)
     if positive and not x > 0:
-        raise ctx.error(where, f"expected {key!r} > 0, found {_fmt(value)}")
+        above = f" and <= {high:g}" if high is not None else ""
+        raise ctx.error(where, f"expected {key!r} > 0{above}, found {_fmt(value)}")
     if low is not None and x < low:
         raise ctx.error(where, f"expected {key!r} >= {low:g}, found {_fmt(value)}")
+    if high is not None and x > high:
+        below = f"> 0 and <= {high:g}" if positive else f"<= {high:g}"
+        raise ctx.error(where, f"expected {key!r} {below}, found {_fmt(value)}")
     return x
+
+
+def _maintenance_factor(ctx, where, value) -> float:
+    """MF: a finite number in (0, 1] (depreciation only ever lowers the light)."""
+    return _number(ctx, where, "maintenance_factor", value, positive=True, high=1.0)
 
 
 def _string(ctx, where, key, value) -> str:
@@ -374,11 +385,14 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"{source}: invalid TOML: {exc}") from None
+    except RecursionError:
+        raise InputError(f"{source}: invalid scene: arrays or tables nested too deep to "
+                         "read (a scene needs at most 3 levels)") from None
     allowed = {"mesh", "luminaire", "surface", "maintenance_factor", "title"}
     unknown = sorted(set(doc) - allowed)
     if unknown:
         raise ctx.error("", f"unknown key {unknown[0]!r} (valid: {', '.join(sorted(allowed))})")
-    mf = _number(ctx, "", "maintenance_factor", doc.get("maintenance_factor", 1.0), low=0.0)
+    mf = _maintenance_factor(ctx, "", doc.get("maintenance_factor", 1.0))
     check_files = reader is None
     if reader is None:
         from .formats import read as reader
@@ -445,9 +459,8 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
             raise ctx.error(where, "give 'flux_lm' or 'flux', not both")
         flux = lum.get("flux_lm", lum.get("flux"))
         if flux is not None:
-            flux = _number(ctx, where, "flux_lm", flux, low=0.0)
-        lmf = _number(ctx, where, "maintenance_factor", lum.get("maintenance_factor", mf),
-                      low=0.0)
+            flux = _number(ctx, where, "flux_lm", flux, positive=True)
+        lmf = _maintenance_factor(ctx, where, lum.get("maintenance_factor", mf))
         offsets = [np.zeros(3)]
         if "array" in lum:
             arr = lum["array"]
@@ -489,6 +502,7 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
         axis = _numbers(ctx, where, "axis", s["axis"]) if "axis" in s else np.array([0, 0, 1.0])
         if not np.any(axis):
             raise ctx.error(where, "expected 'axis' to be a non-zero vector")
+        axis = unit_vector(axis, "axis")  # any finite size: 1e-320 is +z, not 0 lx
         try:
             if "grid" in s:
                 g = s["grid"]
@@ -539,7 +553,7 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
             raise ctx.error(where, str(exc)) from None
         if mode == "semicylindrical":
             nrm = np.atleast_2d(surf.normal if isinstance(surf, Grid) else surf.normals)
-            unit_axis = axis / np.linalg.norm(axis)
+            unit_axis = axis
             across = np.linalg.norm(nrm - np.multiply.outer(nrm @ unit_axis, unit_axis), axis=1)
             if np.any(across < 1e-9):
                 what = ("give the grid a 'normal': the direction the half-cylinders face, "

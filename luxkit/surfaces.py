@@ -26,11 +26,11 @@ from pathlib import Path
 import numpy as np
 
 from ._io import write_atomic
-from .geometry import as_vector3
+from .geometry import as_point3, unit_vector
 from .errors import InputError
 
 __all__ = ["Grid", "MeshSurface", "SurfaceStats", "surface_stats", "en12464_spacing",
-           "write_surfaces", "LOCATIONS"]
+           "write_surfaces", "LOCATIONS", "grid_shape"]
 
 #: Where a mesh surface is evaluated.
 LOCATIONS = ("faces", "vertices")
@@ -51,6 +51,26 @@ def en12464_spacing(length_m: float, width_m: float) -> float:
         raise InputError(f"grid sides must be positive, found {length_m!r} x {width_m!r}")
     d = b if b / a < 2.0 else a
     return min(10.0, 0.2 * 5.0 ** math.log10(d))
+
+
+def grid_shape(length_u_m: float, length_v_m: float, spacing_m: float) -> tuple[int, int]:
+    """Cells along u and v: ``ceil(length / spacing)`` each (at least 1), without allocating.
+
+    A side of more than 2**62 cells (a spacing of 5e-324 m, say) is an InputError,
+    not an overflow.
+
+    >>> grid_shape(4.0, 3.0, 0.5)
+    (8, 6)
+    """
+    counts = []
+    for length in (length_u_m, length_v_m):
+        with np.errstate(over="ignore"):
+            cells = float(length) / float(spacing_m) - 1e-9
+        if not cells < 2.0 ** 62:
+            raise InputError(f"grid spacing {spacing_m:g} m cuts a {length:g} m side into "
+                             f"{cells:g} cells; use a larger spacing")
+        counts.append(max(1, math.ceil(cells)))
+    return counts[0], counts[1]
 
 
 def _shrunk(origin, u, v, border_m, name: str):
@@ -137,9 +157,9 @@ class Grid:
     area_v: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self):
-        o = as_vector3(self.origin, "grid origin")
-        u = as_vector3(self.u, "grid u")
-        v = as_vector3(self.v, "grid v")
+        o = as_point3(self.origin, "grid origin")
+        u = as_point3(self.u, "grid u")
+        v = as_point3(self.v, "grid v")
         lu, lv = float(np.linalg.norm(u)), float(np.linalg.norm(v))
         if lu == 0 or lv == 0:
             raise InputError("grid edge vectors u and v must be non-zero")
@@ -159,15 +179,10 @@ class Grid:
                                  f"{self.spacing_m!r}") from None
             if not (p > 0 and math.isfinite(p)):
                 raise InputError(f"grid spacing must be > 0 m, found {self.spacing_m!r}")
-        nu = max(1, math.ceil(lu / p - 1e-9))
-        nv = max(1, math.ceil(lv / p - 1e-9))
+        nu, nv = grid_shape(lu, lv, p)
         if nu * nv > 50_000_000:
             raise InputError(f"grid of {nu} x {nv} points is too large; use a larger spacing")
-        n = cross / np.linalg.norm(cross) if self.normal is None else as_vector3(self.normal,
-                                                                            "grid normal")
-        if not np.any(n):
-            raise InputError("grid normal must be non-zero")
-        n = n / np.linalg.norm(n)
+        n = unit_vector(cross if self.normal is None else self.normal, "grid normal")
         for name, val in (("origin", outer[0]), ("u", outer[1]), ("v", outer[2]),
                           ("normal", n), ("border_m", border), ("area_origin", o),
                           ("area_u", u), ("area_v", v)):

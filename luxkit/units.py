@@ -748,9 +748,10 @@ def convert(value, from_unit: str | Unit, to_unit: str | Unit, *,
             spectrum = Spectrum.monochromatic(spectrum)
         given["spectrum"] = spectrum
 
-    x_si = np.asarray(x, dtype=float) * src.factor
+    with np.errstate(over="ignore", invalid="ignore"):
+        x_si = np.asarray(x, dtype=float) * src.factor
     if src.kind == dst.kind:
-        out = x_si / dst.factor
+        out = _finite(x_si / dst.factor, x, src, dst)
         return Conversion(_result(out, x), dst.symbol, tuple(_unused(given, set(), incidence)),
                           (src.kind,))
 
@@ -768,7 +769,8 @@ def convert(value, from_unit: str | Unit, to_unit: str | Unit, *,
         if note not in assumptions:
             assumptions.append(note)
     assumptions += _unused(given, {lk.param for lk, _ in path}, incidence)
-    out = x_si * factor / dst.factor
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        out = _finite(x_si * factor / dst.factor, x, src, dst)
     kinds = [src.kind]
     for link, forward in path:
         kinds.append(link.b if forward else link.a)
@@ -785,6 +787,18 @@ def _unused(given: dict, used: set, incidence) -> list[str]:
     if "distance" not in used and np.any(np.asarray(incidence) != 0):
         notes.insert(0, f"angle of incidence {_fmt(incidence)} deg not used")
     return notes
+
+
+def _finite(out, x, src: Unit, dst: Unit):
+    """``out``, or a UnitError when a converted value is not a finite float."""
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        out = np.asarray(out, dtype=float)
+    if np.isfinite(out).all():
+        return out
+    bad = np.flatnonzero(~np.isfinite(out.ravel()))[0]
+    shown = np.asarray(x, dtype=float).ravel()[bad] if np.ndim(x) else x
+    raise UnitError(f"{_fmt(shown)} {src.symbol} in {dst.symbol} is {out.ravel()[bad]:g}: "
+                    f"beyond the range of floating-point numbers (about 1.8e308)")
 
 
 def _result(out, *inputs):

@@ -48,6 +48,7 @@ import numpy as np
 
 from ._io import atomic_output
 from .errors import InputError
+from .geometry import MAX_COORDINATE_M
 
 __all__ = [
     "PLOT_KINDS",
@@ -415,14 +416,20 @@ def cartesian_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(
 # isolux
 # ---------------------------------------------------------------------------
 
+#: Smallest isolux mounting height (m): below it the point-source model means nothing
+#: and the picture's scale (extent, ticks) underflows.
+MIN_HEIGHT_M = 1e-6
+
+
 def _check_height(height_m) -> float:
     try:
         h = float(height_m)
     except (TypeError, ValueError):
         raise InputError(f"height_m must be a number of metres, found {height_m!r}") from None
-    if not (np.isfinite(h) and h != 0):
-        raise InputError(f"mounting height must be a finite non-zero length in m (> 0: the "
-                         f"plane below the luminaire, < 0: above it), found {h:g} m")
+    if not (np.isfinite(h) and MIN_HEIGHT_M <= abs(h) <= MAX_COORDINATE_M):
+        raise InputError(f"mounting height must be a finite length of {MIN_HEIGHT_M:g} to "
+                         f"{MAX_COORDINATE_M:g} m (> 0: the plane below the luminaire, < 0: "
+                         f"above it), found {h:g} m")
     return h
 
 
@@ -497,8 +504,9 @@ def isolux_grid(dist, *, height_m: float, extent_m: float | None = None,
         except (TypeError, ValueError):
             raise InputError(f"extent_m must be a number of metres, found {extent_m!r}") \
                 from None
-        if not (np.isfinite(extent) and extent > 0):
-            raise InputError(f"extent must be a finite length > 0 m, found {extent:g} m")
+        if not (np.isfinite(extent) and MIN_HEIGHT_M <= extent <= MAX_COORDINATE_M):
+            raise InputError(f"extent must be a finite length of {MIN_HEIGHT_M:g} to "
+                             f"{MAX_COORDINATE_M:g} m, found {extent:g} m")
     n = int(n)
     if n < 3:
         raise InputError(f"n must be at least 3, found {n}")
@@ -610,7 +618,7 @@ def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
             raise InputError(f"levels must be numbers in lx, found {levels_lx!r}") from None
         if levels.size == 0 or not np.all(np.isfinite(levels)) or levels[0] <= 0:
             raise InputError(f"levels must be finite illuminances > 0 lx, found "
-                             f"{list(np.atleast_1d(levels_lx))}")
+                             f"{[float(x) for x in np.atleast_1d(levels)]}")
     fig = _figure(size_px, dpi)
     ax = fig.add_subplot()
     top = max(emax, float(levels[-1])) * 1.0001

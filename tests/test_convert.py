@@ -259,9 +259,9 @@ def test_failed_write_leaves_no_partial_output(tmp_path, monkeypatch):
     monkeypatch.undo()
     assert target.read_bytes() == b"old"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.ldt"]  # no temp file left
-    bad = Distribution.from_arrays([0.0], [0.0, 90.0], [[np.nan, 0.0]])
-    with pytest.raises(InputError):
-        write(bad, tmp_path / "b.ies", **ALLOW)
+    with pytest.raises(InputError):  # refused where the NaN enters, before any file
+        write(Distribution.from_arrays([0.0], [0.0, 90.0], [[np.nan, 0.0]]),
+              tmp_path / "b.ies", **ALLOW)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.ldt"]
 
 

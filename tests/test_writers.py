@@ -457,11 +457,10 @@ def test_detect_symmetry_and_planes():
 
 
 def test_writer_refuses_non_finite_values():
-    d = Distribution.from_arrays([0.0], [0.0, 90.0], [[np.inf, 0.0]])
-    with pytest.raises(InputError, match="non-finite"):
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            format_ies(d, report=Report())
+    # a non-finite value no longer reaches a Distribution (nor so a writer)
+    with pytest.raises(InputError, match="expected finite candela values, found inf"):
+        d = Distribution.from_arrays([0.0], [0.0, 90.0], [[np.inf, 0.0]])
+        format_ies(d, report=Report())
 
 
 # -- audit: keyword wrapping, zero-width openings, C0 != C360 --------------------------------

@@ -38,7 +38,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..distribution import Distribution, LampSet, LuminousOpening, Metadata
+from ..distribution import Distribution, LampSet, LuminousOpening, Metadata, intensity_problem
 from ..errors import InputError
 from ._tokens import TextReader, parse_number
 
@@ -331,6 +331,9 @@ def parse_ldt(text: str, *, source: str = "<string>", strict: bool = True,
         r.problem(f"expected end of file after {n_values} intensities, found {rest[0]!r}{more}",
                   line, col, f"ignored {len(rest)} trailing values")
     values = values.reshape(len(c_stored), ng)
+    too_bright = intensity_problem(values.max(), candela_factor)  # lamp flux x CFLI
+    if too_bright:
+        raise r.error(too_bright, first_set_line + (2 if n_sets == 1 else 0))
 
     symmetry = ISYM_SYMMETRY[isym]
     if symmetry == "none" and len(c_stored) > 1 and abs(c_stored[-1] - 360.0) < _ANGLE_TOL:

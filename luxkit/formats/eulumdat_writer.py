@@ -258,7 +258,9 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
         lorl, dff = meta.lorl_pct, meta.dff_pct if meta.dff_pct is not None else 0.0
     else:
         flux = luminous_flux(dist)
-        down = output_ratios(dist).dff * flux
+        # a distribution that emits nothing is a legal file: LORL 0, and DFF (0/0) written
+        # as 0, the value a blank DFF line reads as
+        down = output_ratios(dist).down_lm
         lorl = _kw_number(kw, "lorl")
         dff = _kw_number(kw, "dff")
         if lorl is None:

@@ -39,7 +39,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..distribution import Distribution, LampSet, LuminousOpening, Metadata, Tilt, infer_symmetry
+from ..distribution import (Distribution, LampSet, LuminousOpening, Metadata, Tilt,
+                            angle_range_problem, increasing_problem, infer_symmetry,
+                            intensity_problem)
 from ..units import FOOT_M
 from ._tokens import TextReader, decode
 
@@ -204,7 +206,8 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
 
     if multiplier <= 0:
         r.problem(f"expected a candela multiplier > 0, found {multiplier:g}",
-                  *multiplier_at, repair="used it as it is")
+                  *multiplier_at, repair="used 1")
+        multiplier = 1.0
     if ballast_factor <= 0:
         r.problem(f"expected a ballast factor > 0, found {ballast_factor:g}",
                   *ballast_at, repair="used 1")
@@ -257,6 +260,12 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
 
     v, h, values = _check_angles(r, ptype, v, h, values, v_line, h_line)
     values = _check_values(r, values, values_line)
+    # the factors must keep the largest intensity finite and physical (MAX_INTENSITY_CD)
+    too_bright = intensity_problem(values.max(), multiplier * ballast_factor
+                                   * meta.ballast_lamp_factor)
+    if too_bright:
+        at = multiplier_at if intensity_problem(values.max(), multiplier) else ballast_at
+        raise r.error(too_bright, *at)
     symmetry = infer_symmetry(ptype, h)
     if ptype == "C" and symmetry == "none" and len(h) > 1:
         if abs(h[0]) < 1e-9 and abs(h[-1] - 360.0) < 1e-9:
@@ -291,11 +300,9 @@ def _whole(r: TextReader, value: float, what: str, *, low: int | None = None,
 
 def _check_angles(r: TextReader, ptype: str, v, h, values, v_line: int, h_line: int):
     for name, a, line, axis in (("vertical", v, v_line, 1), ("horizontal", h, h_line, 0)):
-        d = np.diff(a)
-        if (d <= 0).any():
-            k = int(np.argmax(d <= 0)) + 1
-            r.problem(f"expected increasing {name} angles, found {a[k]:g} after {a[k - 1]:g}",
-                      line, repair="sorted them and dropped repeats")
+        order = increasing_problem(name, a)
+        if order:
+            r.problem(order, line, repair="sorted them and dropped repeats")
             a2, idx = np.unique(a, return_index=True)
             if axis == 1:
                 values = values[:, idx]
@@ -304,18 +311,16 @@ def _check_angles(r: TextReader, ptype: str, v, h, values, v_line: int, h_line: 
                 values = values[idx]
                 h = a2
     if ptype == "C":
-        if v[0] < -1e-9 or v[-1] > 180 + 1e-9:
-            raise r.error(f"expected type C vertical angles within 0..180, found "
-                          f"{v[0]:g}..{v[-1]:g}", v_line)
+        if angle_range_problem(ptype, "vertical", v):
+            raise r.error(angle_range_problem(ptype, "vertical", v), v_line)
         if not (_near(v[0], 0) or _near(v[0], 90)) or not (_near(v[-1], 90) or _near(v[-1], 180)):
             if not (len(v) == 1):
                 r.problem(f"expected type C vertical angles 0..90, 90..180 or 0..180, found "
                           f"{v[0]:g}..{v[-1]:g}", v_line,
                           repair="no light outside that range")
         first, last = h[0], h[-1]
-        if h[0] < -1e-9 or h[-1] > 360 + 1e-9:
-            raise r.error(f"expected type C horizontal angles within 0..360, found "
-                          f"{first:g}..{last:g}", h_line)
+        if angle_range_problem(ptype, "horizontal", h):
+            raise r.error(angle_range_problem(ptype, "horizontal", h), h_line)
         legal = (len(h) == 1 or _near(first, 0) and (_near(last, 90) or _near(last, 180)
                                                      or 180 < last <= 360 + 1e-9)
                  or _near(first, 90) and _near(last, 270)
@@ -331,12 +336,9 @@ def _check_angles(r: TextReader, ptype: str, v, h, values, v_line: int, h_line: 
             r.warn(f"a single horizontal angle should be 0, found {h[0]:g}; read as rotationally "
                    "symmetric", h_line)
     else:
-        if v[0] < -90 - 1e-9 or v[-1] > 90 + 1e-9:
-            raise r.error(f"expected type {ptype} vertical angles within -90..90, found "
-                          f"{v[0]:g}..{v[-1]:g}", v_line)
-        if h[0] < -180 - 1e-9 or h[-1] > 180 + 1e-9:
-            raise r.error(f"expected type {ptype} horizontal angles within -180..180, found "
-                          f"{h[0]:g}..{h[-1]:g}", h_line)
+        for name, a, line in (("vertical", v, v_line), ("horizontal", h, h_line)):
+            if angle_range_problem(ptype, name, a):
+                raise r.error(angle_range_problem(ptype, name, a), line)
         if h[0] > 1e-9 or (h[0] < -1e-9 and h[-1] < -1e-9):
             r.problem(f"expected type {ptype} horizontal angles -90..90 or 0..90, found "
                       f"{h[0]:g}..{h[-1]:g}", h_line, repair="no light outside that range")
