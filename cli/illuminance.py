@@ -10,7 +10,9 @@ Two forms:
   standards brief section 6.4). JSON: ``luminaires`` stays the number of placed
   luminaires; the schedule is ``luminaire_schedule``, with ``total_power_w``
   (null if any file gives no watts) and per surface ``power_density_w_m2`` and
-  ``power_density_w_m2_per_100lx`` (SI also with ``--imperial``);
+  ``power_density_w_m2_per_100lx`` (SI also with ``--imperial``). A scene above
+  the size limits (:class:`luxkit.scene.ResourceLimits`) is refused before it is
+  computed; ``--limit NAME=N`` raises one. ``--csv`` and ``--out`` are streamed;
 - ``luxkit illuminance --luminaire FILE --position X,Y,Z [--aim X,Y,Z |
   --direction X,Y,Z] [--spin DEG] --points FILE.csv [--json]``: the CSV holds
   ``x,y,z,nx,ny,nz`` per line; prints one illuminance per line (or JSON
@@ -28,7 +30,7 @@ import numpy as np
 import typer
 
 from cli._app import command, print_json
-from luxkit._io import refuse_overwrite, write_atomic
+from luxkit._io import refuse_overwrite
 from luxkit.errors import InputError
 from luxkit.units import FOOT_M, UNITS
 
@@ -78,11 +80,6 @@ def read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray]:
         raise InputError(f"{path}: no points")
     a = np.array(rows)
     return a[:, :3], a[:, 3:]
-
-
-def _write_text_atomic(path: Path, text: str, inputs: list[Path]) -> None:
-    refuse_overwrite(path, inputs)
-    write_atomic(path, text)
 
 
 class _Progress:
@@ -140,6 +137,10 @@ def illuminance_command(
         "--spin", help="Quick form: spin about the photometric axis, degrees.")] = 0.0,
     points: Annotated[Optional[Path], typer.Option(
         "--points", help="Quick form: CSV of x,y,z,nx,ny,nz per line.")] = None,
+    limit: Annotated[Optional[list[str]], typer.Option(
+        "--limit", help="Raise (or lower) a scene size limit, NAME=N: points (default "
+                        "2e6), faces (2e6), luminaires (1e5), pairs (1e9), output_bytes "
+                        "(1e9). Repeatable.")] = None,
 ) -> None:
     """Direct illuminance (point-source model, with shadows) on a scene's surfaces or at points."""
     factor = 1.0 / LUX_PER_FC if imperial else 1.0
@@ -151,26 +152,22 @@ def illuminance_command(
     if luminaire is not None or points is not None or position is not None:
         raise InputError("give a scene file or the quick form (--luminaire, --position, "
                          "--points), not both")
-    from luxkit.scene import load_scene, power_density
-    from luxkit.surfaces import write_surfaces
+    from luxkit.scene import ResourceLimits, load_scene, power_density
+    from luxkit.surfaces import write_points_csv, write_surfaces
 
-    sc = load_scene(scene)
+    sc = load_scene(scene, limits=ResourceLimits.from_strings(limit))
     inputs = [scene, *sc.files]  # the scene, its meshes and luminaire files
     for path in (csv_out, out):
         if path is not None:
             refuse_overwrite(path, inputs)  # before the (possibly long) computation
-    total = sc.n_points * len(sc.luminaires)
+    total = sc.check_resources(csv=csv_out is not None, mesh=out is not None).pairs
     with _Progress(total, enabled=True) as bar:
         result = sc.compute(shadows=not no_shadows, progress=bar)
     if csv_out is not None:
-        lines = [f"x,y,z,nx,ny,nz,{'fc' if imperial else 'lux'},surface"]
-        for s, lux in zip(result.surfaces, result.lux):
-            p = s.surface.points
-            n = s.surface.normals
-            name = s.name.replace('"', "'")
-            for (x, y, z), (a, b, c), e in zip(p, n, lux * factor):
-                lines.append(f'{x:.9g},{y:.9g},{z:.9g},{a:.9g},{b:.9g},{c:.9g},{e:.9g},"{name}"')
-        _write_text_atomic(csv_out, "\n".join(lines) + "\n", inputs)
+        refuse_overwrite(csv_out, inputs)
+        write_points_csv(csv_out, ((s.name, s.surface.points, s.surface.normals, lux * factor)
+                                   for s, lux in zip(result.surfaces, result.lux)),
+                         value_name="fc" if imperial else "lux")
     if out is not None:
         refuse_overwrite(out, inputs)
         write_surfaces(out, [s.surface for s in result.surfaces],
@@ -259,10 +256,11 @@ def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out
     with _Progress(len(pts), enabled=True) as bar:
         lux = illuminance(pts, nrm, [lum], progress=bar) * factor
     if csv_out is not None:
-        lines = [f"x,y,z,nx,ny,nz,{'lux' if unit == 'lx' else unit}"]
-        lines += [f"{x:.9g},{y:.9g},{z:.9g},{a:.9g},{b:.9g},{c:.9g},{e:.9g}"
-                  for (x, y, z), (a, b, c), e in zip(pts, nrm, lux)]
-        _write_text_atomic(csv_out, "\n".join(lines) + "\n", [points, luminaire])
+        from luxkit.surfaces import write_points_csv
+
+        refuse_overwrite(csv_out, [points, luminaire])
+        write_points_csv(csv_out, [("", pts, nrm, lux)],
+                         value_name="lux" if unit == "lx" else unit, surface_column=False)
     if json:
         print_json({"unit": unit, "lux" if unit == "lx" else "fc": lux})
         return

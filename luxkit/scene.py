@@ -49,6 +49,12 @@ Every problem is an :class:`~luxkit.InputError` naming the file, the table and
 the key, e.g. ``scene.toml: [[luminaire]] #2: expected 'position' as 3
 numbers, found 'abc'``.
 
+Numbers are range-checked where they enter: lengths and positions finite (and
+within +-1e7 m), ``maintenance_factor`` in (0, 1], ``flux_lm`` > 0. The size of
+a scene is estimated before memory is taken for it and bounded by
+:class:`ResourceLimits` (points, mesh faces, luminaires, point-luminaire pairs,
+output bytes; ``--limit NAME=N`` on the command line).
+
 :meth:`Scene.schedule` gives the luminaire schedule of standards brief section
 6.4 (file, count, flux, watts, mounting height, aim per ``[[luminaire]]``
 table) and :attr:`Scene.total_power_w` the installed power;
@@ -62,7 +68,7 @@ try:
     import tomllib
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
@@ -71,10 +77,12 @@ from .errors import InputError, LuxkitError
 from .geometry import unit_vector
 from .illuminance import MODES, Luminaire, illuminance
 from .photometry import input_watts
-from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
+from .surfaces import (Grid, MeshSurface, SurfaceStats, csv_bytes, mesh_output_bytes,
+                       subdivided_face_count, surface_stats)
 
 __all__ = ["Scene", "SceneSurface", "SceneResult", "LuminaireEntry", "ScheduleRow",
-           "load_scene", "parse_scene", "input_watts", "power_density"]
+           "ResourceLimits", "ResourceEstimate", "load_scene", "parse_scene", "input_watts",
+           "power_density"]
 
 _MESH_KEYS = {"name", "file", "transform", "casts_shadows"}
 _LUM_KEYS = {"name", "file", "position", "aim", "direction", "spin_deg", "flux_lm", "flux",
@@ -83,6 +91,92 @@ _SURF_KEYS = {"name", "grid", "mesh", "mode", "axis", "at", "max_edge", "flip", 
               "border"}
 _GRID_KEYS = {"origin", "u", "v", "spacing", "normal", "border"}
 _ARRAY_KEYS = {"count", "spacing"}
+
+
+@dataclass(frozen=True)
+class ResourceLimits:
+    """The largest scene luxkit loads and computes unless told otherwise.
+
+    Every limit is checked on an estimate made *before* the memory is taken
+    (arrays of luminaires before they are placed, mesh faces before a
+    ``max_edge`` subdivision, outputs before the computation), and a scene above
+    one is an :class:`~luxkit.InputError` that names the estimate, the limit and
+    how to raise it: ``--limit NAME=N`` on the command line, or
+    ``limits=ResourceLimits(NAME=N)`` for :func:`load_scene`, :func:`parse_scene`
+    and :meth:`Scene.compute`.
+
+    Attributes
+    ----------
+    points : int
+        Calculation points over all surfaces (grid cells; mesh faces or
+        vertices after subdivision). Default 2,000,000: about 0.5 GB while
+        computing and writing a VTK file of them.
+    faces : int
+        Mesh faces after ``max_edge`` subdivision, over all mesh surfaces
+        (an upper bound: each pass splits a face with a long edge in four).
+        Default 2,000,000.
+    luminaires : int
+        Placed luminaires, arrays expanded. Default 100,000.
+    pairs : int
+        Point-luminaire pairs, the computing time: about 7e6 pairs/s on one
+        core, so the default 1,000,000,000 is a few minutes.
+    output_bytes : int
+        Estimated size of each output file (CSV, VTK or PLY). Default 1e9 (1 GB).
+    """
+
+    points: int = 2_000_000
+    faces: int = 2_000_000
+    luminaires: int = 100_000
+    pairs: int = 1_000_000_000
+    output_bytes: int = 1_000_000_000
+
+    @classmethod
+    def from_strings(cls, items) -> "ResourceLimits":
+        """Limits from ``NAME=N`` strings (the CLI's ``--limit``), the rest default.
+
+        >>> ResourceLimits.from_strings(["points=5e6", "pairs=1e10"]).points
+        5000000
+        """
+        names = [f.name for f in fields(cls)]
+        given = {}
+        for item in items or ():
+            name, _, text = str(item).partition("=")
+            name = name.strip().replace("-", "_")
+            try:
+                value = float(text)
+            except ValueError:
+                value = math.nan
+            if name not in names or not (math.isfinite(value) and value >= 1
+                                         and value == int(value)):
+                raise InputError(f"--limit: expected NAME=N with NAME one of "
+                                 f"{', '.join(names)} and N a whole number >= 1, found "
+                                 f"{item!r}")
+            given[name] = int(value)
+        return cls(**given)
+
+    def check(self, name: str, estimate: float, what: str, where: str = "") -> None:
+        """InputError if ``estimate`` is above the limit ``name`` (message names both)."""
+        limit = getattr(self, name)
+        if estimate > limit:
+            raise InputError(f"{where}{what}: {estimate:,.0f}, above the limit of {limit:,} "
+                             f"{name}; raise it with --limit {name}=N (command line) or "
+                             f"limits=ResourceLimits({name}=N)")
+
+
+@dataclass(frozen=True)
+class ResourceEstimate:
+    """What computing a scene takes, estimated before computing (see :class:`ResourceLimits`).
+
+    ``csv_bytes`` and ``mesh_bytes`` are upper bounds of the ``--csv`` and
+    ``--out`` (VTK/PLY) files.
+    """
+
+    points: int
+    faces: int
+    luminaires: int
+    pairs: int
+    csv_bytes: int
+    mesh_bytes: int
 
 
 @dataclass(eq=False)
@@ -232,10 +326,48 @@ class Scene:
     #: Every file the scene reads (the scene file itself, meshes, luminaire files):
     #: outputs must not overwrite them.
     files: list = field(default_factory=list)
+    #: The limits the scene was loaded with; :meth:`compute` checks them again.
+    limits: ResourceLimits = field(default_factory=ResourceLimits)
 
     @property
     def n_points(self) -> int:
-        return sum(len(s.surface.points) for s in self.surfaces)
+        return sum(_surface_points(s.surface) for s in self.surfaces)
+
+    def estimate(self) -> ResourceEstimate:
+        """Points, faces, luminaires, pairs and output sizes, without computing anything."""
+        faces = sum(len(s.surface.mesh.faces) for s in self.surfaces
+                    if isinstance(s.surface, MeshSurface))
+        n_vertices = n_faces = 0
+        csv = len("x,y,z,nx,ny,nz,lux,surface\n")
+        for s in self.surfaces:
+            nv, nf = _surface_mesh_size(s.surface)
+            n_vertices += nv
+            n_faces += nf
+            csv += csv_bytes(_surface_points(s.surface), s.name)
+        points = self.n_points
+        return ResourceEstimate(points, faces, len(self.luminaires),
+                                points * len(self.luminaires), csv,
+                                mesh_output_bytes(n_vertices, n_faces))
+
+    def check_resources(self, *, limits: ResourceLimits | None = None, csv: bool = False,
+                        mesh: bool = False) -> ResourceEstimate:
+        """The :meth:`estimate`, or an InputError when it is above ``limits``.
+
+        ``csv`` / ``mesh``: the outputs that will be written (their sizes are checked).
+        """
+        lim = self.limits if limits is None else limits
+        est = self.estimate()
+        where = f"{self.source}: "
+        lim.check("points", est.points, "calculation points", where)
+        lim.check("luminaires", est.luminaires, "luminaires", where)
+        lim.check("pairs", est.pairs, f"point-luminaire pairs ({est.points:,} points x "
+                                      f"{est.luminaires:,} luminaires)", where)
+        if csv:
+            lim.check("output_bytes", est.csv_bytes, "estimated bytes of the CSV output", where)
+        if mesh:
+            lim.check("output_bytes", est.mesh_bytes, "estimated bytes of the mesh output",
+                      where)
+        return est
 
     def schedule(self) -> list[ScheduleRow]:
         """The luminaire schedule: one :class:`ScheduleRow` per ``[[luminaire]]`` table.
@@ -261,13 +393,17 @@ class Scene:
             total += w
         return total
 
-    def compute(self, *, shadows: bool = True, progress=None) -> SceneResult:
+    def compute(self, *, shadows: bool = True, progress=None,
+                limits: ResourceLimits | None = None) -> SceneResult:
         """Illuminance on every surface (lux), with shadows from ``casts_shadows`` meshes.
 
         ``progress(done, total)`` is called with point-luminaire pairs done over
-        the whole scene.
+        the whole scene. The scene is first checked against ``limits`` (default:
+        those it was loaded with; see :class:`ResourceLimits`).
         """
         from .illuminance import Occluder
+
+        self.check_resources(limits=limits)
 
         occ = Occluder(self.occluders) if (shadows and self.occluders) else None
         total = self.n_points * len(self.luminaires)
@@ -286,6 +422,22 @@ class Scene:
             stats.append(surface_stats(e, s.surface.weights, name=s.name,
                                        area_m2=s.surface.area_m2))
         return SceneResult(list(self.surfaces), lux, stats)
+
+
+def _surface_points(surface) -> int:
+    """Calculation points of a surface, without building them."""
+    if isinstance(surface, Grid):
+        return surface.shape[0] * surface.shape[1]
+    m = surface.mesh
+    return len(m.faces) if surface.at == "faces" else len(m.vertices)
+
+
+def _surface_mesh_size(surface) -> tuple[int, int]:
+    """(vertices, faces) of a surface's output mesh."""
+    if isinstance(surface, Grid):
+        nu, nv = surface.shape
+        return (nu + 1) * (nv + 1), 2 * nu * nv
+    return len(surface.mesh.vertices), len(surface.mesh.faces)
 
 
 class _Ctx:
@@ -374,11 +526,14 @@ def _load_mesh(ctx, where, path: Path):
 
 
 def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".",
-                reader=None) -> Scene:
+                reader=None, limits: ResourceLimits | None = None) -> Scene:
     """Parse the text of a scene file (see the module docstring).
 
     ``reader(path)`` loads a luminaire file (default :func:`luxkit.read`).
+    ``limits`` (default :class:`ResourceLimits`) bounds the luminaires, points,
+    faces and pairs; each is checked before the memory for it is taken.
     """
+    limits = ResourceLimits() if limits is None else limits
     ctx = _Ctx(source)
     base = Path(base_dir)
     try:
@@ -396,7 +551,7 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
     check_files = reader is None
     if reader is None:
         from .formats import read as reader
-    scene = Scene(maintenance_factor=mf, source=source)
+    scene = Scene(maintenance_factor=mf, source=source, limits=limits)
 
     for k, m in enumerate(_table_list(ctx, doc, "mesh"), 1):
         where = _where("mesh", k)
@@ -471,6 +626,9 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
                 raise ctx.error(where, f"expected 'array.count' as 2 integers >= 1, found "
                                        f"{_fmt(cnt)}")
             sp = _numbers(ctx, where, "array.spacing", arr["spacing"], count=2)
+            limits.check("luminaires", len(scene.luminaires) + cnt[0] * cnt[1],
+                         f"luminaires with this array of {cnt[0]} x {cnt[1]}",
+                         f"{source}: {where}: ")
             offsets = [np.array([i * sp[0], j * sp[1], 0.0])
                        for j in range(cnt[1]) for i in range(cnt[0])]
         name = lum.get("name", Path(str(lum["file"])).stem)
@@ -545,8 +703,9 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
                 if not isinstance(flip, bool):
                     raise ctx.error(where, f"expected 'flip' as true or false, found "
                                            f"{_fmt(flip)}")
-                surf = MeshSurface(scene.meshes[mname], at=at, max_edge_m=max_edge, flip=flip,
-                                   name=name)
+                mesh = scene.meshes[mname]
+                _check_mesh_size(ctx, where, scene, mesh, at, max_edge)
+                surf = MeshSurface(mesh, at=at, max_edge_m=max_edge, flip=flip, name=name)
         except InputError as exc:
             if str(exc).startswith(source):
                 raise
@@ -562,7 +721,25 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
                 raise ctx.error(where, f"mode 'semicylindrical' needs facing directions "
                                        f"across the axis {axis.tolist()}; {what}")
         scene.surfaces.append(SceneSurface(name, surf, mode, tuple(axis)))
+        limits.check("points", scene.n_points, "calculation points up to this surface",
+                     f"{source}: {where}: ")
+    scene.check_resources()
     return scene
+
+
+def _check_mesh_size(ctx, where: str, scene: Scene, mesh, at: str, max_edge) -> None:
+    """Refuse a mesh surface whose subdivision would exceed the face or point limits."""
+    limits = scene.limits
+    f0 = len(mesh.faces)
+    faces = f0 if max_edge is None else subdivided_face_count(mesh, max_edge)
+    done = sum(len(s.surface.mesh.faces) for s in scene.surfaces
+               if isinstance(s.surface, MeshSurface))
+    label = f"{ctx.source}: {where}: "
+    extra = f" after subdivision to max_edge {max_edge:g} m" if max_edge is not None else ""
+    limits.check("faces", done + faces, f"mesh faces{extra} (estimated)", label)
+    points = faces if at == "faces" else len(mesh.vertices) + (faces - f0) // 2
+    limits.check("points", scene.n_points + points,
+                 f"calculation points up to this surface{extra} (estimated)", label)
 
 
 def _table_list(ctx, doc: dict, key: str) -> list:
@@ -572,7 +749,8 @@ def _table_list(ctx, doc: dict, key: str) -> list:
     return value
 
 
-def load_scene(path: str | Path, *, reader=None) -> Scene:
+def load_scene(path: str | Path, *, reader=None, limits: ResourceLimits | None = None
+               ) -> Scene:
     """Load a scene file (TOML; see the module docstring).
 
     Examples
@@ -587,6 +765,6 @@ def load_scene(path: str | Path, *, reader=None) -> Scene:
         text = p.read_text(encoding="utf-8")
     except UnicodeDecodeError as exc:
         raise InputError(f"{p}: not UTF-8 text ({exc.reason})") from None
-    scene = parse_scene(text, source=p.name, base_dir=p.parent, reader=reader)
+    scene = parse_scene(text, source=p.name, base_dir=p.parent, reader=reader, limits=limits)
     scene.files.insert(0, p)
     return scene

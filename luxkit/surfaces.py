@@ -22,15 +22,16 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Iterator
 
 import numpy as np
 
-from ._io import write_atomic
 from .geometry import as_point3, unit_vector
 from .errors import InputError
 
 __all__ = ["Grid", "MeshSurface", "SurfaceStats", "surface_stats", "en12464_spacing",
-           "write_surfaces", "LOCATIONS", "grid_shape"]
+           "write_surfaces", "write_points_csv", "LOCATIONS", "grid_shape",
+           "subdivided_face_count", "csv_bytes", "mesh_output_bytes"]
 
 #: Where a mesh surface is evaluated.
 LOCATIONS = ("faces", "vertices")
@@ -71,6 +72,28 @@ def grid_shape(length_u_m: float, length_v_m: float, spacing_m: float) -> tuple[
                              f"{cells:g} cells; use a larger spacing")
         counts.append(max(1, math.ceil(cells)))
     return counts[0], counts[1]
+
+
+def subdivided_face_count(mesh, max_edge_m: float, *, max_iter: int = 20) -> int:
+    """Upper bound of the faces after subdivision to ``max_edge_m``, without subdividing.
+
+    Each pass of trimesh's ``subdivide_to_size`` splits every face with an edge
+    longer than ``max_edge_m`` into four with half the edges, so a face whose
+    longest edge is L ends as 4**k faces, k = ceil(log2(L / max_edge_m)) (at most
+    ``max_iter``).
+
+    >>> import trimesh
+    >>> square = trimesh.Trimesh([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]],
+    ...                          [[0, 1, 2], [0, 2, 3]], process=False)
+    >>> subdivided_face_count(square, 0.1)  # diagonal 1.41 -> 4 halvings, 4**4 each
+    512
+    """
+    tri = np.asarray(mesh.triangles, dtype=float)
+    longest = np.linalg.norm(tri - np.roll(tri, 1, axis=1), axis=2).max(axis=1)
+    with np.errstate(divide="ignore"):
+        k = np.ceil(np.log2(np.maximum(longest / float(max_edge_m), 1.0)))
+    k = np.minimum(k, max_iter)
+    return int(np.sum(4.0 ** k))
 
 
 def _shrunk(origin, u, v, border_m, name: str):
@@ -394,6 +417,94 @@ def _combined(surfaces, values):
             np.concatenate(cv), np.concatenate(sid))
 
 
+#: Rows formatted per chunk by the streaming writers (memory O(chunk), not O(file)).
+_CHUNK_ROWS = 100_000
+
+#: Upper bounds of the bytes one row takes in the text outputs (numbers as %.9g take
+#: at most 16 characters: "-1.23456789e-100").
+_NUMBER_BYTES = 17
+
+
+def csv_bytes(n_points: int, name: str = "") -> int:
+    """Upper bound of the bytes :func:`write_points_csv` writes for ``n_points`` rows.
+
+    >>> csv_bytes(10, "desk")
+    1270
+    """
+    return int(n_points) * (7 * _NUMBER_BYTES + len(name) + 4)
+
+
+def mesh_output_bytes(n_vertices: int, n_faces: int) -> int:
+    """Upper bound of the bytes :func:`write_surfaces` writes (VTK or PLY).
+
+    >>> mesh_output_bytes(4, 2)
+    746
+    """
+    index = len(str(max(int(n_vertices), 1))) + 1
+    return (int(n_vertices) * 4 * _NUMBER_BYTES
+            + int(n_faces) * (2 + 3 * index + _NUMBER_BYTES + 12) + 400)
+
+
+def _write_stream(path, pieces) -> Path:
+    """Write an iterable of text pieces to ``path`` atomically, fsync'ed, one piece at a time."""
+    import os
+
+    from ._io import atomic_output
+
+    with atomic_output(path) as tmp:
+        with open(tmp, "w", encoding="utf-8", newline="") as fh:
+            for piece in pieces:
+                fh.write(piece)
+            fh.flush()
+            os.fsync(fh.fileno())
+    return Path(path)
+
+
+def _rows(fmt: str, columns) -> Iterator[str]:
+    """Text of the rows ``fmt % row`` of equal-length columns, ``_CHUNK_ROWS`` at a time."""
+    cols = [np.asarray(c) for c in columns]
+    n = len(cols[0])
+    for start in range(0, n, _CHUNK_ROWS):
+        stop = min(n, start + _CHUNK_ROWS)
+        # float64 holds every index exactly ("%d" % 5.0 is "5")
+        block = np.column_stack([c[start:stop] for c in cols]).astype(float)
+        yield (fmt * (stop - start)) % tuple(block.ravel().tolist())
+
+
+def write_points_csv(path, blocks, *, value_name: str = "lux", surface_column: bool = True
+                     ) -> Path:
+    """Write ``x,y,z,nx,ny,nz,VALUE[,surface]`` rows atomically, streamed in chunks.
+
+    Parameters
+    ----------
+    path : str or Path
+    blocks : iterable of (name, points (n, 3), normals (n, 3) or (3,), values (n,))
+        One block per surface; ``name`` fills the surface column (quoted, ``"``
+        replaced by ``'``).
+    value_name : str
+        Header of the value column (``lux`` or ``fc``).
+    surface_column : bool
+        Write the surface name column (scene results) or not (points given by hand).
+
+    >>> import tempfile, pathlib
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "e.csv"
+    >>> _ = write_points_csv(out, [("desk", [[0, 0, 1]], [0, 0, 1], [250.0])])
+    >>> out.read_text().splitlines()
+    ['x,y,z,nx,ny,nz,lux,surface', '0,0,1,0,0,1,250,"desk"']
+    """
+    def pieces():
+        yield f"x,y,z,nx,ny,nz,{value_name}" + (",surface" if surface_column else "") + "\n"
+        for name, pts, nrm, vals in blocks:
+            pts = np.asarray(pts, dtype=float).reshape(-1, 3)
+            nrm = np.broadcast_to(np.asarray(nrm, dtype=float), pts.shape)
+            tail = ',"' + str(name).replace('"', "'").replace("%", "%%") + '"' \
+                if surface_column else ""
+            fmt = ",".join(["%.9g"] * 7) + tail + "\n"
+            yield from _rows(fmt, [*pts.T, *nrm.T, np.asarray(vals, dtype=float)])
+
+    return _write_stream(path, pieces())
+
+
 def write_surfaces(path, surfaces, values, *, unit: str = "lx") -> Path:
     """Write surfaces' meshes with illuminance as point and cell data (.vtk or .ply).
 
@@ -413,28 +524,32 @@ def write_surfaces(path, surfaces, values, *, unit: str = "lx") -> Path:
         raise InputError(f"{p}: output must be .vtk or .ply, found {ext or 'no extension'!r}")
     v, f, pv, cv, sid = _combined(surfaces, values)
     name = f"illuminance_{unit}"
-    lines: list[str] = []
-    if ext == ".vtk":
-        lines += ["# vtk DataFile Version 3.0", f"luxkit illuminance ({unit})", "ASCII",
-                  "DATASET POLYDATA", f"POINTS {len(v)} double"]
-        lines += [f"{a:.9g} {b:.9g} {c:.9g}" for a, b, c in v]
-        lines.append(f"POLYGONS {len(f)} {4 * len(f)}")
-        lines += [f"3 {a} {b} {c}" for a, b, c in f]
-        lines += [f"POINT_DATA {len(v)}", f"SCALARS {name} double 1", "LOOKUP_TABLE default"]
-        lines += [f"{x:.9g}" for x in pv]
-        lines += [f"CELL_DATA {len(f)}", f"SCALARS {name} double 1", "LOOKUP_TABLE default"]
-        lines += [f"{x:.9g}" for x in cv]
-        lines += ["SCALARS surface int 1", "LOOKUP_TABLE default"]
-        lines += [str(int(x)) for x in sid]
-    else:
-        lines += ["ply", "format ascii 1.0", f"comment luxkit illuminance ({unit})",
-                  f"element vertex {len(v)}", "property double x", "property double y",
-                  "property double z", f"property double {name}", f"element face {len(f)}",
-                  "property list uchar int vertex_indices", f"property double {name}",
-                  "property int surface", "end_header"]
-        lines += [f"{a:.9g} {b:.9g} {c:.9g} {x:.9g}" for (a, b, c), x in zip(v, pv)]
-        lines += [f"3 {a} {b} {c} {x:.9g} {int(s)}" for (a, b, c), x, s in zip(f, cv, sid)]
-    write_atomic(p, "\n".join(lines) + "\n")
-    return p
+
+    def header(*lines: str) -> str:
+        return "".join(line + "\n" for line in lines)
+
+    def vtk():
+        yield header("# vtk DataFile Version 3.0", f"luxkit illuminance ({unit})", "ASCII",
+                     "DATASET POLYDATA", f"POINTS {len(v)} double")
+        yield from _rows("%.9g %.9g %.9g\n", v.T)
+        yield header(f"POLYGONS {len(f)} {4 * len(f)}")
+        yield from _rows("3 %d %d %d\n", f.T)
+        yield header(f"POINT_DATA {len(v)}", f"SCALARS {name} double 1", "LOOKUP_TABLE default")
+        yield from _rows("%.9g\n", [pv])
+        yield header(f"CELL_DATA {len(f)}", f"SCALARS {name} double 1", "LOOKUP_TABLE default")
+        yield from _rows("%.9g\n", [cv])
+        yield header("SCALARS surface int 1", "LOOKUP_TABLE default")
+        yield from _rows("%d\n", [sid])
+
+    def ply():
+        yield header("ply", "format ascii 1.0", f"comment luxkit illuminance ({unit})",
+                     f"element vertex {len(v)}", "property double x", "property double y",
+                     "property double z", f"property double {name}", f"element face {len(f)}",
+                     "property list uchar int vertex_indices", f"property double {name}",
+                     "property int surface", "end_header")
+        yield from _rows("%.9g %.9g %.9g %.9g\n", [*v.T, pv])
+        yield from _rows("3 %d %d %d %.9g %d\n", [*f.T, cv, sid])
+
+    return _write_stream(p, vtk() if ext == ".vtk" else ply())
 
 
