@@ -182,7 +182,7 @@ def case_unoccluded(ies_dir: Path, n_points: int, n_rt: int, rad, tmp: Path) -> 
 def case_scene(ies_dir: Path, scenes: Path, n_rt: int, rad, tmp: Path) -> None:
     from luxkit.surfaces import Grid
 
-    sc = load_scene(scenes / "office.toml")
+    sc = load_scene(scenes / "office.toml", allow_paths=[ies_dir])
     wp = next(s for s in sc.surfaces if s.name == "work plane")
     wp.surface = Grid(wp.surface.origin, wp.surface.u, wp.surface.v, spacing_m=0.01,
                       border_m=wp.surface.border_m)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import functools
 import json
 import sys
+from typing import Annotated
 
 import typer
 
@@ -23,6 +24,13 @@ app = typer.Typer(
     add_completion=False,
     pretty_exceptions_enable=False,
 )
+
+
+#: The ``--allow-outside`` option of every command that reads files named inside other files
+#: (a TILT file, a scene's meshes and luminaires): allow them outside the naming file's folder.
+AllowOutside = Annotated[bool, typer.Option(
+    "--allow-outside", help="Read TILT files and scene mesh/luminaire files even when they lie "
+                            "outside the folder of the file that names them.")]
 
 
 def error_line(exc: BaseException) -> str:

@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from cli._app import command, fail, print_json
+from cli._app import AllowOutside, command, fail, print_json
 from luxkit.convert import FORMATS, convert, convert_many, expand_inputs
 
 
@@ -59,6 +59,7 @@ def convert_command(
         "--lenient", help="Read irregular input files, reporting each repair.")] = False,
     json: Annotated[bool, typer.Option("--json", help="Print the report(s) as JSON.")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print warnings only.")] = False,
+    allow_outside: AllowOutside = False,
 ) -> None:
     """Convert IES <-> EULUMDAT (or IES 2002 <-> 2019), reporting what cannot be kept.
 
@@ -67,7 +68,8 @@ def convert_command(
     EULUMDAT, ...). With a folder or glob the exit code is 1 if any file failed.
     """
     options = dict(version=version.value if version else None, symmetry=symmetry,
-                   c_step_deg=c_step, gamma_step_deg=gamma_step, force=force)
+                   c_step_deg=c_step, gamma_step_deg=gamma_step, force=force,
+                   allow_paths=allow_outside or None)
     if version is not None and to is Target.ldt:
         raise typer.BadParameter("--version applies to IES output only", param_hint="--version")
     if _is_batch(source):

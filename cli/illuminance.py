@@ -27,9 +27,10 @@ from typing import Annotated, Optional
 import numpy as np
 import typer
 
-from cli._app import command, print_json
+from cli._app import AllowOutside, command, print_json
+from luxkit._input import read_input_bytes
 from luxkit._io import refuse_overwrite, write_atomic
-from luxkit.errors import InputError
+from luxkit.errors import InputError, quote
 from luxkit.units import FOOT_M, UNITS
 
 #: lux per foot-candle and square metres per square foot, from luxkit's unit table
@@ -51,9 +52,12 @@ def _triple(text: str | None, option: str) -> np.ndarray | None:
 
 
 def read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray]:
-    """Points and normals from a CSV of x,y,z,nx,ny,nz (a header line is allowed)."""
+    """Points and normals from a CSV of x,y,z,nx,ny,nz (a header line is allowed).
+
+    Only a regular file of at most 64 MB is read (``LUXKIT_MAX_INPUT_MB``).
+    """
     try:
-        text = Path(path).read_text(encoding="utf-8-sig")
+        text = read_input_bytes(path, what="a points CSV file").decode("utf-8-sig")
     except UnicodeDecodeError:
         raise InputError(f"{path}: not UTF-8 text") from None
     rows = []
@@ -67,10 +71,10 @@ def read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray]:
             if not rows and lineno == 1:  # a header
                 continue
             raise InputError(f"{path}:{lineno}: expected 6 numbers x,y,z,nx,ny,nz, found "
-                             f"{','.join(cells)!r}") from None
+                             f"{quote(','.join(cells))}") from None
         if len(vals) != 6 or not all(np.isfinite(vals)):
             raise InputError(f"{path}:{lineno}: expected 6 numbers x,y,z,nx,ny,nz, found "
-                             f"{','.join(cells)!r}")
+                             f"{quote(','.join(cells))}")
         if not any(vals[3:]):
             raise InputError(f"{path}:{lineno}: the normal is zero")
         rows.append(vals)
@@ -140,13 +144,14 @@ def illuminance_command(
         "--spin", help="Quick form: spin about the photometric axis, degrees.")] = 0.0,
     points: Annotated[Optional[Path], typer.Option(
         "--points", help="Quick form: CSV of x,y,z,nx,ny,nz per line.")] = None,
+    allow_outside: AllowOutside = False,
 ) -> None:
     """Direct illuminance (point-source model, with shadows) on a scene's surfaces or at points."""
     factor = 1.0 / LUX_PER_FC if imperial else 1.0
     unit = "fc" if imperial else "lx"
     if scene is None:
         _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out, factor,
-               unit)
+               unit, allow_paths=allow_outside or None)
         return
     if luminaire is not None or points is not None or position is not None:
         raise InputError("give a scene file or the quick form (--luminaire, --position, "
@@ -154,7 +159,7 @@ def illuminance_command(
     from luxkit.scene import load_scene, power_density
     from luxkit.surfaces import write_surfaces
 
-    sc = load_scene(scene)
+    sc = load_scene(scene, allow_paths=allow_outside or None)
     inputs = [scene, *sc.files]  # the scene, its meshes and luminaire files
     for path in (csv_out, out):
         if path is not None:
@@ -240,7 +245,7 @@ def _print_tables(rows, imperial, sc, scene, schedule, total_w) -> None:
 
 
 def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out, factor,
-           unit) -> None:
+           unit, *, allow_paths=None) -> None:
     import luxkit
     from luxkit.illuminance import Luminaire, illuminance
 
@@ -251,7 +256,7 @@ def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out
         raise InputError("--out needs a scene file")
     if aim is not None and direction is not None:
         raise InputError("give --aim (a target point) or --direction, not both")
-    dist = luxkit.read(luminaire)
+    dist = luxkit.read(luminaire, allow_paths=allow_paths)
     lum = Luminaire(dist, position=_triple(position, "--position"),
                     aim=_triple(aim, "--aim"), direction=_triple(direction, "--direction"),
                     spin_deg=spin)

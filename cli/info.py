@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 import typer
 
 import luxkit
-from cli._app import command, print_json
+from cli._app import AllowOutside, command, print_json
 
 
 def info_dict(dist: luxkit.Distribution) -> dict:
@@ -75,9 +75,10 @@ def info(
                                           help="Read what can be read; list each repair.")] = False,
     lumens: Annotated[Optional[float], typer.Option(
         "--lumens", help="Rescale to this luminaire flux (lm) before computing.")] = None,
+    allow_outside: AllowOutside = False,
 ) -> None:
     """Show what a photometric file holds: format, lamps, angles, symmetry, metrics."""
-    dist = luxkit.read(file, strict=not lenient)
+    dist = luxkit.read(file, strict=not lenient, allow_paths=allow_outside or None)
     if lumens is not None:
         dist = luxkit.rescale(dist, luminaire_flux_lm=lumens)
     data = info_dict(dist)

@@ -13,7 +13,7 @@ from typing import Annotated, Optional
 import typer
 
 import luxkit
-from cli._app import command
+from cli._app import AllowOutside, command
 from luxkit.errors import InputError
 
 
@@ -106,6 +106,7 @@ def plot(
         "--show", help="Open an interactive window instead of writing a file.")] = False,
     lenient: Annotated[bool, typer.Option(
         "--lenient", help="Read irregular files, recording each repair as a warning.")] = False,
+    allow_outside: AllowOutside = False,
 ) -> None:
     """Draw a polar or cartesian intensity curve, the photometric solid, or an isolux diagram."""
     from luxkit import viz
@@ -124,7 +125,7 @@ def plot(
     if kind_name == "isolux" and unit is not Unit.cd:
         raise InputError("--unit applies to the intensity kinds (polar, cartesian, solid)")
 
-    dist = luxkit.read(file, strict=not lenient)
+    dist = luxkit.read(file, strict=not lenient, allow_paths=allow_outside or None)
     options: dict = {"size_px": _size(size, kind_name), "title": title}
     if kind_name in ("polar", "cartesian"):
         options["unit"] = unit.value
@@ -163,6 +164,7 @@ def render(
     title: Annotated[Optional[str], typer.Option("--title", help="Title of the picture.")] = None,
     show: Annotated[bool, typer.Option(
         "--show", help="Open an interactive window instead of writing a file.")] = False,
+    allow_outside: AllowOutside = False,
 ) -> None:
     """Render a scene's meshes in false colour by illuminance, with the luminaires."""
     from luxkit import viz
@@ -170,7 +172,8 @@ def render(
     _check_output(output, show, [scene], three_d=True)
     if max_lx is not None and not (max_lx > 0 and max_lx < float("inf")):
         raise InputError(f"--max-lx must be an illuminance > 0 lx, found {max_lx:g}")
-    picture = viz.scene_render(scene, size_px=_size(size, "render"), off_screen=not show,
+    loaded = luxkit.load_scene(scene, allow_paths=allow_outside or None)
+    picture = viz.scene_render(loaded, size_px=_size(size, "render"), off_screen=not show,
                                clim_lx=None if max_lx is None else (0.0, max_lx),
                                max_edge_m=max_edge, shadows=shadows, title=title)
     if show:

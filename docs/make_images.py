@@ -44,7 +44,7 @@ def office_scene():
 
     path = ROOT / "data" / "scenes" / "office.toml"
     if all((SAMPLES / f"{n}.ies").is_file() for n in ("downlight", "office")):
-        return load_scene(path)
+        return load_scene(path, allow_paths=[SAMPLES])
     import shutil
     import tempfile
 
@@ -56,7 +56,7 @@ def office_scene():
     for name in ("downlight", "office"):
         write(sample(name), tmp / "ies_samples" / f"{name}.ies")
     try:
-        return load_scene(tmp / "scenes" / path.name)
+        return load_scene(tmp / "scenes" / path.name, allow_paths=[tmp / "ies_samples"])
     finally:
         shutil.rmtree(tmp)
 

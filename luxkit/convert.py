@@ -269,8 +269,10 @@ def _verify(dist: Distribution, data: bytes, fmt: str, report: ConversionReport)
 
 
 def convert(source: str | os.PathLike, target: str | os.PathLike, *,
-            strict: bool = True, **options) -> ConversionReport:
+            strict: bool = True, allow_paths=None, **options) -> ConversionReport:
     """Read ``source`` and write it to ``target`` (options as for :func:`write`).
+
+    ``allow_paths`` is passed to :func:`luxkit.read` (where a TILT file may be).
 
     Examples
     --------
@@ -285,7 +287,7 @@ def convert(source: str | os.PathLike, target: str | os.PathLike, *,
     from .formats import read
 
     src = Path(source)
-    dist = read(src, strict=strict)
+    dist = read(src, strict=strict, allow_paths=allow_paths)
     report = write(dist, target, source=src, **options)
     for w in dist.warnings:
         report.note(f"read: {w.message}")

@@ -14,6 +14,12 @@ from the matching builtin, so ``except ValueError`` keeps working:
 
 Repairs done in lenient mode are never silent: they are recorded as
 :class:`ParseWarning` objects on the result (``dist.warnings``).
+
+An error quotes file text only through :func:`quote` (a token, at most
+:data:`QUOTE_CHARS` characters) and :func:`excerpt` (a window of the offending
+line, at most :data:`EXCERPT_CHARS`), both with non-printable characters
+escaped as ``repr`` does: a message never carries whole lines of a file, nor
+terminal control codes.
 """
 
 from __future__ import annotations
@@ -21,6 +27,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 __all__ = [
+    "QUOTE_CHARS",
+    "EXCERPT_CHARS",
+    "quote",
+    "excerpt",
     "LuxkitError",
     "ParseError",
     "UnitError",
@@ -28,6 +38,67 @@ __all__ = [
     "ParseWarning",
     "LuxkitWarning",
 ]
+
+
+#: The most characters of a quoted token (:func:`quote`), escapes included.
+QUOTE_CHARS = 24
+#: The most characters of a line an error shows (:func:`excerpt`), escapes included.
+EXCERPT_CHARS = 60
+
+
+def _escaped(text: str, start: int, limit: int) -> tuple[list[str], int]:
+    """Escaped characters of ``text[start:]`` whose total length stays within ``limit``,
+    and the index after the last one taken."""
+    pieces, used, i = [], 0, start
+    while i < len(text):
+        ch = text[i]
+        piece = ch if ch.isprintable() and ch != "\\" else repr(ch)[1:-1]
+        if used + len(piece) > limit:
+            break
+        pieces.append(piece)
+        used += len(piece)
+        i += 1
+    return pieces, i
+
+
+def quote(text: str, limit: int = QUOTE_CHARS) -> str:
+    """``repr(text)`` for a short printable token; else at most ``limit`` escaped
+    characters of it followed by ``...``.
+
+    >>> quote("abc")
+    "'abc'"
+    >>> quote("root:x:0:0:root:/root:/bin/bash")
+    "'root:x:0:0:root:/root:/b...'"
+    >>> quote("\\x1b[2J")
+    "'\\\\x1b[2J'"
+    """
+    text = str(text)
+    pieces, stop = _escaped(text, 0, limit)
+    if stop == len(text):
+        return repr(text)
+    return "'" + "".join(pieces).replace("'", "\\'") + "...'"
+
+
+def excerpt(text: str, column: int = 1, limit: int = EXCERPT_CHARS) -> tuple[str, int]:
+    """A window of at most ``limit`` escaped characters of one line around
+    1-based ``column``, and the column of that character in the window.
+
+    ``...`` marks text left out on either side.
+
+    >>> excerpt("1 2 abc", 5)
+    ('1 2 abc', 5)
+    >>> shown, col = excerpt("x" * 100 + "BAD" + "y" * 100, 101)
+    >>> len(shown) <= 60 + 6, shown[col - 1:col + 2]
+    (True, 'BAD')
+    """
+    text = str(text)
+    index = min(max(int(column) - 1, 0), len(text))
+    start = max(index - limit // 3, 0)
+    pieces, stop = _escaped(text, start, limit)
+    before = "".join(pieces[:index - start])
+    lead = "..." if start > 0 else ""
+    tail = "..." if stop < len(text) else ""
+    return lead + "".join(pieces) + tail, len(lead) + len(before) + 1
 
 
 class LuxkitError(Exception):
@@ -51,7 +122,8 @@ class ParseError(LuxkitError, ValueError):
     line, column : int
         1-based position of the offending token; 0 when unknown.
     line_text : str
-        The raw text of the offending line.
+        The raw text of the offending line (messages show only an escaped
+        :func:`excerpt` of it).
 
     Examples
     --------
@@ -77,19 +149,16 @@ class ParseError(LuxkitError, ValueError):
         return self.source
 
     def one_line(self) -> str:
-        """The error on one line, with the offending text quoted when short."""
-        text = self.line_text.strip()
-        if len(text) > 60:
-            text = text[:57] + "..."
-        suffix = f"  [line {self.line}: {text!r}]" if self.line and text else ""
-        return f"{self.location}: {self.message}{suffix}"
+        """The error on one line: ``FILE:LINE:COL: message`` (the message quotes the token)."""
+        return f"{self.location}: {self.message}"
 
     def __str__(self) -> str:
-        head = f"{self.location}: {self.message}"
+        head = self.one_line()
         if not self.line:
             return head
-        caret = " " * (max(self.column, 1) - 1) + "^"
-        return f"{head}\n    {self.line_text}\n    {caret}"
+        shown, column = excerpt(self.line_text, max(self.column, 1))
+        caret = " " * (column - 1) + "^"
+        return f"{head}\n    {shown}\n    {caret}"
 
     def __reduce__(self):
         return (type(self), (self.message, self.source, self.line, self.column, self.line_text))

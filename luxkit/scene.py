@@ -1,7 +1,8 @@
 """Scene files (TOML): meshes, placed luminaires and calculation surfaces.
 
 Layout (every length in metres, angles in degrees; file paths relative to the
-scene file)::
+scene file, and inside its folder unless ``allow_paths`` / ``--allow-outside``
+allows more, see :mod:`luxkit._input`)::
 
     maintenance_factor = 0.8            # optional, default 1
 
@@ -67,7 +68,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError, LuxkitError
+from ._input import confined_path, read_input_bytes
+from .errors import EXCERPT_CHARS, InputError, LuxkitError, quote
 from .illuminance import MODES, Luminaire, illuminance
 from .photometry import input_watts
 from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
@@ -348,25 +350,48 @@ def _check_keys(ctx, where, table: dict, allowed: set[str], required: tuple = ()
             raise ctx.error(where, f"missing {key!r}")
 
 
-def _load_mesh(ctx, where, path: Path):
+def _load_mesh(ctx, where, path: Path, name: str):
+    """The mesh of file ``path`` (``name`` as the scene writes it), size-capped; trimesh
+    gets the bytes, never the path, so it opens no other file (materials, buffers)."""
+    import io
+
     import trimesh
 
-    if not path.is_file():
-        raise ctx.error(where, f"mesh file {str(path)!r} not found")
+    if not path.exists():
+        raise ctx.error(where, f"mesh file {name!r} not found")
     try:
-        loaded = trimesh.load(path, force="mesh", process=False)
-    except Exception as exc:  # trimesh raises many kinds
-        raise ctx.error(where, f"cannot load mesh {str(path)!r}: {exc}") from None
+        data = read_input_bytes(path, what="a mesh file", kind="mesh")
+    except InputError as exc:
+        raise ctx.error(where, str(exc)) from None
+    try:
+        loaded = trimesh.load(io.BytesIO(data), file_type=path.suffix.lstrip(".").lower(),
+                              force="mesh", process=False)
+    except Exception as exc:  # trimesh raises many kinds; its text may quote the file
+        why = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ctx.error(where, f"cannot load mesh {name!r}: {quote(why, EXCERPT_CHARS)}") \
+            from None
     if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
-        raise ctx.error(where, f"mesh file {str(path)!r} holds no triangles")
+        raise ctx.error(where, f"mesh file {name!r} holds no triangles")
     return loaded
 
 
+def _scene_path(ctx, where, base: Path | None, name: str, allow_paths, what: str) -> Path:
+    """The file ``name`` a scene table names, confined to the scene's folder."""
+    try:
+        return confined_path(name, base, allow_paths, what=what, named_in="the scene file")
+    except InputError as exc:
+        raise ctx.error(where, str(exc)) from None
+
+
 def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".",
-                reader=None) -> Scene:
+                reader=None, allow_paths=None) -> Scene:
     """Parse the text of a scene file (see the module docstring).
 
-    ``reader(path)`` loads a luminaire file (default :func:`luxkit.read`).
+    ``reader(path)`` loads a luminaire file (default :func:`luxkit.read`, given
+    ``allow_paths`` for the files' TILT files). Mesh and luminaire files must
+    lie inside ``base_dir`` (symbolic links and ``..`` resolved) unless
+    ``allow_paths`` allows more: True anywhere, or a folder / iterable of
+    folders (:func:`luxkit._input.confined_path`).
     """
     ctx = _Ctx(source)
     base = Path(base_dir)
@@ -381,7 +406,11 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
     mf = _number(ctx, "", "maintenance_factor", doc.get("maintenance_factor", 1.0), low=0.0)
     check_files = reader is None
     if reader is None:
-        from .formats import read as reader
+        from functools import partial
+
+        from .formats import read
+
+        reader = partial(read, allow_paths=allow_paths)
     scene = Scene(maintenance_factor=mf, source=source)
 
     for k, m in enumerate(_table_list(ctx, doc, "mesh"), 1):
@@ -390,7 +419,9 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
         name = _string(ctx, where, "name", m["name"])
         if name in scene.meshes:
             raise ctx.error(where, f"duplicate mesh name {name!r}")
-        mesh = _load_mesh(ctx, where, base / _string(ctx, where, "file", m["file"]))
+        file = _string(ctx, where, "file", m["file"])
+        mesh_path = _scene_path(ctx, where, base, file, allow_paths, "the mesh file")
+        mesh = _load_mesh(ctx, where, mesh_path, file)
         if "transform" in m:
             t = m["transform"]
             ok = isinstance(t, list) and len(t) == 4 and all(
@@ -406,7 +437,7 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
             raise ctx.error(where, f"expected 'casts_shadows' as true or false, found "
                                    f"{_fmt(shadows)}")
         scene.meshes[name] = mesh
-        scene.files.append(base / m["file"])
+        scene.files.append(mesh_path)
         if shadows:
             scene.occluders.append(mesh)
 
@@ -414,7 +445,8 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
     for k, lum in enumerate(_table_list(ctx, doc, "luminaire"), 1):
         where = _where("luminaire", k)
         _check_keys(ctx, where, lum, _LUM_KEYS, ("file", "position"))
-        path = (base / _string(ctx, where, "file", lum["file"])).resolve()
+        path = _scene_path(ctx, where, base, _string(ctx, where, "file", lum["file"]),
+                           allow_paths, "the luminaire file")
         if path not in dists:
             if check_files and not path.is_file():
                 raise ctx.error(where, f"luminaire file {lum['file']!r} not found")
@@ -558,8 +590,12 @@ def _table_list(ctx, doc: dict, key: str) -> list:
     return value
 
 
-def load_scene(path: str | Path, *, reader=None) -> Scene:
+def load_scene(path: str | Path, *, reader=None, allow_paths=None) -> Scene:
     """Load a scene file (TOML; see the module docstring).
+
+    The scene file is read size-capped (:mod:`luxkit._input`); its mesh and
+    luminaire files must lie in its folder unless ``allow_paths`` allows more
+    (see :func:`parse_scene`).
 
     Examples
     --------
@@ -567,12 +603,13 @@ def load_scene(path: str | Path, *, reader=None) -> Scene:
     >>> result = scene.compute()                       # doctest: +SKIP
     """
     p = Path(path)
-    if not p.is_file():
+    if not p.exists():
         raise InputError(f"{p}: scene file not found")
     try:
-        text = p.read_text(encoding="utf-8")
+        text = read_input_bytes(p, what="a scene file").decode("utf-8")
     except UnicodeDecodeError as exc:
         raise InputError(f"{p}: not UTF-8 text ({exc.reason})") from None
-    scene = parse_scene(text, source=p.name, base_dir=p.parent, reader=reader)
+    scene = parse_scene(text, source=p.name, base_dir=p.parent, reader=reader,
+                        allow_paths=allow_paths)
     scene.files.insert(0, p)
     return scene

@@ -233,12 +233,14 @@ class Spectrum:
         Separators: comma, tab, whitespace, or semicolon (then a comma is a
         decimal comma). A first line that is not numeric is a header; lines
         starting with ``#`` and blank lines are skipped. Malformed lines raise
-        :class:`~luxkit.ParseError` with the file, line and column.
+        :class:`~luxkit.ParseError` with the file, line and column. Only a
+        regular file of at most 64 MB is read (``LUXKIT_MAX_INPUT_MB``).
         """
+        from .errors import quote
         from .formats._tokens import TextReader, decode, parse_number, read_bytes
 
         p = Path(path)
-        text, _ = decode(read_bytes(p))
+        text, _ = decode(read_bytes(p, what="an SPD file"))
         reader = TextReader(text, p.name)
         wls: list[float] = []
         vals: list[float] = []
@@ -259,7 +261,7 @@ class Spectrum:
                     continue
                 bad = next((f for f, n in zip(fields, numbers) if n is None), None)
                 column = line.find(bad) + 1 if bad else len(line) + 1
-                found = repr(bad) if bad else "one value"
+                found = quote(bad) if bad else "one value"
                 raise reader.error(f"expected a wavelength (nm) and a value, found {found}",
                                    index, column)
             first_data = False

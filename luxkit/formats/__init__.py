@@ -24,7 +24,8 @@ def detect_format(text: str, name: str = "") -> str:
 
 
 def parse(text: str, *, format: str | None = None, source: str = "<string>",
-          strict: bool = True, base_dir: str | Path | None = None, encoding: str = "utf-8"):
+          strict: bool = True, base_dir: str | Path | None = None, encoding: str = "utf-8",
+          allow_paths=None):
     """Parse the text of a photometric file into a :class:`~luxkit.Distribution`.
 
     Parameters
@@ -39,14 +40,21 @@ def parse(text: str, *, format: str | None = None, source: str = "<string>",
         Strict (default) raises ParseError on anything irregular; lenient reads
         what can sensibly be read and records each repair in ``dist.warnings``.
     base_dir : path, optional
-        Where ``TILT=<file>`` is looked up (IES).
+        The folder of the file the text came from: a ``TILT=<file>`` (IES) is
+        looked up there and must lie inside it. Without it no tilt file is
+        read unless ``allow_paths`` allows it.
+    allow_paths : None, True, folder or iterable of folders
+        Where else a ``TILT=<file>`` may be read from: None (default) nowhere
+        else, True anywhere, else these folders (see :mod:`luxkit._input`).
+        A refused tilt file is an error (strict) or a warning, tilt not applied
+        (lenient); it is never opened.
     """
     fmt = format or detect_format(text, source)
     if fmt == "ies":
         from .ies import parse_ies
 
         return parse_ies(text, source=source, strict=strict, base_dir=base_dir,
-                         encoding=encoding)
+                         encoding=encoding, allow_paths=allow_paths)
     if fmt == "ldt":
         from .eulumdat import parse_ldt
 
@@ -54,8 +62,13 @@ def parse(text: str, *, format: str | None = None, source: str = "<string>",
     raise InputError(f"format must be 'ies' or 'ldt', found {fmt!r}")
 
 
-def read(path: str | Path, *, format: str | None = None, strict: bool = True):
+def read(path: str | Path, *, format: str | None = None, strict: bool = True,
+         allow_paths=None):
     """Read an IES LM-63 or EULUMDAT file into a :class:`~luxkit.Distribution`.
+
+    Only a regular file of at most 64 MB is read (``LUXKIT_MAX_INPUT_MB``, see
+    :mod:`luxkit._input`). A ``TILT=<file>`` is read from the IES file's folder;
+    ``allow_paths`` (as for :func:`parse`) allows other folders.
 
     Examples
     --------
@@ -65,4 +78,4 @@ def read(path: str | Path, *, format: str | None = None, strict: bool = True):
     p = Path(path)
     text, encoding = decode(read_bytes(p))
     return parse(text, format=format, source=str(p), strict=strict, base_dir=p.parent,
-                 encoding=encoding)
+                 encoding=encoding, allow_paths=allow_paths)

@@ -11,6 +11,7 @@ and hands the parsers two kinds of access:
 
 Only this module builds :class:`~luxkit.errors.ParseError`: it knows the file,
 line, column and raw text of every token, so parsers never compute positions.
+Tokens are quoted with :func:`luxkit.errors.quote` (short and escaped).
 The number stream is fast: it splits the remaining text once with ``str.split``
 and converts slices of tokens with numpy; positions are computed only when an
 error has to be reported.
@@ -24,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import ParseError, ParseWarning
+from ..errors import ParseError, ParseWarning, quote
 
 _LINE_SPLIT = re.compile(r"\r\n|\r|\n")
 _NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\Z")
@@ -170,19 +171,19 @@ class TextReader:
             lead = parse_number(first)
             col = len(line) - len(line.lstrip()) + 1
             if lead is not None and not self.strict:
-                self.warn(f"expected {what} alone on the line, found {token!r}; "
-                          f"read {first!r}", index, col)
+                self.warn(f"expected {what} alone on the line, found {quote(token)}; "
+                          f"read {quote(first)}", index, col)
                 value = lead
             elif token == "" and default is not None and not self.strict:
                 self.warn(f"expected {what}, found a blank line; used {default:g}", index, col)
                 value = default
             else:
-                found = "a blank line" if token == "" else repr(token)
+                found = "a blank line" if token == "" else quote(token)
                 raise self.error(f"expected {what} (a number), found {found}", index, col)
         if integer:
             if value != round(value):
                 col = len(line) - len(line.lstrip()) + 1
-                self.problem(f"expected {what} (a whole number), found {token!r}", index, col,
+                self.problem(f"expected {what} (a whole number), found {quote(token)}", index, col,
                              f"rounded to {round(value)}")
             value = float(round(value))
         return value
@@ -293,7 +294,7 @@ class _NumberStream:
     def _skip(self, k: int, what: str) -> None:
         """Lenient mode: drop the non-numeric token ``k`` with a warning."""
         line, col = self.position(k)
-        self.reader.warn(f"expected {what} (numbers), found {self.tokens[k]!r}; skipped it",
+        self.reader.warn(f"expected {what} (numbers), found {quote(self.tokens[k])}; skipped it",
                          line, col)
         original = self._original_index(k)
         self.removed.append(original)
@@ -314,22 +315,16 @@ class _NumberStream:
 
     def _bad_token(self, k: int, what: str) -> ParseError:
         line, col = self.position(k)
-        return self.reader.error(f"expected {what} (numbers), found {self.tokens[k]!r}", line, col)
+        return self.reader.error(f"expected {what} (numbers), found {quote(self.tokens[k])}",
+                                 line, col)
 
     def rest(self) -> list[str]:
         return self.tokens[self.cursor:]
 
 
-def read_bytes(path: str | Path) -> bytes:
-    """The bytes of ``path``; a missing file is an InputError, not an OSError."""
-    from ..errors import InputError
+def read_bytes(path: str | Path, *, what: str = "a photometric file") -> bytes:
+    """The bytes of the regular file ``path``, size-capped (:func:`luxkit._input.read_input_bytes`);
+    a missing, irregular or too large file is an InputError, not an OSError."""
+    from .._input import read_input_bytes
 
-    p = Path(path)
-    try:
-        return p.read_bytes()
-    except FileNotFoundError:
-        raise InputError(f"{p}: no such file") from None
-    except IsADirectoryError:
-        raise InputError(f"{p}: is a directory, expected a photometric file") from None
-    except OSError as exc:
-        raise InputError(f"{p}: cannot read ({exc.strerror})") from None
+    return read_input_bytes(path, what=what)

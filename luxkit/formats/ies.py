@@ -41,6 +41,8 @@ import numpy as np
 
 from ..distribution import Distribution, LampSet, LuminousOpening, Metadata, Tilt, infer_symmetry
 from ..units import FOOT_M
+from .._input import confined_path, read_input_bytes
+from ..errors import EXCERPT_CHARS, InputError, quote
 from ._tokens import TextReader, decode
 
 __all__ = ["parse_ies", "VERSIONS"]
@@ -77,7 +79,8 @@ def _version(first_line: str) -> tuple[str | None, bool]:
 
 
 def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
-              base_dir: str | Path | None = None, encoding: str = "utf-8") -> Distribution:
+              base_dir: str | Path | None = None, encoding: str = "utf-8",
+              allow_paths=None) -> Distribution:
     """Parse the text of an IES LM-63 file.
 
     Parameters
@@ -90,7 +93,14 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
         Raise ParseError on anything irregular (default); lenient mode reads on
         and records each repair in ``Distribution.warnings``.
     base_dir : path, optional
-        Folder where a ``TILT=<file>`` is looked up (default: the current folder).
+        The IES file's folder: a ``TILT=<file>`` is looked up there (LM-63) and
+        must not leave it. Without it no tilt file is read unless
+        ``allow_paths`` allows it.
+    allow_paths : None, True, folder or iterable of folders
+        Where else a tilt file may be: None (default) nowhere else, True
+        anywhere (see :func:`luxkit._input.confined_path`). A refused tilt file
+        is never opened: strict mode raises ParseError, lenient mode warns and
+        reads without tilt data.
 
     Returns
     -------
@@ -180,7 +190,7 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
         if year == "2019":
             r.problem(f"expected TILT=NONE or TILT=INCLUDE (LM-63-2019 has no tilt files), "
                       f"found TILT={tilt_spec}", tilt_index, 1, "read the tilt file anyway")
-        meta.tilt = _read_tilt_file(r, tilt_spec, tilt_index, base_dir)
+        meta.tilt = _read_tilt_file(r, tilt_spec, tilt_index, base_dir, allow_paths)
 
     # -- the two number lines ---------------------------------------------
     line10 = r.numbers(10, "values of the lamp line (lamps, lm/lamp, multiplier, nV, nH, "
@@ -376,16 +386,22 @@ def _read_tilt(r: TextReader, source: str) -> Tilt:
     return Tilt(geometry, angles, factors, source)
 
 
-def _read_tilt_file(r: TextReader, name: str, line: int, base_dir) -> Tilt | None:
-    base = Path(base_dir) if base_dir is not None else Path(".")
-    path = base / name
-    if not path.is_file():
-        r.problem(f"expected the tilt file {name!r} next to the IES file (in {base}), found no "
-                  "such file", line, len(r.lines[line]) - len(name) + 1,
-                  repair="read without tilt data")
+def _read_tilt_file(r: TextReader, name: str, line: int, base_dir, allow_paths) -> Tilt | None:
+    """The tilt data of ``TILT=name``: confined to ``base_dir`` (or ``allow_paths``),
+    read size-capped; any refusal is a problem at the TILT line of the IES file."""
+    column = len(r.lines[line]) - len(name) + 1
+    try:
+        path = confined_path(name, base_dir, allow_paths, what="the tilt file",
+                             named_in="the IES file")
+        if not path.exists():
+            raise InputError(f"expected the tilt file {quote(name, EXCERPT_CHARS)} next to the "
+                             f"IES file (in {base_dir or '.'}), found no such file")
+        data = read_input_bytes(path, what="a tilt file")
+    except InputError as exc:
+        r.problem(str(exc), line, column, repair="read without tilt data")
         return None
-    data, _ = decode(path.read_bytes())
-    tr = TextReader(data, str(path), strict=r.strict)
+    text, _ = decode(data)
+    tr = TextReader(text, str(path), strict=r.strict)
     tilt = _read_tilt(tr, str(path))
     r.warnings.extend(tr.warnings)
     return tilt
