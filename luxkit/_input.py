@@ -81,13 +81,12 @@ def _kind(mode: int) -> str:
 
 
 def _size_text(n: int) -> str:
-    return f"{n / 2 ** 20:.3g} MB" if n >= 2 ** 20 else f"{n} bytes"
+    return f"{round(n / 2 ** 20, 1):g} MB" if n >= 2 ** 20 else f"{n} bytes"
 
 
-def _too_big(p: Path, what: str, found: str, cap: int) -> InputError:
+def _too_big(p: Path, what: str, found: str, cap: int, kind: str) -> InputError:
     return InputError(f"{p}: expected {what} of at most {_size_text(cap)}, found {found} "
-                      "(raise the limit with the LUXKIT_MAX_INPUT_MB / LUXKIT_MAX_MESH_MB "
-                      "environment variable)")
+                      f"(the limit is set by the environment variable {_ENV[kind][0]}, in MB)")
 
 
 def _os_error(p: Path, exc: OSError) -> InputError:
@@ -137,7 +136,7 @@ def read_input_bytes(path: str | os.PathLike, *, what: str = "an input file",
     if not stat.S_ISREG(st.st_mode):
         raise InputError(f"{p}: expected {what} (a regular file), found {_kind(st.st_mode)}")
     if st.st_size > cap:
-        raise _too_big(p, what, _size_text(st.st_size), cap)
+        raise _too_big(p, what, _size_text(st.st_size), cap, kind)
     flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0) \
         | getattr(os, "O_BINARY", 0)
     try:
@@ -149,12 +148,12 @@ def read_input_bytes(path: str | os.PathLike, *, what: str = "an input file",
         if not stat.S_ISREG(st.st_mode):  # replaced between stat and open
             raise InputError(f"{p}: expected {what} (a regular file), found "
                              f"{_kind(st.st_mode)}")
-        return _read_capped(fd, p, what, cap)
+        return _read_capped(fd, p, what, cap, kind)
     finally:
         os.close(fd)
 
 
-def _read_capped(fd: int, p: Path, what: str, cap: int) -> bytes:
+def _read_capped(fd: int, p: Path, what: str, cap: int, kind: str) -> bytes:
     """Read ``fd`` to its end, but never more than ``cap + 1`` bytes."""
     chunks, total = [], 0
     while total <= cap:
@@ -166,7 +165,7 @@ def _read_capped(fd: int, p: Path, what: str, cap: int) -> bytes:
             return b"".join(chunks)
         chunks.append(chunk)
         total += len(chunk)
-    raise _too_big(p, what, f"more than {_size_text(cap)}", cap)
+    raise _too_big(p, what, f"more than {_size_text(cap)}", cap, kind)
 
 
 def _allowed_roots(allow_paths: AllowPaths) -> list[Path] | None:
