@@ -42,19 +42,19 @@ SCENES = REPO / "data" / "scenes"
 
 
 def sample_tree(tmp: Path) -> tuple[Path, Path]:
-    """(ies_samples dir, scenes dir); the samples are generated in ``tmp`` if not built."""
-    if (SAMPLES / "downlight.ies").is_file() and (SAMPLES / "office.ies").is_file():
-        return SAMPLES, SCENES
+    """(luminaire dir, scenes dir); the samples are generated in ``tmp`` if not built."""
+    if all((SCENES / "luminaires" / f"{n}.ies").is_file() for n in ("downlight", "office")):
+        return SCENES / "luminaires", SCENES
     sys.path.insert(0, str(SAMPLES))
     import make_samples  # noqa: E402
     from luxkit.formats.ies_writer import format_ies
 
-    ies = tmp / "ies_samples"
+    scenes = tmp / "scenes"
+    shutil.copytree(SCENES, scenes, dirs_exist_ok=True)
+    ies = scenes / "luminaires"
     ies.mkdir(parents=True, exist_ok=True)
     for name in ("downlight", "office"):
         (ies / f"{name}.ies").write_text(format_ies(make_samples.SAMPLES[name]()))
-    scenes = tmp / "scenes"
-    shutil.copytree(SCENES, scenes, dirs_exist_ok=True)
     return ies, scenes
 
 
@@ -182,7 +182,7 @@ def case_unoccluded(ies_dir: Path, n_points: int, n_rt: int, rad, tmp: Path) -> 
 def case_scene(ies_dir: Path, scenes: Path, n_rt: int, rad, tmp: Path) -> None:
     from luxkit.surfaces import Grid
 
-    sc = load_scene(scenes / "office.toml", allow_paths=[ies_dir])
+    sc = load_scene(scenes / "office.toml")
     wp = next(s for s in sc.surfaces if s.name == "work plane")
     wp.surface = Grid(wp.surface.origin, wp.surface.u, wp.surface.v, spacing_m=0.01,
                       border_m=wp.surface.border_m)

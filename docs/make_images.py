@@ -43,8 +43,8 @@ def office_scene():
     from luxkit.scene import load_scene
 
     path = ROOT / "data" / "scenes" / "office.toml"
-    if all((SAMPLES / f"{n}.ies").is_file() for n in ("downlight", "office")):
-        return load_scene(path, allow_paths=[SAMPLES])
+    if all((path.parent / "luminaires" / f"{n}.ies").is_file() for n in ("downlight", "office")):
+        return load_scene(path)
     import shutil
     import tempfile
 
@@ -52,11 +52,11 @@ def office_scene():
 
     tmp = Path(tempfile.mkdtemp(prefix="luxkit-images-"))
     shutil.copytree(path.parent, tmp / "scenes")
-    (tmp / "ies_samples").mkdir()
+    (tmp / "scenes" / "luminaires").mkdir(exist_ok=True)
     for name in ("downlight", "office"):
-        write(sample(name), tmp / "ies_samples" / f"{name}.ies")
+        write(sample(name), tmp / "scenes" / "luminaires" / f"{name}.ies")
     try:
-        return load_scene(tmp / "scenes" / path.name, allow_paths=[tmp / "ies_samples"])
+        return load_scene(tmp / "scenes" / path.name)
     finally:
         shutil.rmtree(tmp)
 

@@ -14,7 +14,7 @@ allows more, see :mod:`luxkit._input`)::
 
     [[luminaire]]
     name = "downlights"                 # optional
-    file = "../ies_samples/downlight.ies"
+    file = "luminaires/downlight.ies"  # inside the scene folder (or allow_paths)
     position = [1.0, 1.0, 2.7]
     aim = [1.0, 1.0, 0.0]               # a target point, or
     # direction = [0, 0, -1]            # the photometric axis direction

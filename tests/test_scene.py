@@ -247,7 +247,7 @@ def _lambertian_file(tmp_path: Path) -> Path:
 
 
 def test_sample_scene_loads_with_a_stub_reader():
-    sc = load_scene(SCENES / "office.toml", reader=iso, allow_paths=[SAMPLES])
+    sc = load_scene(SCENES / "office.toml", reader=iso)
     names = [s.name for s in sc.surfaces]
     assert "work plane" in names and len(sc.luminaires) == 7
     assert set(sc.meshes) == {"room", "window_wall", "floor", "desk"}
@@ -270,10 +270,10 @@ def _run(args):
 
 @pytest.mark.skipif(not (SAMPLES / "downlight.ies").is_file(), reason="sample files not built")
 def test_cli_sample_scene_table_json_csv_out(tmp_path):
-    res = _run(["illuminance", str(SCENES / "office.toml"), "--allow-outside"])
+    res = _run(["illuminance", str(SCENES / "office.toml")])
     assert res.exit_code == 0, res.output
     assert "work plane" in res.output and "Eavg" in res.output
-    res = _run(["illuminance", str(SCENES / "office.toml"), "--allow-outside", "--json", "--csv",
+    res = _run(["illuminance", str(SCENES / "office.toml"), "--json", "--csv",
                 str(tmp_path / "p.csv"), "--out", str(tmp_path / "o.vtk")])
     assert res.exit_code == 0, res.output
     doc = json.loads(res.output)
@@ -289,7 +289,7 @@ def test_cli_sample_scene_table_json_csv_out(tmp_path):
     wp_lux = [float(r.split(",")[6]) for r in rows[1:] if r.endswith('"work plane"')]
     assert min(wp_lux) == pytest.approx(wp["e_min_lx"], rel=1e-8)
     assert "POINT_DATA" in (tmp_path / "o.vtk").read_text()
-    imp = json.loads(_run(["illuminance", str(SCENES / "office.toml"), "--allow-outside", "--json",
+    imp = json.loads(_run(["illuminance", str(SCENES / "office.toml"), "--json",
                            "--imperial"]).output)
     wpi = {r["name"]: r for r in imp["surfaces"]}["work plane"]
     assert wpi["e_avg_fc"] == pytest.approx(wp["e_avg_lx"] * 0.09290304, rel=1e-9)
@@ -443,7 +443,7 @@ def test_scene_border_on_a_mesh_surface_is_an_error(tmp_path):
 
 
 def test_sample_scene_work_plane_is_the_floor_minus_the_band():
-    sc = load_scene(SCENES / "office.toml", reader=iso, allow_paths=[SAMPLES])
+    sc = load_scene(SCENES / "office.toml", reader=iso)
     wp = next(s for s in sc.surfaces if s.name == "work plane").surface
     # the 6 m x 4 m room with its 0.5 m band at the walls: 5 m x 3 m at 0.8 m
     assert wp.border_m == 0.5 and wp.area_m2 == pytest.approx(15.0) and wp.shape == (9, 5)
@@ -489,13 +489,13 @@ def test_cli_sample_scene_schedule_and_power():
     import luxkit
     from luxkit.photometry import luminous_flux
 
-    doc = json.loads(_run(["illuminance", str(SCENES / "office.toml"), "--allow-outside", "--json"]).output)
+    doc = json.loads(_run(["illuminance", str(SCENES / "office.toml"), "--json"]).output)
     # the existing keys are unchanged
     assert doc["luminaires"] == 7 and doc["maintenance_factor"] == 0.8
     sched = {r["name"]: r for r in doc["luminaire_schedule"]}
     assert list(sched) == ["downlight", "desk light"]
     down, desk = sched["downlight"], sched["desk light"]
-    assert down["file"] == "../ies_samples/downlight.ies" and down["count"] == 6
+    assert down["file"] == "luminaires/downlight.ies" and down["count"] == 6
     assert down["position"] == [1.0, 1.0, 2.75]
     # array count [3, 2], spacing [2, 2] from (1, 1): x in 1, 3, 5 and y in 1, 3
     assert sorted(map(tuple, down["positions"])) == sorted(
@@ -521,7 +521,7 @@ def test_cli_sample_scene_schedule_and_power():
         152.0 / 15.0 / (wp["e_avg_lx"] / 100.0))
     assert s["floor"]["power_density_w_m2"] == pytest.approx(152.0 / 24.0)
     # the human output: a luminaire table above the surface table
-    out = _run(["illuminance", str(SCENES / "office.toml"), "--allow-outside"]).output
+    out = _run(["illuminance", str(SCENES / "office.toml")]).output
     assert "total power 152 W" in out
     assert out.index("downlight.ies") < out.index("work plane")
     row = next(line for line in out.splitlines() if "downlight.ies" in line)

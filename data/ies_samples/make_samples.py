@@ -107,6 +107,11 @@ def floodlight() -> Distribution:
 SAMPLES = {"downlight": downlight, "office": office, "streetlight": streetlight,
            "floodlight": floodlight}
 
+#: The sample office scene keeps its own copies of the luminaires it uses, so that
+#: the scene folder is self-contained (scene files may name only files inside it).
+SCENE_LUMINAIRES = HERE.parent / "scenes" / "luminaires"
+SCENE_SAMPLES = ("downlight", "office")
+
 
 def main() -> None:
     for name, make in SAMPLES.items():
@@ -115,6 +120,10 @@ def main() -> None:
             report = luxkit.write(dist, HERE / f"{name}.{ext}", force=True, lossy="allow")
             notes = "; ".join(str(w) for w in getattr(report, "warnings", ()))
             print(f"wrote {name}.{ext}" + (f" ({notes})" if notes else ""))
+        if name in SCENE_SAMPLES:
+            SCENE_LUMINAIRES.mkdir(exist_ok=True)
+            luxkit.write(dist, SCENE_LUMINAIRES / f"{name}.ies", force=True, lossy="allow")
+            print(f"wrote {SCENE_LUMINAIRES.parent.name}/luminaires/{name}.ies")
 
 
 if __name__ == "__main__":
