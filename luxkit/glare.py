@@ -60,9 +60,12 @@ states). :data:`CIE190_F_GL` is CIE 190 Table 4 (values transcribed by
 eulumdat-ugr ``background.py``, not checked against the printed standard).
 The transfer factors F_T of CIE 190 Table 5 are *computed*
 (:func:`flux_transfer_factors`): a three-surface interreflection (floor, walls,
-ceiling) of the X x Y x H box with exact view factors; this reproduces every
-published Table 5 value for the 19 rooms and 5 reflectances to the printed
-three decimals (tests/test_glare.py checks a sample). CIE 190 defines Tables 4
+ceiling) of the X x Y x H box with exact view factors. This reproduces 281 of
+the 285 published Table 5 values (19 rooms x 5 reflectances x 3) to the
+printed three decimals and the other four within 0.0013; one of those four
+(4H x 2H, 50/50/20, F_T,CW 0.364) differs in the published table from its mirror
+room 2H x 4H (0.365), which the flux transfer cannot tell apart, so the
+residue is the table's rounding (tests/test_glare.py checks a sample). CIE 190 defines Tables 4
 and 5 for SHR = 1; reusing them at SHR = 0.25 is the industrial convention
 (DIALux, Relux).
 

@@ -1,0 +1,271 @@
+"""UGR: Guth table, CIE 117 formula, CIE 190 tables against CIE / Relux / DIALux, observer UGR."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import luxkit
+from luxkit import Luminaire
+from luxkit.distribution import Distribution, LampSet, LuminousOpening, Metadata
+from luxkit.errors import InputError
+from luxkit.glare import (GUTH_TABLE, UGR_EYE_HEIGHT_M, UGR_REFLECTANCES, UGR_ROOM_HEIGHT_M,
+                          UGR_ROOMS, flux_transfer_factors, guth_position_index,
+                          ugr_at_observer, ugr_table, unified_glare_rating)
+
+DATA = Path(__file__).parent / "data" / "ugr"
+SAMPLES = [f"{i:02d}" for i in range(1, 12)]
+
+
+def _reference(name: str) -> np.ndarray:
+    """A reference CSV; ``<10.0`` (Relux prints no value) -> NaN."""
+    rows = []
+    for line in (DATA / name).read_text().splitlines():
+        rows.append([math.nan if v.startswith("<") else float(v) for v in line.split(",")])
+    table = np.array(rows)
+    assert table.shape == (19, 10)
+    return table
+
+
+def _below_ten(name: str) -> np.ndarray:
+    return np.array([[v.startswith("<") for v in line.split(",")]
+                     for line in (DATA / name).read_text().splitlines()])
+
+
+@pytest.fixture(scope="module")
+def tables():
+    return {s: ugr_table(luxkit.read(DATA / f"sample_{s}.ldt")) for s in SAMPLES}
+
+
+def _panel(cd_axis=1000.0, *, c_shape=None, size_m=0.6, lamp_lm=None) -> Distribution:
+    """A flat square panel, Lambertian in gamma, optionally modulated in C."""
+    g = np.arange(0.0, 181.0, 5.0)
+    c = np.arange(0.0, 361.0, 15.0)
+    cosg = np.where(g <= 90, np.cos(np.radians(g)), 0.0)
+    shape = np.ones_like(c) if c_shape is None else c_shape(np.radians(c))
+    cd = cd_axis * shape[:, None] * cosg[None, :]
+    meta = Metadata("ies", "LM-63-2002",
+                    opening=LuminousOpening("rectangular", size_m, size_m, 0.0),
+                    lamps=[] if lamp_lm is None else [LampSet(1, lamp_lm)])
+    return Distribution.from_arrays(c, g, cd, meta=meta)
+
+
+# -- Guth position index (CIE 117 Table 4.1) ----------------------------------
+
+def test_guth_table_grid_values_and_blanks():
+    assert GUTH_TABLE.shape == (31, 20)
+    assert float(guth_position_index(0.0, 0.0)) == 1.0
+    assert float(guth_position_index(1.0, 1.0)) == 7.0
+    assert float(guth_position_index(0.5, 3.0)) == 6.60
+    # the blank cells hidden by the brow, and beyond the table
+    for hr, tr in ((1.8, 0.0), (1.9, 0.5), (1.8, 0.35), (2.0, 1.0), (0.5, 3.01), (-0.1, 0.0)):
+        assert np.isnan(guth_position_index(hr, tr)), (hr, tr)
+    # next to a blank cell but on the grid line away from it: still defined
+    assert float(guth_position_index(1.7, 0.0)) == 16.20
+
+
+def test_guth_interpolation_is_bilinear_and_broadcasts():
+    got = guth_position_index(0.55, 0.55)
+    want = (2.91 + 3.40 + 3.10 + 3.60) / 4
+    assert float(got) == pytest.approx(want, abs=1e-12)
+    # sign of T does not matter; scalar, (n,) and (n, m) agree
+    hr = np.array([0.25, 0.85, 1.35])
+    tr = np.array([-0.45, 1.25, 2.75])
+    vec = guth_position_index(hr, tr)
+    assert vec.shape == (3,)
+    for k in range(3):
+        assert float(guth_position_index(hr[k], abs(tr[k]))) == vec[k]
+    grid = guth_position_index(hr[:, None], np.abs(tr)[None, :])
+    assert grid.shape == (3, 3) and np.allclose(np.diag(grid), vec)
+    assert np.isnan(guth_position_index(np.nan, 0.3))
+
+
+def test_guth_closed_form_fit_agrees_with_table():
+    """standards.md 4.9: the closed-form fit is within ~3 % of the table at these points."""
+    for hr, tr in ((1.0, 0.0), (1.0, 1.0), (0.5, 0.5), (0.0, 1.0)):
+        tau = math.degrees(math.atan2(tr, hr))
+        sigma = math.degrees(math.acos(1.0 / math.sqrt(1 + hr * hr + tr * tr)))
+        lnp = ((35.2 - 0.31889 * tau - 1.22 * math.exp(-2 * tau / 9)) * 1e-3 * sigma
+               + (21 + 0.26667 * tau - 0.002963 * tau * tau) * 1e-5 * sigma * sigma)
+        assert float(guth_position_index(hr, tr)) == pytest.approx(math.exp(lnp), rel=0.035)
+
+
+# -- the CIE 117 formula ---------------------------------------------------------
+
+def test_unified_glare_rating_formula():
+    # 8 log10(0.25 / 20 * (2 * 5e3^2 * 0.004 / 2^2)) = 8 log10(0.0125 * 5e4) = 8 log10(625)
+    got = unified_glare_rating([5e3, 5e3], [0.004, 0.004], [2.0, 2.0], 20.0)
+    assert got == pytest.approx(8 * math.log10(625.0), abs=1e-12)
+    assert unified_glare_rating([], [], [], 20.0) == -math.inf
+    with pytest.raises(InputError, match="background luminance"):
+        unified_glare_rating([1.0], [1.0], [1.0], 0.0)
+
+
+# -- CIE 190 Table 5 from the flux transfer ---------------------------------------
+
+# published CIE 190:2010 Table 5 cells (F_T,FW, F_T,WW-1, F_T,CW), as transcribed by eulumdat-ugr
+TABLE5 = [
+    ((2, 2), (0.7, 0.5, 0.2), (0.220, 0.422, 0.646)),
+    ((2, 12), (0.7, 0.3, 0.2), (0.143, 0.156, 0.397)),
+    ((4, 3), (0.5, 0.3, 0.2), (0.126, 0.143, 0.272)),   # computed 0.2727: off by 0.0007
+    ((4, 2), (0.5, 0.5, 0.2), (0.166, 0.314, 0.364)),   # its mirror 2H x 4H reads 0.365
+    ((4, 8), (0.3, 0.3, 0.2), (0.081, 0.092, 0.114)),
+    ((8, 6), (0.5, 0.5, 0.2), (0.081, 0.154, 0.169)),
+    ((8, 12), (0.3, 0.3, 0.2), (0.049, 0.059, 0.069)),
+    ((12, 6), (0.7, 0.5, 0.2), (0.083, 0.153, 0.216)),
+    ((12, 8), (0.7, 0.3, 0.2), (0.067, 0.076, 0.174)),
+]
+
+
+@pytest.mark.parametrize("room, refl, published", TABLE5, ids=lambda v: str(v))
+def test_flux_transfer_reproduces_cie190_table5(room, refl, published):
+    got = flux_transfer_factors(room[0], room[1], 1.0, refl)
+    assert got == pytest.approx(published, abs=0.0015)
+    # the flux transfer of X x Y and Y x X rooms is the same
+    assert flux_transfer_factors(room[1], room[0], 1.0, refl) == pytest.approx(got, abs=1e-12)
+    # metres or multiples of H: only the proportions count
+    assert flux_transfer_factors(2 * room[0], 2 * room[1], 2.0, refl) == pytest.approx(got)
+
+
+def test_flux_transfer_black_room_and_energy():
+    assert flux_transfer_factors(4, 8, 1, (0.0, 0.0, 0.0)) == (0.0, 0.0, 0.0)
+    # a white ceiling only: what the floor sends up comes back to the walls only via
+    # the ceiling, never more than the floor reflects
+    fw, ww, cw = flux_transfer_factors(4, 4, 1, (0.9, 0.0, 0.5))
+    assert ww == 0.0 and 0 < fw < 0.5 and 0 < cw < 0.9
+
+
+# -- the tables against the published references ----------------------------------
+
+def test_cie190_worked_example_within_0_3():
+    """CIE 190:2010 numerical example (sample_11), SHR 1: every cell within 0.3."""
+    got = ugr_table(luxkit.read(DATA / "sample_11.ldt"), shr=1.0).table
+    published = _reference("ugr_table_11_cie190.csv")
+    diff = np.abs(got - published)
+    assert diff.max() <= 0.3, (np.unravel_index(diff.argmax(), diff.shape), diff.max())
+    assert diff.mean() < 0.1
+
+
+@pytest.mark.parametrize("sample", SAMPLES)
+def test_relux_every_cell_within_1_and_mean_under_0_4(tables, sample):
+    name = f"ugr_table_{sample}_Relux.csv"
+    ref = _reference(name)
+    got = tables[sample].table
+    diff = np.abs(got - ref)
+    known = np.isfinite(ref)
+    assert np.nanmax(diff) <= 1.0
+    assert np.nanmean(diff) < 0.4
+    # where Relux prints "<10.0", ours is below 10 too, within the same 1.0
+    assert np.all(got[_below_ten(name)] < 11.0)
+    assert known.sum() + _below_ten(name).sum() == 190
+
+
+@pytest.mark.parametrize("sample", SAMPLES)
+def test_dialux_mean_under_0_4(tables, sample):
+    """DIALux reads systematically lower than Relux in small rooms; no cell is off by > 1.1."""
+    diff = np.abs(tables[sample].table - _reference(f"ugr_table_{sample}_Dialux.csv"))
+    assert diff.max() <= 1.1
+    assert diff.mean() < 0.4
+
+
+def test_doubling_the_flux_adds_8_log10_2(tables):
+    dist = luxkit.read(DATA / "sample_02.ldt")
+    base = tables["02"]
+    doubled = ugr_table(dist.with_scale(2.0))
+    assert doubled.flux_lm == pytest.approx(2 * base.flux_lm)
+    assert np.allclose(doubled.table - base.table, 8 * math.log10(2.0), atol=1e-9, rtol=0)
+    # and the stated correction gives the same table
+    assert np.allclose(base.for_flux(2 * base.flux_lm).table, doubled.table, atol=1e-9, rtol=0)
+
+
+def test_crosswise_looks_along_c0():
+    """A luminaire bright only in the C0-C180 plane glares crosswise, hardly endwise."""
+    dist = _panel(c_shape=lambda c: np.cos(c) ** 8)
+    t = ugr_table(dist)
+    cross = t.table[:, :5]
+    end = t.table[:, 5:]
+    assert np.all(cross > end + 3.0)
+    # a rotationally symmetric panel sees no difference
+    sym = ugr_table(_panel()).table
+    assert np.allclose(sym[:, :5], sym[:, 5:], atol=1e-9)
+
+
+def test_table_layout_and_json():
+    t = ugr_table(_panel(lamp_lm=None))
+    d = t.as_dict()
+    assert len(d["table"]) == 19 and all(len(row) == 10 for row in d["table"])
+    assert d["rooms"][0] == [2, 2] and d["rooms"][-1] == [12, 8]
+    assert d["reflectances"][0] == [0.7, 0.5, 0.2] and len(d["reflectances"]) == 5
+    assert d["shr"] == 0.25 and d["flux_lm"] == pytest.approx(luxkit.luminous_flux(_panel()),
+                                                              abs=1e-3)
+    row = UGR_ROOMS.index((4, 8))
+    assert t.value(4, 8, (0.5, 0.3, 0.2), view="endwise") == t.table[row, 8]
+    assert t.ugr_4h8h_70_50_20 == {"crosswise": t.table[row, 0], "endwise": t.table[row, 5]}
+    with pytest.raises(InputError, match="not one of the 19"):
+        t.value(3, 3)
+    with pytest.raises(InputError, match="view must be"):
+        t.value(4, 8, view="sideways")
+
+
+def test_bad_inputs():
+    point = Distribution.from_arrays([0.0], [0.0, 90.0, 180.0], [[100.0, 50.0, 0.0]])
+    with pytest.raises(InputError, match="luminous area"):
+        ugr_table(point)
+    with pytest.raises(InputError, match="SHR 0.3 does not divide"):
+        ugr_table(_panel(), shr=0.3)
+    with pytest.raises(InputError, match="shr must be"):
+        ugr_table(_panel(), shr=-1)
+
+
+# -- UGR at an observer --------------------------------------------------------------
+
+def _room_luminaires(dist, x_h, y_h, shr, view):
+    """The CIE 190 room as placed luminaires; the observer at (0, 0, 1.2) looks along +x."""
+    h = UGR_ROOM_HEIGHT_M
+    s = shr * h
+    spin = 180.0 if view == "crosswise" else 270.0   # C0 (or C90) towards the observer
+    lums = []
+    for i in range(round(y_h / shr)):
+        for j in range(round(x_h / shr)):
+            pos = ((i + 0.5) * s, (j + 0.5) * s - x_h * h / 2, UGR_EYE_HEIGHT_M + h)
+            lums.append(Luminaire(dist, position=pos, spin_deg=spin))
+    return lums
+
+
+@pytest.mark.parametrize("view, col", [("crosswise", 0), ("endwise", 5)])
+def test_observer_in_the_standard_room_gives_the_table_cell(view, col):
+    dist = luxkit.read(DATA / "sample_07.ldt")
+    t = ugr_table(dist)
+    row = UGR_ROOMS.index((4, 8))
+    lums = _room_luminaires(dist, 4, 8, 0.25, view)
+    lb = t.background_luminance_cd_m2[row, 0]
+    got = ugr_at_observer((0, 0, UGR_EYE_HEIGHT_M), (1, 0, 0), lums,
+                          background_luminance_cd_m2=lb)
+    assert got.ugr == pytest.approx(t.table[row, col], abs=1e-6)
+    assert got.counted + got.skipped == len(lums) == 16 * 32
+    assert got.skipped > 0   # the rows right above the observer are outside the Guth field
+
+
+def test_observer_skips_what_cie117_leaves_out():
+    dist = _panel()
+    ahead = Luminaire(dist, position=(4, 0, 3.2))
+    behind = Luminaire(dist, position=(-4, 0, 3.2))
+    below = Luminaire(dist, position=(4, 0, 1.0), direction=(0, 0, 1))
+    too_wide = Luminaire(dist, position=(1, 3.5, 3.2))   # T/R = 3.5
+    one = ugr_at_observer((0, 0, 1.2), (1, 0, 0), [ahead], background_luminance_cd_m2=30)
+    many = ugr_at_observer((0, 0, 1.2), (2, 0, 0.5), [ahead, behind, below, too_wide],
+                           background_luminance_cd_m2=30)
+    assert many.ugr == pytest.approx(one.ugr, abs=1e-12)
+    assert (many.counted, many.skipped) == (1, 3)
+    assert many.contributions[1:].tolist() == [0.0, 0.0, 0.0]
+    none = ugr_at_observer((0, 0, 1.2), (1, 0, 0), [behind], background_luminance_cd_m2=30)
+    assert none.ugr is None and none.as_dict()["ugr"] is None
+    # a flux override scales L^2 omega by its square
+    brighter = Luminaire(dist, position=(4, 0, 3.2), flux_lm=2 * luxkit.luminous_flux(dist))
+    two = ugr_at_observer((0, 0, 1.2), (1, 0, 0), [brighter], background_luminance_cd_m2=30)
+    assert two.ugr - one.ugr == pytest.approx(8 * math.log10(4.0), abs=1e-9)
+    with pytest.raises(InputError, match="no horizontal part"):
+        ugr_at_observer((0, 0, 1.2), (0, 0, 1), [ahead], background_luminance_cd_m2=30)
