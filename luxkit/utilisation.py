@@ -22,13 +22,13 @@ and at RCR = 0 the limit ``CU = (Phi_d + rcc Phi_u) / (1 - rcc rfc)``. The
 multiplier constants :data:`ZONAL_MULTIPLIER_A` / :data:`ZONAL_MULTIPLIER_B`
 are LS-6's, as written out in next-wave.md 4. The form factor is computed
 exactly (:func:`parallel_rectangles_view_factor`); it agrees with the
-tabulated 0.827, 0.689, ... 0.202 for RCR 1..10 within 0.002. The table has the
+tabulated 0.827, 0.689, ... 0.202 for RCR 1..10 within 0.0025 (0.0024 at RCR 9,
+where the table reads 0.231 against 0.2286). The table has the
 usual catalogue layout: RCR 0..10 down, and across the effective ceiling
 cavity reflectances 80/70/50/30/10/0 % with wall reflectances 70/50/30/10 %
 (80 and 70), 50/30/10 % (50, 30 and 10) and 0 % (0), floor cavity 20 %
-(:data:`CU_COLUMNS`). The 1 - rw, 1 - rcc and 1 - rfc denominators of the
-middle term cancel analytically for rcc = 1 or rfc = 1, which catalogue
-tables never use; reflectances must be below 1.
+(:data:`CU_COLUMNS`). Reflectances must be below 1 (the formula divides by
+1 - rho).
 
 EULUMDAT direct ratios (:func:`direct_ratios`)
 ----------------------------------------------
@@ -45,9 +45,13 @@ the room is ``(1 - |dx|/a)+ (1 - |dy|/a)+``, so
 
 by a midpoint rule of 0.5 degrees in gamma and 2 degrees in C. This is the
 physical quantity, not CIE 52's published coefficient tables (which luxkit
-does not have under a usable licence); on real files it differs from the
-values vendors store by up to about 0.07, and vendors disagree among
-themselves (some store ratios over the lamp flux, some 1.0 everywhere).
+does not have under a usable licence). For a Lambertian distribution it is
+exactly the ceiling-to-floor view factor (tests/test_utilisation.py). On the
+real files of the corpus it differs from the values the files store by 0.03
+to 0.05 for four of them and by 0.07 to 0.15 for three others, and stored
+values are not consistent among vendors (one file stores ratios below 0.29
+for a luminaire whose downward flux mostly reaches the plane, two store 1.0
+everywhere).
 :class:`DirectRatios` carries the file's stored values alongside.
 
 References
