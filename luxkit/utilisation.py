@@ -294,7 +294,7 @@ class DirectRatios:
     ----------
     room_index : (10,) float
     computed : (10,) float
-        From the distribution (module docstring).
+        From the distribution (module docstring); 0 when nothing goes down.
     stored : (10,) float or None
         The file's line 27 values (None when the format has none).
     """
@@ -336,14 +336,14 @@ def direct_ratios(dist) -> DirectRatios:
     """
     tan_g, cos_c, sin_c, flux = _downward_quadrature(dist)
     down = flux.sum()
-    if not down > 0:
-        raise InputError(f"{dist.meta.source}: no downward flux; no direct ratios")
+    stored = dist.meta.direct_ratios
+    stored = None if stored is None else np.array(stored, dtype=float)
+    if not down > 0:   # nothing goes down: 0, as EULUMDAT files of uplights store
+        return DirectRatios(np.array(ROOM_INDICES), np.zeros(len(ROOM_INDICES)), stored)
     out = []
     for k in ROOM_INDICES:
         side = 2.0 * k   # square room of side 2 k h, h = 1
         wx = np.clip(1.0 - np.abs(tan_g * cos_c) / side, 0.0, None)
         wy = np.clip(1.0 - np.abs(tan_g * sin_c) / side, 0.0, None)
         out.append(float((flux * wx * wy).sum() / down))
-    stored = dist.meta.direct_ratios
-    return DirectRatios(np.array(ROOM_INDICES), np.array(out),
-                        None if stored is None else np.array(stored, dtype=float))
+    return DirectRatios(np.array(ROOM_INDICES), np.array(out), stored)

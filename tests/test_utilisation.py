@@ -148,3 +148,9 @@ def test_direct_ratios_against_the_values_files_store(name):
     got = direct_ratios(dist)
     assert np.array_equal(got.stored, np.array(dist.meta.direct_ratios))
     assert np.max(np.abs(got.computed - got.stored)) < 0.05
+
+
+def test_direct_ratios_of_an_uplight_are_zero():
+    g = np.arange(0.0, 181.0, 5.0)
+    got = direct_ratios(_dist(g, np.where(g > 90, 100.0, 0.0))).computed
+    assert got.tolist() == [0.0] * 10
