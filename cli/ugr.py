@@ -1,0 +1,50 @@
+"""``luxkit ugr FILE``: the CIE 190 UGR table in the catalogue layout."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+import luxkit
+from cli._app import command, print_json
+from luxkit.glare import UGR_REFLECTANCES, UGR_ROOMS, UGRTable, ugr_table
+
+
+def _cell(x: float) -> str:
+    return f"{x:5.1f}" if math.isfinite(x) else "    -"
+
+
+def table_text(t: UGRTable) -> str:
+    """The table as catalogues print it: 19 rooms x (5 crosswise | 5 endwise)."""
+    flux = f"{t.flux_lm:.1f} lm"
+    lines = [f"UGR (CIE 190 tabular method, CIE 117 formula), SHR {t.shr:g}, for {flux}; "
+             f"for another flux add 8 log10(flux / {flux})",
+             "crosswise: line of sight along C0-C180 (the observer sees C0); "
+             "endwise: along C90-C270"]
+    for name, k in (("ceiling", 0), ("walls", 1), ("floor", 2)):
+        row = " ".join(f"{r[k]:5.2f}" for r in UGR_REFLECTANCES)
+        lines.append(f"{name:>12s}  {row} | {row}")
+    lines.append(f"{'room X x Y':>12s}  {'viewed crosswise':^29s} | {'viewed endwise':^29s}")
+    for (x, y), row in zip(UGR_ROOMS, t.table.tolist()):
+        cross = " ".join(_cell(v) for v in row[:5])
+        end = " ".join(_cell(v) for v in row[5:])
+        lines.append(f"{f'{x}H x {y}H':>12s}  {cross} | {end}")
+    return "\n".join(lines)
+
+
+@command("ugr")
+def ugr(
+    file: Annotated[Path, typer.Argument(help="An IES (.ies) or EULUMDAT (.ldt) file.")],
+    shr: Annotated[float, typer.Option(
+        "--shr", help="Spacing-to-height ratio: 0.25 (catalogue) or 1.0 (CIE 190).")] = 0.25,
+    json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Print the UGR table of a luminaire (19 rooms, 5 reflectances, crosswise and endwise)."""
+    t = ugr_table(luxkit.read(file), shr=shr)
+    if json:
+        print_json(t.as_dict())
+        return
+    typer.echo(table_text(t))
