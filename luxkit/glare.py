@@ -45,6 +45,20 @@ every luminaire by 90 degrees: the observer sees the C90 side
 checked against their tables for the eulumdat-ugr reference files, all of
 which are symmetric about C0-C180, so those tables cannot tell C0 from C180.
 
+*Luminous area.* The projected area is :func:`luxkit.projected_area_m2`,
+which places an EULUMDAT luminous *length* along C0-C180 (with its side
+faces). Of the reference files only ``sample_03`` (599 x 24 mm with 1 mm
+luminous sides) can tell: its Relux and DIALux tables are 0.2 lower crosswise
+and 0.2 higher endwise than luxkit's (Relux max 0.38), and agree to 0.10
+(Relux) / 0.3 (DIALux) if the length runs along C90-C270 instead, i.e. both
+programs see the long side face when looking along C0. The convention lives
+in the EULUMDAT reader / ``projected_area_m2``, not here.
+
+*Grazing luminaires.* eulumdat-ugr also drops luminaires seen at gamma > 85
+degrees; luxkit keeps every luminaire the Guth table covers. On the reference
+files that rule moves cells by at most 0.07 and the mean difference from
+Relux by at most 0.004.
+
 *Background luminance* (CIE 190 section 4.2, the flux-transfer method)::
 
     L_b = E_WID / pi,    E_WID = N / A_w * (Phi_DF F_T,FW + Phi_DW F_T,WW-1 + Phi_DC F_T,CW)
