@@ -564,7 +564,8 @@ class UGRTable:
                         self.background_luminance_cd_m2 * ratio)
 
     def as_dict(self) -> dict:
-        """JSON layout: ``table`` (19 rows of 10), ``rooms``, ``reflectances``, ``shr``, ``flux_lm``."""
+        """JSON layout: ``table`` (19 rows of 10), ``rooms``, ``reflectances``, ``shr``,
+        ``flux_lm`` (plus ``views`` and the ``flux_correction`` rule)."""
         def num(x):
             return round(float(x), 2) if math.isfinite(x) else None
         return {

@@ -12,7 +12,7 @@ import luxkit
 from luxkit import Luminaire
 from luxkit.distribution import Distribution, LampSet, LuminousOpening, Metadata
 from luxkit.errors import InputError
-from luxkit.glare import (GUTH_TABLE, UGR_EYE_HEIGHT_M, UGR_REFLECTANCES, UGR_ROOM_HEIGHT_M,
+from luxkit.glare import (GUTH_TABLE, UGR_EYE_HEIGHT_M, UGR_ROOM_HEIGHT_M,
                           UGR_ROOMS, flux_transfer_factors, guth_position_index,
                           ugr_at_observer, ugr_table, unified_glare_rating)
 

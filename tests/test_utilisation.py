@@ -134,8 +134,8 @@ def test_direct_ratios_narrow_beam_and_monotone():
     assert np.all(np.diff(wide) > 0)
 
 
-CORPUS_DR = ["eulumdat-py/sample6.ldt", "eulumdat-py/sample8.ldt", "eulumdat-plot/sample_43_isym4.ldt",
-             "eulumdat-py/sample5.ldt"]
+CORPUS_DR = ["eulumdat-py/sample6.ldt", "eulumdat-py/sample8.ldt",
+             "eulumdat-plot/sample_43_isym4.ldt", "eulumdat-py/sample5.ldt"]
 
 
 @pytest.mark.parametrize("name", CORPUS_DR)
