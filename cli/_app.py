@@ -15,6 +15,7 @@ from typing import Annotated
 import typer
 
 from luxkit import LuxkitError, ParseError
+from luxkit.jsonable import json_ready
 
 app = typer.Typer(
     name="luxkit",
@@ -67,28 +68,7 @@ def command(*args, **kwargs):
 
 def print_json(obj) -> None:
     """Print one JSON object on stdout (NaN/inf become null)."""
-    typer.echo(json.dumps(_clean(obj), indent=2, ensure_ascii=False))
-
-
-def _clean(obj):
-    import math
-
-    import numpy as np
-
-    if isinstance(obj, dict):
-        return {str(k): _clean(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_clean(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return _clean(obj.tolist())
-    if isinstance(obj, (np.floating, float)):
-        f = float(obj)
-        return f if math.isfinite(f) else None
-    if isinstance(obj, np.integer):
-        return int(obj)
-    if isinstance(obj, np.bool_):
-        return bool(obj)
-    return obj
+    typer.echo(json.dumps(json_ready(obj), indent=2, ensure_ascii=False))
 
 
 def stderr_is_tty() -> bool:

@@ -12,59 +12,8 @@ from cli._app import AllowOutside, command, print_json
 
 
 def info_dict(dist: luxkit.Distribution) -> dict:
-    """The JSON object of ``luxkit info --json``."""
-    m = dist.meta
-    lamps = [
-        {"count": lp.count, "flux_lm": lp.flux_lm, "watts": lp.watts, "type": lp.lamp_type,
-         "color": lp.color, "cri": lp.cri}
-        for lp in m.lamps
-    ]
-    opening = None
-    if m.opening is not None:
-        opening = {"shape": m.opening.shape, "length_m": m.opening.length_m,
-                   "width_m": m.opening.width_m, "height_m": m.opening.height_m}
-    out = {
-        "file": m.source,
-        "format": m.format,
-        "version": m.version,
-        "manufacturer": m.manufacturer,
-        "luminaire": m.luminaire,
-        "photometric_type": dist.photometric_type,
-        "symmetry": dist.symmetry,
-        "n_c": int(len(dist.h_stored_deg)),
-        "n_gamma": int(len(dist.v_stored_deg)),
-        "horizontal_angles_deg": [float(dist.h_stored_deg[0]), float(dist.h_stored_deg[-1])],
-        "vertical_angles_deg": [float(dist.v_stored_deg[0]), float(dist.v_stored_deg[-1])],
-        "max_intensity_cd": dist.max_intensity_cd,
-        "lamp_flux_lm": dist.lamp_flux_lm,
-        "absolute_photometry": dist.is_absolute,
-        "lamps": lamps,
-        "candela_multiplier": m.candela_multiplier if m.format == "ies" else None,
-        "ballast_factor": m.ballast_factor if m.format == "ies" else None,
-        "ballast_lamp_factor": m.ballast_lamp_factor if m.format == "ies" else None,
-        "file_generation_type": m.file_generation_type,
-        "input_watts": m.input_watts if m.format == "ies" else (
-            m.lamps[0].watts if m.lamps else None),
-        "luminous_opening": opening,
-        "tilt": m.tilt_spec if m.format == "ies" else None,
-        "declared_lor": (m.lorl_pct / 100.0) if m.lorl_pct is not None else None,
-        "declared_dff": (m.dff_pct / 100.0) if m.dff_pct is not None else None,
-        "keywords": dict(m.keywords),
-        "warnings": [str(w) for w in dist.warnings],
-    }
-    if m.format == "ldt":
-        out["ldt"] = {
-            "company": m.company, "ityp": m.ityp, "isym": m.isym,
-            "measurement_report": m.measurement_report, "luminaire_name": m.luminaire_name,
-            "luminaire_number": m.luminaire_number, "file_name": m.file_name,
-            "date_user": m.date_user, "luminaire_dims_m": m.luminaire_dims_m,
-            "luminous_heights_m": m.luminous_heights_m, "conversion_factor": m.conversion_factor,
-            "measurement_tilt_deg": m.measurement_tilt_deg, "direct_ratios": m.direct_ratios,
-        }
-    out.update(luxkit.summary(dist))
-    return out
-
-
+    """The JSON object of ``luxkit info --json``: :func:`luxkit.describe`."""
+    return luxkit.describe(dist)
 
 
 @command("info")

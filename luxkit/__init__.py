@@ -12,12 +12,12 @@ from .errors import InputError, LuxkitError, LuxkitWarning, ParseError, ParseWar
 from .distribution import Distribution, LampSet, LuminousOpening, Metadata, Tilt
 from .formats import detect_format, parse, read
 from .convert import ConversionReport, convert, convert_many, write
-from .photometry import (BEAM_DEFINITIONS, FLUX_METHODS, BeamAngles, OutputRatios, beam_angles,
-                         efficacy_lm_per_w, luminous_flux, output_ratios, rescale, summary,
-                         tilted, zonal_lumens)
-from .classification import (BUG_LIMITS_LM, BugRating, CIEFluxCode, LuminanceTable,
-                             SpacingCriterion, bug_rating, cie_flux_code, cutoff_class,
-                             luminance_table, projected_area_m2, spacing_criterion)
+from .photometry import (BEAM_DEFINITIONS, BUG_LIMITS_LM, FLUX_METHODS, BeamAngles, BugRating,
+                         CIEFluxCode, LuminanceTable, OutputRatios, SpacingCriterion, Summary,
+                         beam_angles, bug_rating, cie_flux_code, cutoff_class, describe,
+                         efficacy_lm_per_w, luminance_table, luminous_flux, output_ratios,
+                         projected_area_m2, rescale, spacing_criterion, summary, tilted,
+                         zonal_lumens)
 from . import units
 from .units import list_units, parse_quantity
 from .spectrum import Spectrum
@@ -45,6 +45,8 @@ __all__ = [
     "rescale",
     "tilted",
     "summary",
+    "Summary",
+    "describe",
     "FLUX_METHODS",
     "BEAM_DEFINITIONS",
     "cie_flux_code",

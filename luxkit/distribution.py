@@ -33,11 +33,13 @@ from functools import cached_property
 import numpy as np
 
 from . import geometry
+from ._checks import check_number
 from .errors import InputError, ParseWarning
 
 __all__ = ["Distribution", "Metadata", "LampSet", "Tilt", "LuminousOpening", "SYMMETRIES",
            "expand", "MAX_INTENSITY_CD", "ANGLE_RANGES", "increasing_problem",
-           "angle_range_problem", "intensity_problem"]
+           "angle_range_problem", "intensity_problem", "cell_search", "lerp", "bilinear",
+           "require_distribution"]
 
 #: Symmetry names, per photometric type.
 #:
@@ -123,18 +125,6 @@ def intensity_problem(max_stored: float, factor: float) -> str | None:
     return (f"expected a largest intensity of at most {MAX_INTENSITY_CD:g} cd, found "
             f"{float(max_stored):g} x {float(factor):g} = {peak:g} cd (largest stored value x "
             "candela multiplier, ballast factor and lamp flux factors)")
-
-
-def _check_factor(name: str, value, *, zero: bool = False) -> float:
-    """A finite factor > 0 (>= 0 with ``zero``), or InputError."""
-    try:
-        f = float(value)
-    except (TypeError, ValueError):
-        f = np.nan
-    if not np.isfinite(f) or f < 0 or (f == 0 and not zero):
-        raise InputError(f"{name} must be a finite number {'>=' if zero else '>'} 0, found "
-                         f"{value!r}")
-    return f
 
 
 @dataclass(frozen=True)
@@ -414,13 +404,88 @@ def cell_search(grid: np.ndarray, x) -> tuple[np.ndarray, np.ndarray]:
     return i, t
 
 
+def lerp(a, b, t):
+    """``(1 - t) a + t b``: the one interpolation step of the model (numpy, broadcast).
+
+    Every evaluator of the bilinear model is built from it, in this order of
+    operations, so they agree to the last bit; the compiled twin in
+    :mod:`luxkit.illuminance` spells the same expression.
+
+    >>> float(lerp(2.0, 4.0, 0.25))
+    2.5
+    """
+    return (1 - t) * a + t * b
+
+
+def bilinear(grid: np.ndarray, i, t, i1, j, u) -> np.ndarray:
+    """The bilinear model from its cell indices: ``lerp`` in v, then in h (broadcast).
+
+    ``(i, t)`` and ``(j, u)`` come from :func:`cell_search` on the h and v
+    grids, ``i1 = min(i + 1, n_h - 1)``.
+
+    >>> g = np.array([[0.0, 10.0], [20.0, 30.0]])
+    >>> float(bilinear(g, 0, 0.5, 1, 0, 0.5))
+    15.0
+    """
+    j1 = j + 1
+    return lerp(lerp(grid[i, j], grid[i, j1], u), lerp(grid[i1, j], grid[i1, j1], u), t)
+
+
 def _bilinear(h_grid, v_grid, grid, h, v):
-    nh = grid.shape[0]
     i, t = cell_search(h_grid, h)
     j, u = cell_search(v_grid, v)
+    return bilinear(grid, i, t, np.minimum(i + 1, grid.shape[0] - 1), j, u)
+
+
+def _wrapped(photometric_type: str, h: np.ndarray) -> np.ndarray:
+    """Horizontal angles folded into the model's period, as :meth:`Distribution.intensity_native`."""
+    if photometric_type == "C":
+        return np.mod(h, 360.0)
+    return np.mod(h + 180.0, 360.0) - 180.0
+
+
+def _product_indices(dist: "Distribution", h: np.ndarray, v: np.ndarray):
+    """The searches of :meth:`Distribution.intensity_grid` for h (k,) x v (l,), broadcastable.
+
+    ``rows`` is the grid row per h when every h weight is exactly 0 or 1 and no
+    v is at a pole or outside (then ``lerp`` in v of those rows is the model:
+    ``(1 - t) A + t B`` is exactly A or B for finite data), else None.
+    """
+    h_grid, v_grid = dist.h_deg, dist.v_deg
+    nh = len(h_grid)
+    v_lo, v_hi = (0.0, 180.0) if dist.photometric_type == "C" else (-90.0, 90.0)
+    i, t = cell_search(h_grid, _wrapped(dist.photometric_type, h))
+    j, u = cell_search(v_grid, v)
     i1 = np.minimum(i + 1, nh - 1)
-    return ((1 - t) * ((1 - u) * grid[i, j] + u * grid[i, j + 1])
-            + t * ((1 - u) * grid[i1, j] + u * grid[i1, j + 1]))
+    shape = (len(h), len(v))
+    outside = (v < v_lo) | (v > v_hi)
+    at_lo, at_hi = v == v_lo, v == v_hi
+    poles = bool(at_lo.any() or at_hi.any())
+    rows = None
+    if not poles and not outside.any() and np.all((t == 0.0) | (t == 1.0)):
+        rows = np.where(t == 1.0, i1, i)
+    return (rows, i[:, None], t[:, None], i1[:, None], j, u,
+            np.broadcast_to(outside, shape) if outside.any() else None,
+            np.broadcast_to(at_lo, shape) if poles else None,
+            np.broadcast_to(at_hi, shape) if poles else None)
+
+
+def _plane_index(h_grid: np.ndarray, c: np.ndarray):
+    """``(rows, i, t, i1)`` of :meth:`Distribution.plane_rows` for planes C (k,).
+
+    ``rows``: the count of planes for a one-plane grid, a slice or index array
+    when every plane is a grid plane, else None (then ``lerp(cd[i], cd[i1], t)``).
+    """
+    if len(h_grid) < 2:
+        return len(c), None, None, None
+    i, t = cell_search(h_grid, np.mod(c, 360.0))
+    i1 = np.minimum(i + 1, len(h_grid) - 1)
+    if np.all((t == 0.0) | (t == 1.0)):
+        rows = np.where(t == 1.0, i1, i)
+        if len(rows) > 1 and np.all(np.diff(rows) == 1):  # consecutive rows: a view
+            return slice(int(rows[0]), int(rows[-1]) + 1), None, None, None
+        return rows, None, None, None
+    return None, i, t[:, None], i1
 
 
 # ---------------------------------------------------------------------------
@@ -488,9 +553,10 @@ class Distribution:
         if vals.shape != (len(h), len(v)):
             raise InputError(f"values_stored must have shape ({len(h)}, {len(v)}), found "
                              f"{vals.shape}")
-        factor = (_check_factor("candela_factor", self.candela_factor)
-                  * _check_factor("operating_factor", self.operating_factor)
-                  * _check_factor("scale", self.scale, zero=True))
+        factor = (check_number(self.candela_factor, "candela_factor", low=0.0, low_open=True)
+                  * check_number(self.operating_factor, "operating_factor", low=0.0,
+                                 low_open=True)
+                  * check_number(self.scale, "scale", low=0.0))
         values_problem = _values_problem(vals)
         if values_problem:
             raise InputError(values_problem)
@@ -648,6 +714,87 @@ class Distribution:
             return self.intensity_native(c_deg, gamma_deg)
         return self.intensity_at(geometry.direction_from_c_gamma(c_deg, gamma_deg))
 
+    @property
+    def pole_values_cd(self) -> tuple[float, float]:
+        """The model's single value (cd) at each pole of the vertical angle.
+
+        Type C: at gamma 0 and 180; types A/B: at V -90 and 90. Every plane
+        meets there, so the model takes the span-weighted mean of the planes'
+        pole values over the planes that hold data (what :meth:`intensity_native`
+        returns exactly at a pole).
+
+        >>> d = Distribution.from_arrays([0.0, 90.0], [0.0, 90.0], [[10.0, 5.0], [30.0, 5.0]])
+        >>> d.pole_values_cd
+        (20.0, 0.0)
+        """
+        lo, hi = self._pole_values
+        return float(lo), float(hi)
+
+    def intensity_grid(self, h_deg, v_deg) -> np.ndarray:
+        """The model on a product grid of native angles: (k, l) cd for h (k,) x v (l,).
+
+        Equal to the last bit to ``intensity_native(h[:, None], v[None, :])``
+        (the same searches and :func:`bilinear`), but the searches are done once
+        per pair of angle lists and kept on the instance, so repeated calls only
+        gather and interpolate. On the grid's own planes (every h a grid angle)
+        only the interpolation in v is done, with the same result.
+
+        >>> d = Distribution.from_arrays([0.0, 90.0], [0.0, 90.0], [[10.0, 0.0], [30.0, 0.0]])
+        >>> d.intensity_grid([45.0], [45.0]).tolist()
+        [[10.0]]
+        """
+        h = np.ascontiguousarray(np.atleast_1d(np.asarray(h_deg, dtype=float)).ravel())
+        v = np.ascontiguousarray(np.atleast_1d(np.asarray(v_deg, dtype=float)).ravel())
+        key = ("product", h.tobytes(), v.tobytes())
+        idx = self._index_cache.get(key)
+        if idx is None:
+            idx = self._index_cache[key] = _product_indices(self, h, v)
+        rows, i, t, i1, j, u, outside, at_lo, at_hi = idx
+        cd = self.intensity_cd
+        if rows is not None:
+            on_planes = cd[rows]
+            out = lerp(on_planes[:, j], on_planes[:, j + 1], u)
+        else:
+            out = bilinear(cd, i, t, i1, j[None, :], u[None, :])
+        if outside is not None:
+            out = np.where(outside, np.nan, out)
+        if at_lo is not None:
+            lo, hi = self._pole_values
+            out = np.where(at_lo, lo, np.where(at_hi, hi, out))
+        return out
+
+    def plane_rows(self, c_deg) -> np.ndarray:
+        """Type C: the model along planes C (k,) at every gamma node: (k, len(v_deg)) cd.
+
+        Each row is the expanded grid interpolated in C (the model exactly, off
+        the poles); at gamma 0 and 180 it holds each plane's own limit (the
+        model's single pole value is :attr:`pole_values_cd`), and a repeated
+        gamma (where the data stop) keeps both of its samples. The C search is
+        kept on the instance per set of planes.
+
+        >>> d = Distribution.from_arrays([0.0, 90.0], [0.0, 90.0], [[10.0, 0.0], [30.0, 0.0]])
+        >>> d.plane_rows([45.0])[0, :2].tolist()
+        [20.0, 0.0]
+        """
+        if self.photometric_type != "C":
+            raise InputError("plane_rows needs a type C distribution, found type "
+                             f"{self.photometric_type}")
+        c = np.ascontiguousarray(np.atleast_1d(np.asarray(c_deg, dtype=float)).ravel())
+        key = ("planes", c.tobytes())
+        index = self._index_cache.get(key)
+        if index is None:
+            index = self._index_cache[key] = _plane_index(self.h_deg, c)
+        cd = self.intensity_cd
+        rows, i, t, i1 = index
+        if rows is not None:
+            return cd[rows] if not isinstance(rows, int) else np.repeat(cd[:1], rows, axis=0)
+        return lerp(cd[i], cd[i1], t)
+
+    @cached_property
+    def _index_cache(self) -> dict:
+        """Interpolation indices per set of query angles (they depend only on the grid)."""
+        return {}
+
     # -- scaling --------------------------------------------------------------
     @property
     def is_absolute(self) -> bool:
@@ -668,16 +815,75 @@ class Distribution:
 
     def with_scale(self, scale: float) -> "Distribution":
         """The same distribution with every candela multiplied by ``scale`` (replaces any earlier)."""
-        s = float(scale)
-        if not np.isfinite(s) or s < 0:
-            raise InputError(f"scale must be a finite number >= 0, found {scale!r}")
-        return self._derived(scale=s)
+        return self._derived(scale=check_number(scale, "scale", low=0.0))
+
+    def in_stored_units(self) -> "Distribution":
+        """The same model with every factor 1: values in the file's own units.
+
+        IES: candela before the multiplier and ballast factor; EULUMDAT: cd/klm.
+        The expansion is shared, not recomputed.
+
+        >>> d = Distribution.from_arrays([0.0], [0.0, 180.0], [[10.0, 10.0]]).with_scale(3.0)
+        >>> float(d.in_stored_units().intensity(0.0, 90.0))
+        10.0
+        """
+        return self._derived(candela_factor=1.0, operating_factor=1.0, scale=1.0)
+
+    def scaled(self, ratio: float, *, with_lamps: bool = True) -> "Distribution":
+        """Every candela times ``ratio`` (into ``scale``); for relative photometry the lamps too.
+
+        With ``with_lamps`` (default) and a rated lamp flux, the rated flux of
+        lamp set 1 (and the IES lumens per lamp) take the same factor, so LOR
+        and cd per 1000 lamp lumens are unchanged: the same optics with
+        brighter or dimmer lamps. ``with_lamps=False`` keeps the lamps.
+
+        >>> d = Distribution.from_arrays([0.0], [0.0, 180.0], [[10.0, 10.0]],
+        ...                              meta=Metadata("ies", "LM-63-2002", lamps=[LampSet(1, 500.0)]))
+        >>> s = d.scaled(2.0)
+        >>> float(s.intensity(0.0, 90.0)), s.lamp_flux_lm
+        (20.0, 1000.0)
+        """
+        ratio = check_number(ratio, "ratio", low=0.0)
+        moved = self.with_scale(self.scale * ratio)  # validates the product
+        rated = self.lamp_flux_lm
+        if not with_lamps or rated is None or not rated > 0 or not ratio > 0:
+            return moved
+        meta = replace(self.meta)
+        lamps = list(meta.lamps)
+        lamps[0] = replace(lamps[0], flux_lm=rated * ratio)
+        meta.lamps = lamps
+        if meta.lumens_per_lamp is not None and meta.lumens_per_lamp > 0:
+            meta.lumens_per_lamp = meta.lumens_per_lamp * ratio
+        return self._derived(scale=self.scale * ratio, meta=meta)
+
+    def tilted(self, tilt_deg: float) -> "Distribution":
+        """The distribution with the LM-63 TILT factor at an installed tilt applied.
+
+        The factor (``meta.tilt.factor(tilt_deg)``, linear in the tilt table)
+        goes into ``scale`` through :meth:`scaled`: it is the lamps' output at
+        that burning position, so for relative photometry the rated lamp flux
+        takes it too and LOR is unchanged. Without tilt data the distribution
+        itself is returned. Apply it once: the angle is the installed tilt as
+        LM-63's lamp-to-luminaire geometry (``meta.tilt.geometry``) defines it
+        (IES LM-63-2002 section 5.6); luxkit does not derive it from an aim.
+
+        >>> meta = Metadata("ies", "LM-63-2002", tilt=Tilt(1, np.array([0.0, 90.0]),
+        ...                                                np.array([1.0, 0.8])))
+        >>> d = Distribution.from_arrays([0.0], [0.0, 180.0], [[100.0, 100.0]], meta=meta)
+        >>> round(float(d.tilted(45.0).intensity(0.0, 30.0)), 9)
+        90.0
+        """
+        t = check_number(tilt_deg, "tilt_deg")
+        if self.meta.tilt is None:
+            return self
+        return self.scaled(float(self.meta.tilt.factor(t)))
 
     def _derived(self, **changes) -> "Distribution":
         new = replace(self, **changes)
-        # the expansion does not depend on the factors: share it
-        if "_expanded" in self.__dict__:
-            new.__dict__["_expanded"] = self.__dict__["_expanded"]
+        # the expansion and the interpolation indices do not depend on the factors: share
+        for name in ("_expanded", "_index_cache"):
+            if name in self.__dict__:
+                new.__dict__[name] = self.__dict__[name]
         return new
 
 
@@ -742,3 +948,16 @@ def infer_symmetry(photometric_type: str, h_deg: np.ndarray) -> str:
     if abs(first) < 1e-6 and last > 0:
         return "lateral"
     return "none"
+
+
+def require_distribution(dist: object, what: str = "dist") -> Distribution:
+    """``dist`` if it is a :class:`Distribution`, else an InputError naming ``what``.
+
+    >>> require_distribution("downlight.ies")
+    Traceback (most recent call last):
+    ...
+    luxkit.errors.InputError: dist must be a luxkit Distribution, found str
+    """
+    if not isinstance(dist, Distribution):
+        raise InputError(f"{what} must be a luxkit Distribution, found {type(dist).__name__}")
+    return dist

@@ -63,6 +63,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .errors import InputError
+
 __all__ = [
     "direction_from_c_gamma",
     "c_gamma_from_direction",
@@ -79,8 +81,14 @@ __all__ = [
     "unit_vector",
     "unit_rows",
     "as_point3",
+    "as_points",
     "MAX_COORDINATE_M",
+    "FOOT_M",
 ]
+
+#: One foot in metres (exact, by definition): LM-63 luminous dimensions in feet, and
+#: luxkit's length units.
+FOOT_M = 0.3048
 
 #: Largest world coordinate luxkit accepts (m): 10,000 km covers any site in projected
 #: (e.g. UTM) coordinates, and squared distances stay far from float overflow.
@@ -93,8 +101,6 @@ def as_vector3(value, what: str) -> np.ndarray:
     >>> as_vector3([0, 0, 3], "position").tolist()
     [0.0, 0.0, 3.0]
     """
-    from .errors import InputError
-
     try:
         a = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
@@ -112,12 +118,41 @@ def as_point3(value, what: str) -> np.ndarray:
     ...
     luxkit.errors.InputError: position must lie within +-1e+07 m, found [0.0, 0.0, 1e+308]
     """
-    from .errors import InputError
-
     a = as_vector3(value, what)
     if np.abs(a).max() > MAX_COORDINATE_M:
         raise InputError(f"{what} must lie within +-{MAX_COORDINATE_M:g} m, found {a.tolist()}")
     return a
+
+
+def as_points(points, what: str, *, coordinates: bool = True) -> np.ndarray:
+    """(n, 3) finite floats (one (3,) point becomes one row), C-contiguous, or an InputError.
+
+    With ``coordinates`` (world points) also within +-MAX_COORDINATE_M; without it
+    (normals, directions) any finite size.
+
+    >>> as_points([0, 0, 3], "points").tolist()
+    [[0.0, 0.0, 3.0]]
+    >>> as_points([[0, 0, 1], [0, float("nan"), 0]], "normals", coordinates=False)
+    Traceback (most recent call last):
+    ...
+    luxkit.errors.InputError: normals must be finite; row 1 is [0.0, nan, 0.0]
+    """
+    try:
+        a = np.asarray(points, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{what} must be an array of numbers (n, 3)") from None
+    if a.ndim == 1 and a.shape == (3,):
+        a = a[None, :]
+    if a.ndim != 2 or a.shape[1] != 3:
+        raise InputError(f"{what} must have shape (n, 3), found {a.shape}")
+    if not np.all(np.isfinite(a)):
+        bad = int(np.nonzero(~np.isfinite(a).all(axis=1))[0][0])
+        raise InputError(f"{what} must be finite; row {bad} is {a[bad].tolist()}")
+    if coordinates and a.size and np.abs(a).max() > MAX_COORDINATE_M:
+        bad = int(np.nonzero((np.abs(a) > MAX_COORDINATE_M).any(axis=1))[0][0])
+        raise InputError(f"{what} must lie within +-{MAX_COORDINATE_M:g} m; row "
+                         f"{bad} is {a[bad].tolist()}")
+    return np.ascontiguousarray(a)
 
 
 def unit_rows(a, what: str, offset: int = 0) -> np.ndarray:
@@ -130,8 +165,6 @@ def unit_rows(a, what: str, offset: int = 0) -> np.ndarray:
     >>> unit_rows(np.array([[0.0, 0.0, 1e-320], [3e307, 4e307, 0.0]]), "axis").tolist()
     [[0.0, 0.0, 1.0], [0.6, 0.8, 0.0]]
     """
-    from .errors import InputError
-
     a = np.atleast_2d(np.asarray(a, dtype=float))
     big = np.abs(a).max(axis=1)
     ok = (big > 0) & np.isfinite(big)
@@ -149,8 +182,6 @@ def unit_vector(value, what: str) -> np.ndarray:
     >>> unit_vector([0, 0, 1e-320], "axis").tolist()
     [0.0, 0.0, 1.0]
     """
-    from .errors import InputError
-
     a = as_vector3(value, what)
     if not np.any(a):
         raise InputError(f"{what} must be a non-zero vector, found {a.tolist()}")

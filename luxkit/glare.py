@@ -111,10 +111,9 @@ from functools import lru_cache
 import numpy as np
 
 from . import geometry
-from .classification import projected_area_m2
 from .distribution import Distribution
 from .errors import InputError
-from .photometry import luminous_flux, zonal_lumens
+from .photometry import luminous_flux, projected_area_m2, zonal_lumens
 from .utilisation import parallel_rectangles_view_factor
 
 __all__ = [

@@ -66,9 +66,11 @@ from typing import Callable, Sequence
 import numpy as np
 
 from . import _jit, geometry
-from .distribution import MAX_INTENSITY_CD, Distribution
+from ._checks import check_number
+from .distribution import MAX_INTENSITY_CD, Distribution, require_distribution
 from .errors import InputError
-from .geometry import as_point3, as_vector3, unit_rows, unit_vector
+from .geometry import as_point3, as_points, as_vector3, unit_rows, unit_vector
+from .photometry import luminous_flux
 
 __all__ = ["Luminaire", "illuminance", "MODES", "Occluder"]
 
@@ -92,20 +94,6 @@ _GEO_WEIGHTS = {0: (1.0, 0.0), 1: (0.0, 1.0 / math.pi), 2: (1.0 / math.pi, 1.0 /
 #: it: the point-source model (E = I / d^2) means nothing there, and E stays finite
 #: (at most MAX_INTENSITY_CD / MIN_DISTANCE_M^2 = 1e24 lx).
 MIN_DISTANCE_M = 1e-6
-
-
-def _number_in(value, what: str, low: float, high: float, *, low_open: bool = True) -> float:
-    """A finite number in (low, high] (or [low, high]), or InputError naming ``what``."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        x = math.nan
-    above = x > low if low_open else x >= low
-    if isinstance(value, bool) or not math.isfinite(x) or not above or x > high:
-        rng = f"{'>' if low_open else '>='} {low:g}" + (f" and <= {high:g}"
-                                                         if math.isfinite(high) else "")
-        raise InputError(f"{what} must be a finite number {rng}, found {value!r}")
-    return x
 
 
 @dataclass(frozen=True, eq=False)
@@ -185,9 +173,7 @@ class Luminaire:
     tilt_factor: float = field(init=False, repr=False)
 
     def __post_init__(self):
-        if not isinstance(self.dist, Distribution):
-            raise InputError(f"dist must be a luxkit Distribution, found "
-                             f"{type(self.dist).__name__}")
+        require_distribution(self.dist)
         pos = as_point3(self.position, "position")
         object.__setattr__(self, "position", pos)
         if self.aim is not None and self.direction is not None:
@@ -203,21 +189,15 @@ class Luminaire:
             object.__setattr__(self, "direction", axis)
         else:
             axis = geometry.photometric_axis(self.dist.photometric_type)
-        try:
-            spin = float(self.spin_deg)
-        except (TypeError, ValueError):
-            raise InputError(f"spin_deg must be a number, found {self.spin_deg!r}") from None
-        if not math.isfinite(spin):
-            raise InputError(f"spin_deg must be finite, found {self.spin_deg!r}")
+        spin = check_number(self.spin_deg, "spin_deg")
         object.__setattr__(self, "spin_deg", spin)
         rot = geometry.aim_rotation(axis, spin, self.dist.photometric_type)
         object.__setattr__(self, "rotation", rot)
-        mf = _number_in(self.maintenance_factor, "maintenance_factor", 0.0, 1.0)
+        mf = check_number(self.maintenance_factor, "maintenance_factor", low=0.0, high=1.0,
+                          low_open=True)
         scale = mf
         if self.flux_lm is not None:
-            flux = _number_in(self.flux_lm, "flux_lm", 0.0, math.inf)
-            from .photometry import luminous_flux
-
+            flux = check_number(self.flux_lm, "flux_lm", low=0.0, low_open=True)
             base = luminous_flux(self.dist)
             if base <= 0:
                 raise InputError("cannot override the flux of a distribution that emits nothing")
@@ -291,7 +271,7 @@ class _Packed:
             h, v, cd = d.h_deg, d.v_deg, d.intensity_cd
             ht, h0, hinv = _bucket_table(h, _NBINS)
             vt, v0, vinv = _bucket_table(v, _NBINS)
-            lo, hi = d._pole_values
+            lo, hi = d.pole_values_cd
             ints[k] = [_PTYPE[d.photometric_type], len(h), len(v), oh, ov, ocd, oht, ovt]
             v_lo, v_hi = (0.0, 180.0) if d.photometric_type == "C" else (-90.0, 90.0)
             floats[k] = [h0, hinv, v0, vinv, lo, hi, v_lo, v_hi]
@@ -704,6 +684,32 @@ class Occluder:
         res = self._scene.run(origins32, directions32, dists=distances32, query="OCCLUDED")
         return np.asarray(res) != -1
 
+    def _shadowed(self, part, lit, p, q, code, lum_pos) -> np.ndarray:
+        """``part`` with the occluded entries among ``lit`` set to zero.
+
+        The ray starts at the point moved by SHADOW_OFFSET_M along the normal
+        (towards the lit side, planar mode) and along the ray, and ends
+        SHADOW_OFFSET_M short of the luminaire.
+        """
+        m = len(lit)
+        # embree takes float32 rays relative to the meshes' centre; the numpy test works in
+        # world float64 (float32 world coordinates far from the origin, e.g. survey
+        # coordinates, would round the ray origins by more than the offset)
+        embree = self.backend == "embree"
+        kind = np.float32 if embree else np.float64
+        centre = self._centre if embree else np.zeros(3)
+        origin = np.empty((m, 3), dtype=kind)
+        direction = np.empty((m, 3), dtype=kind)
+        tmax = np.empty(m, dtype=kind)
+        _kernels()[2](p, q, lit, lum_pos, centre, SHADOW_OFFSET_M, code == 0, origin,
+                      direction, tmax)
+        if embree:
+            blocked = self._blocked_embree(origin, direction, tmax)
+        else:
+            blocked = self.blocked(origin, direction, tmax)
+        part[lit[blocked]] = 0.0
+        return part
+
 
 def _blocked_numpy(triangles, origins, directions, t_max, *, budget: int = 1 << 21):
     """Moller-Trumbore: does each ray hit any triangle at 0 < t < t_max? Chunked."""
@@ -734,28 +740,6 @@ def _blocked_numpy(triangles, origins, directions, t_max, *, budget: int = 1 << 
 # ---------------------------------------------------------------------------
 # the public computation
 # ---------------------------------------------------------------------------
-
-def _as_points(points, what: str, *, coordinates: bool = True) -> np.ndarray:
-    """(n, 3) finite floats; with ``coordinates`` also within geometry.MAX_COORDINATE_M."""
-    try:
-        a = np.asarray(points, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"{what} must be an array of numbers (n, 3)") from None
-    if a.ndim == 1 and a.shape == (3,):
-        a = a[None, :]
-    if a.ndim != 2 or a.shape[1] != 3:
-        raise InputError(f"{what} must have shape (n, 3), found {a.shape}")
-    if not np.all(np.isfinite(a)):
-        bad = int(np.nonzero(~np.isfinite(a).all(axis=1))[0][0])
-        raise InputError(f"{what} must be finite; row {bad} is {a[bad].tolist()}")
-    if coordinates and a.size and np.abs(a).max() > geometry.MAX_COORDINATE_M:
-        bad = int(np.nonzero((np.abs(a) > geometry.MAX_COORDINATE_M).any(axis=1))[0][0])
-        raise InputError(f"{what} must lie within +-{geometry.MAX_COORDINATE_M:g} m; row "
-                         f"{bad} is {a[bad].tolist()}")
-    return np.ascontiguousarray(a)
-
-
-
 
 def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "planar",
                 axis=(0.0, 0.0, 1.0), chunk_size: int = _DEFAULT_CHUNK,
@@ -804,7 +788,7 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
         raise InputError(f"mode must be one of {', '.join(MODES)}; found {mode!r}")
     code = MODES[mode]
     cn, cs = _GEO_WEIGHTS[code]
-    pts = _as_points(points, "points")
+    pts = as_points(points, "points")
     n = len(pts)
     ax = unit_vector(axis, "axis")
     # normals stay as given (one vector, or (n, 3)); they are made unit per chunk so
@@ -816,7 +800,7 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
     else:
         nrm = np.asarray(normals, dtype=float)
         if nrm.shape != (3,):
-            nrm = _as_points(nrm, "normals", coordinates=False)
+            nrm = as_points(nrm, "normals", coordinates=False)
             if len(nrm) != n:
                 raise InputError(f"normals must have one row per point: {n} points, "
                                  f"{len(nrm)} normals")
@@ -875,7 +859,7 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
                 kern(*cols, *packed.subset(k), *tables, part)
                 lit = np.nonzero(part > 0.0)[0]
                 if len(lit):
-                    out[start:stop] += _shadowed(part, lit, p, q, code, packed.lum_pos[k], occ)
+                    out[start:stop] += occ._shadowed(part, lit, p, q, code, packed.lum_pos[k])
                 done += stop - start
                 if progress is not None:
                     progress(done, total)
@@ -888,30 +872,3 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
         raise InputError(f"illuminance at point {bad} {pts[bad].tolist()} is not finite "
                          f"({out[bad]:g})")
     return out
-
-
-def _shadowed(part, lit, p, q, code, lum_pos, occ: Occluder) -> np.ndarray:
-    """``part`` with the occluded entries among ``lit`` set to zero.
-
-    The ray starts at the point moved by SHADOW_OFFSET_M along the normal
-    (towards the lit side, planar mode) and along the ray, and ends
-    SHADOW_OFFSET_M short of the luminaire.
-    """
-    m = len(lit)
-    # embree takes float32 rays relative to the meshes' centre; the numpy test works in
-    # world float64 (float32 world coordinates far from the origin, e.g. survey
-    # coordinates, would round the ray origins by more than the offset)
-    embree = occ.backend == "embree"
-    kind = np.float32 if embree else np.float64
-    centre = occ._centre if embree else np.zeros(3)
-    origin = np.empty((m, 3), dtype=kind)
-    direction = np.empty((m, 3), dtype=kind)
-    tmax = np.empty(m, dtype=kind)
-    _kernels()[2](p, q, lit, lum_pos, centre, SHADOW_OFFSET_M, code == 0, origin,
-                  direction, tmax)
-    if embree:
-        blocked = occ._blocked_embree(origin, direction, tmax)
-    else:
-        blocked = occ.blocked(origin, direction, tmax)
-    part[lit[blocked]] = 0.0
-    return part

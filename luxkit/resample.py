@@ -127,7 +127,7 @@ def resample_to_c(dist: Distribution, *, c_step_deg: float | None = None,
         grids = ((float(c_step_deg if c_step_deg is not None else 5.0),
                   float(gamma_step_deg if gamma_step_deg is not None else 2.5)),)
     # evaluate the model in stored units (factors 1); the factors are carried over
-    base = dist._derived(candela_factor=1.0, operating_factor=1.0, scale=1.0)
+    base = dist.in_stored_units()
     flux_src = luminous_flux(dist)
     best = None
     for c_step, g_step in grids:

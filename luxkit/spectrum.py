@@ -40,7 +40,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError, UnitError
+from ._checks import split_number_unit
+from .errors import InputError, UnitError, quote
+from .formats import TextReader, decode, parse_number, read_bytes
 
 __all__ = ["Spectrum", "K_M", "K_PRIME_M", "luminous_efficiency", "parse_wavelength",
            "parse_temperature"]
@@ -236,9 +238,6 @@ class Spectrum:
         :class:`~luxkit.ParseError` with the file, line and column. Only a
         regular file of at most 64 MB is read (``LUXKIT_MAX_INPUT_MB``).
         """
-        from .errors import quote
-        from .formats._tokens import TextReader, decode, parse_number, read_bytes
-
         p = Path(path)
         text, _ = decode(read_bytes(p, what="an SPD file"))
         reader = TextReader(text, p.name)
@@ -346,7 +345,6 @@ def _positive_finite(value, what: str, unit: str) -> float:
     return v
 
 
-_NUM_UNIT = re.compile(r"^\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*$")
 _WAVELENGTH_UNITS = {"": 1.0, "nm": 1.0, "um": 1e3, "µm": 1e3, "μm": 1e3, "m": 1e9,
                      "a": 0.1, "å": 0.1}
 
@@ -359,11 +357,11 @@ def parse_wavelength(text: str | float) -> float:
     """
     if not isinstance(text, str):
         return _positive_finite(text, "wavelength", "nm")
-    m = _NUM_UNIT.match(text)
-    unit = m.group(2).lower() if m else None
-    if m is None or unit not in _WAVELENGTH_UNITS:
+    got = split_number_unit(text)
+    unit = got[1].lower() if got else None
+    if got is None or unit not in _WAVELENGTH_UNITS:
         raise UnitError(f"expected a wavelength such as '555nm', found {text!r}")
-    return _positive_finite(float(m.group(1)) * _WAVELENGTH_UNITS[unit], "wavelength", "nm")
+    return _positive_finite(got[0] * _WAVELENGTH_UNITS[unit], "wavelength", "nm")
 
 
 def parse_temperature(text: str | float) -> float:
@@ -374,7 +372,7 @@ def parse_temperature(text: str | float) -> float:
     """
     if not isinstance(text, str):
         return _positive_finite(text, "blackbody temperature", "K")
-    m = _NUM_UNIT.match(text)
-    if m is None or m.group(2).lower() not in ("", "k", "kelvin"):
+    got = split_number_unit(text)
+    if got is None or got[1].lower() not in ("", "k", "kelvin"):
         raise UnitError(f"expected a temperature such as '2856K', found {text!r}")
-    return _positive_finite(float(m.group(1)), "blackbody temperature", "K")
+    return _positive_finite(got[0], "blackbody temperature", "K")

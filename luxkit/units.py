@@ -73,7 +73,9 @@ from functools import lru_cache
 
 import numpy as np
 
+from ._checks import split_number_unit
 from .errors import UnitError
+from .geometry import FOOT_M
 from .spectrum import Spectrum
 
 __all__ = [
@@ -96,8 +98,6 @@ __all__ = [
     "FOOT_M",
 ]
 
-#: One foot in metres (exact, by definition).
-FOOT_M = 0.3048
 _FT = FOOT_M
 _IN = 0.0254  # m, exact
 
@@ -351,17 +351,13 @@ def _reject_mega(text) -> None:
                         f"(mega, 1e6), and luxkit has no mega units; for milli (1e-3) write "
                         f"{'m' + token[1:]!r}")
 
-_NUMBER = re.compile(r"^\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*$")
-
-
 def _split_number(text: str, what: str, example: str) -> tuple[float, str]:
-    m = _NUMBER.match(str(text))
-    if m is None:
+    got = split_number_unit(str(text))
+    if got is None:
         raise UnitError(f"expected {what} such as {example!r}, found {str(text).strip()!r}")
-    value = float(m.group(1))
-    if not math.isfinite(value):
+    if not math.isfinite(got[0]):
         raise UnitError(f"{what} must be finite, found {str(text).strip()!r}")
-    return value, m.group(2)
+    return got
 
 
 # -- quantities and results ------------------------------------------------------

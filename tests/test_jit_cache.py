@@ -38,7 +38,7 @@ def test_kernels_cache_in_the_user_cache_folder_not_the_package(tmp_path):
     assert abs(float(out.stdout.split()[0]) - 100.0 / 9.0) < 1e-9
     written = _numba_files(cache, start)
     assert any(p.suffix == ".nbi" for p in written) and any(p.suffix == ".nbc" for p in written)
-    assert {"illuminance", "photometry"} <= {p.name.split(".")[0] for p in written}
+    assert {"illuminance", "beam"} <= {p.name.split(".")[0] for p in written}  # photometry/beam.py
     assert _numba_files(PACKAGE, start) == []
     assert (cache.stat().st_mode & 0o777) == 0o700
 

@@ -616,9 +616,9 @@ def _reference_width(theta, prof, start, thr):
 
 def _reference_beams(dist, definition, planes_deg=None):
     """(beam, field) per plane: profiles built from dist.intensity, searched plane by plane."""
-    from luxkit.photometry import _plane_profiles
+    from luxkit.photometry.beam import plane_profiles
 
-    names, theta, prof, centre_idx, centre = _plane_profiles(dist, planes_deg)
+    names, theta, prof, centre_idx, centre = plane_profiles(dist, planes_deg)
     if dist.photometric_type == "C":
         # the profile is the model along C+180 (as -gamma) then C; the files below have
         # one value at each pole, so every plane's own pole limit is the model's; at a
@@ -726,6 +726,8 @@ def test_vectorised_beam_angles_types_a_b_equal_the_reference(ptype, seed):
 
 
 def test_summary_beam_tables_equal_beam_angles_and_scale_free():
+    from luxkit.photometry._engine import grid_cache
+
     rng = np.random.default_rng(7)
     d = _random_c_file(rng, "none")
     s = summary(d)
@@ -733,8 +735,7 @@ def test_summary_beam_tables_equal_beam_angles_and_scale_free():
     assert s["beam_angles_cie"] == beam_angles(d, definition="CIE").as_dict()
     # a rescaled copy: same angles, twice the flux, and no cache carried over
     d2 = d.with_scale(2.0)
-    assert "_photometry_grid_cache" in d.__dict__
-    assert "_photometry_grid_cache" not in d2.__dict__
+    assert grid_cache(d) and not grid_cache(d2)
     s2 = summary(d2)
     assert s2["total_flux_lm"] == pytest.approx(2 * s["total_flux_lm"], rel=1e-12)
     assert s2["max_intensity_cd"] == pytest.approx(2 * s["max_intensity_cd"], rel=1e-15)
@@ -746,17 +747,16 @@ def test_summary_beam_tables_equal_beam_angles_and_scale_free():
 
 
 def test_fast_model_paths_equal_the_model():
-    from luxkit.photometry import _model_c_product, _model_on_grid_planes
 
     rng = np.random.default_rng(3)
     for symmetry in ("none", "quadrant", "bilateral-c90", "rotational"):
         d = _random_c_file(rng, symmetry)
         c = np.concatenate([rng.uniform(-400.0, 800.0, 6), [0.0, 90.0, 360.0]])
         g = np.concatenate([rng.uniform(-5.0, 185.0, 7), [0.0, 45.0, 180.0]])
-        np.testing.assert_array_equal(_model_c_product(d, c, g),
+        np.testing.assert_array_equal(d.intensity_grid(c, g),
                                       d.intensity_native(c[:, None], g[None, :]))
         mid = np.arange(5.0, 180.0, 10.0)
-        np.testing.assert_array_equal(_model_on_grid_planes(d, mid),
+        np.testing.assert_array_equal(d.intensity_grid(d.h_deg, mid),
                                       d.intensity_native(d.h_deg[:, None], mid[None, :]))
 
 

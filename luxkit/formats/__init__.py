@@ -5,9 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import InputError
-from ._tokens import decode, read_bytes
+from ._tokens import TextReader, decode, parse_number, read_bytes
 
-__all__ = ["read", "parse", "detect_format"]
+__all__ = ["read", "parse", "detect_format", "decode", "read_bytes", "TextReader", "parse_number"]
 
 
 def detect_format(text: str, name: str = "") -> str:

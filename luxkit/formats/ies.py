@@ -42,7 +42,7 @@ import numpy as np
 from ..distribution import (Distribution, LampSet, LuminousOpening, Metadata, Tilt,
                             angle_range_problem, increasing_problem, infer_symmetry,
                             intensity_problem)
-from ..units import FOOT_M
+from ..geometry import FOOT_M
 from .._input import confined_path, read_input_bytes
 from ..errors import EXCERPT_CHARS, InputError, quote
 from ._tokens import TextReader, decode

@@ -37,7 +37,7 @@ import numpy as np
 
 from ..distribution import Distribution, LuminousOpening
 from ..errors import InputError, LuxkitWarning
-from ..units import FOOT_M
+from ..geometry import FOOT_M
 
 __all__ = ["format_ies", "encode_ies", "format_number", "ies_version", "HEADERS",
            "REQUIRED_KEYWORDS", "LDT_KEYWORDS"]

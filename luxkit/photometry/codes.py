@@ -1,0 +1,293 @@
+"""Classification codes built on the zone fluxes: CIE flux code, BUG rating, IES cutoff class.
+
+- CIE flux code N1..N5 (CIE 52:1982, as CIE 190:2010 and the DIALux / Relux
+  data sheets use it), on the exact cones 41.41, 60, 75.52 and 90 degrees
+  (cumulative solid angles pi/2, pi, 3 pi/2, 2 pi) rather than the 10-degree
+  approximation.
+- IES TM-15-11 BUG rating with the decoupled tables of TM-15-11 Addendum A
+  (2011), from absolute luminaire lumens in the ten LCS zones.
+- IES cutoff class (full cutoff / cutoff / semi-cutoff / non-cutoff, IES RP-8)
+  from the maximum cd per 1000 lamp lumens at and above 80 and 90 degrees.
+
+All of them work in the luminaire frame (gamma from nadir, C0 along +x) in
+**IES orientation**: the forward (street) side is C 270 -> 0 -> 90. For CIE road
+data whose street side is C90, pass ``forward_c_deg=90`` to :func:`bug_rating`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._checks import check_angles
+from ..distribution import Distribution, require_distribution
+from ._engine import ALL_EDGES_DEG, cumulative, exact_down_up, sector_zone_flux, zone_table
+from .flux import OutputRatios, luminous_flux, operating_lamp_flux_lm, ratios_from_flux
+
+__all__ = [
+    "CIEFluxCode",
+    "cie_flux_code",
+    "BUG_LIMITS_LM",
+    "BugRating",
+    "bug_rating",
+    "CUTOFF_LIMITS_CD_PER_KLM",
+    "cutoff_class",
+    "flux_code_from_table",
+    "bug_from_table",
+]
+
+
+# ---------------------------------------------------------------------------
+# CIE flux code
+# ---------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class CIEFluxCode:
+    """CIE flux code values in percent (unrounded).
+
+    N1 = flux(0-41.4) / flux(0-90), N2 = flux(0-60) / flux(0-90),
+    N3 = flux(0-75.5) / flux(0-90), N4 = DFF = flux(0-90) / flux(0-180),
+    N5 = LOR (taken as 100 for absolute photometry, whose LOR is undefined).
+    ``str()`` gives the rounded code, e.g. ``"45 78 96 100 72"``.
+    """
+
+    n1: float
+    n2: float
+    n3: float
+    n4: float
+    n5: float
+
+    def __str__(self) -> str:
+        return " ".join(str(int(round(x))) for x in (self.n1, self.n2, self.n3, self.n4, self.n5))
+
+
+def flux_code_from_table(table: np.ndarray, ratios: OutputRatios) -> CIEFluxCode:
+    """The flux code from a :func:`~luxkit.photometry._engine.zone_table` and the output ratios."""
+    per = table.sum(axis=0).tolist()
+    edges = ALL_EDGES_DEG
+    down = cumulative(edges, per, 0.0, 90.0)
+    total = ratios.flux_lm
+    cones = [cumulative(edges, per, 0.0, e) for e in
+             (math.degrees(math.acos(0.75)), 60.0, math.degrees(math.acos(0.25)))]
+    n123 = [100.0 * c / down if down > 0 else 0.0 for c in cones]
+    n4 = 100.0 * ratios.down_lm / total if total > 0 else 0.0
+    n5 = 100.0 * ratios.lor if ratios.lor is not None else 100.0
+    return CIEFluxCode(*n123, n4, n5)
+
+
+def cie_flux_code(dist) -> CIEFluxCode:
+    """CIE flux code N1..N5 (CIE 52:1982), on the exact cone angles.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution
+    >>> iso = Distribution.from_arrays([0.0], [0.0, 90.0], [[1.0, 1.0]])  # none above 90
+    >>> str(cie_flux_code(iso))   # equal solid angles: 25, 50, 75 %
+    '25 50 75 100 100'
+    """
+    require_distribution(dist)
+    down, up = exact_down_up(dist)
+    return flux_code_from_table(zone_table(dist), ratios_from_flux(dist, down, up))
+
+
+# ---------------------------------------------------------------------------
+# BUG (TM-15-11 Addendum A)
+# ---------------------------------------------------------------------------
+
+#: TM-15-11 Addendum A (2011) maximum zone lumens for ratings 0..4 (5 = above).
+BUG_LIMITS_LM = {
+    "B": {"BH": (110, 500, 1000, 2500, 5000), "BM": (220, 1000, 2500, 5000, 8500),
+          "BL": (110, 500, 1000, 2500, 5000)},
+    "U": {"UH": (0, 10, 50, 500, 1000), "UL": (0, 10, 50, 500, 1000)},
+    "G": {"FVH": (10, 100, 225, 350, 500), "BVH": (10, 100, 225, 350, 500),
+          "FH": (660, 1800, 5000, 7500, 12000), "BH": (110, 500, 1000, 2500, 5000)},
+}
+
+_BUG_BANDS = {"L": (0.0, 30.0), "M": (30.0, 60.0), "H": (60.0, 80.0), "VH": (80.0, 90.0)}
+
+
+@dataclass(frozen=True)
+class BugRating:
+    """IES TM-15-11 BUG rating.
+
+    Attributes
+    ----------
+    b, u, g : int
+        Backlight, uplight and glare ratings, 0..5.
+    zone_lumens : dict
+        Luminaire lumens in FL, FM, FH, FVH, BL, BM, BH, BVH, UL, UH (absolute).
+    limiting : dict
+        For each of "B", "U", "G" the zone that set the rating.
+    """
+
+    b: int
+    u: int
+    g: int
+    zone_lumens: dict
+    limiting: dict
+
+    def __str__(self) -> str:
+        return f"B{self.b} U{self.u} G{self.g}"
+
+
+def _grade(lumens: float, limits) -> int:
+    for i, lim in enumerate(limits):
+        if lumens <= lim + 1e-9 + 1e-12 * lim:
+            return i
+    return len(limits)
+
+
+def _bug_zones(table) -> dict:
+    edges = ALL_EDGES_DEG
+    fwd, back = table[0], table[1]
+    z = {}
+    for side, row in (("F", fwd.tolist()), ("B", back.tolist())):
+        for band, (lo, hi) in _BUG_BANDS.items():
+            z[side + band] = cumulative(edges, row, lo, hi)
+    both = (fwd + back).tolist()
+    z["UL"] = cumulative(edges, both, 90.0, 100.0)
+    z["UH"] = cumulative(edges, both, 100.0, 180.0)
+    return z
+
+
+def _bug_from_zones(zones: dict, quadrilateral: bool) -> BugRating:
+    ratings, limiting = {}, {}
+    for letter, table in BUG_LIMITS_LM.items():
+        best, which = -1, None
+        for zone, limits in table.items():
+            if letter == "G" and zone == "BH" and quadrilateral:
+                limits = table["FH"]
+            r = _grade(zones[zone], limits)
+            if r > best:
+                best, which = r, zone
+        ratings[letter], limiting[letter] = best, which
+    return BugRating(ratings["B"], ratings["U"], ratings["G"], dict(zones), limiting)
+
+
+def _is_quadrilateral(dist, quadrilateral) -> bool:
+    if quadrilateral is None:
+        return dist.photometric_type == "C" and dist.symmetry in ("rotational", "quadrant")
+    return bool(quadrilateral)
+
+
+def bug_from_table(dist: Distribution, table: np.ndarray, *,
+                   quadrilateral: bool | None = None) -> BugRating:
+    """The BUG rating from a forward/back zone table (:func:`sector_zone_flux` rows)."""
+    return _bug_from_zones(_bug_zones(table), _is_quadrilateral(dist, quadrilateral))
+
+
+def bug_rating(dist, *, forward_c_deg: float = 0.0, quadrilateral: bool | None = None
+               ) -> BugRating:
+    """IES TM-15-11 Backlight-Uplight-Glare rating (2011 Addendum A tables).
+
+    Parameters
+    ----------
+    dist : Distribution
+        Real (absolute) candela: relative data are already scaled to their rated
+        lamps by the readers.
+    forward_c_deg : float
+        C angle of the middle of the forward (street) side. IES orientation is
+        0 (forward = C 270 -> 0 -> 90); CIE road data (street side C90) use 90.
+    quadrilateral : bool, optional
+        Type V / VS luminaires, for which the glare limit of BH is that of FH
+        (IES TM-15-11 Addendum A). Default: rotational or quadrant symmetry.
+
+    Returns
+    -------
+    BugRating
+        ``str(rating)`` reads like ``"B1 U0 G1"``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution
+    >>> g = np.arange(0.0, 91.0, 1.0)
+    >>> d = Distribution.from_arrays([0.0], g, [1000 * np.cos(np.radians(g))])
+    >>> r = bug_rating(d)   # FVH: 1000 pi (1 - sin(80)^2) / 2 = 47 lm > 10
+    >>> str(r), round(r.zone_lumens["FVH"])
+    ('B1 U0 G1', 47)
+    """
+    require_distribution(dist)
+    f = float(check_angles(forward_c_deg, "forward_c_deg")[0]) % 360.0
+    table = sector_zone_flux(dist, [(f - 90.0, f + 90.0), (f + 90.0, f + 270.0)],
+                              ALL_EDGES_DEG)
+    return bug_from_table(dist, table, quadrilateral=quadrilateral)
+
+
+# ---------------------------------------------------------------------------
+# IES cutoff class
+# ---------------------------------------------------------------------------
+
+#: (max cd/klm at or above 90 deg, at or above 80 deg) per IES cutoff class.
+CUTOFF_LIMITS_CD_PER_KLM = {
+    "full cutoff": (0.0, 100.0),
+    "cutoff": (25.0, 100.0),
+    "semi-cutoff": (50.0, 200.0),
+}
+
+
+def _max_at_or_above(dist, gammas_deg) -> list[float]:
+    """The model's maximum over gamma >= each of ``gammas_deg`` (all C)."""
+    if dist.photometric_type == "C":
+        # bilinear cells: the maximum over a gamma range is at a grid plane, at a
+        # gamma node or at the range's lower edge
+        v = dist.v_deg
+        cd = dist.intensity_cd
+        # the maximum over C of every gamma node; its maximum over j: is cd[:, j:].max()
+        col_max = cd.max(axis=0)
+        out = []
+        for gd in gammas_deg:
+            j = int(np.searchsorted(v, gd, side="left"))  # first node at or above gd
+            best = float(col_max[j:].max()) if j < len(v) else 0.0
+            if 0 < j < len(v) and v[j] > gd:  # the model at gd, on every grid plane
+                best = max(best, float(dist.intensity_grid(dist.h_deg, [gd]).max()))
+            out.append(best)
+        return out
+    c = np.arange(0.0, 360.0, 0.5)
+    out = []
+    for gd in gammas_deg:
+        g = np.concatenate([np.arange(gd, 180.0, 0.25), [180.0]])
+        out.append(float(np.max(dist.intensity(c[:, None], g[None, :]))))
+    return out
+
+
+def cutoff_class(dist, *, flux_lm: float | None = None) -> str:
+    """IES cutoff class: ``"full cutoff"``, ``"cutoff"``, ``"semi-cutoff"`` or ``"non-cutoff"``.
+
+    The limits are the maximum cd per 1000 **lamp** lumens at or above 90 and
+    at or above 80 degrees from nadir, at every lateral angle (IES RP-8-00),
+    the lamp lumens being those under the same operating factors as the candela
+    (rated x ballast factor), so the class does not change with
+    ``with_ballast``. For absolute photometry the luminaire flux stands in for
+    the lamp flux (LOR taken as 1). Exact on the model for type C; types A/B
+    are sampled every 0.5 deg in C and 0.25 deg in gamma.
+
+    Parameters
+    ----------
+    flux_lm : float, optional
+        The luminaire flux if already known (absolute photometry only).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution
+    >>> g = np.arange(0.0, 91.0, 1.0)
+    >>> str(cutoff_class(Distribution.from_arrays([0.0], g, [np.cos(np.radians(g))])))
+    'full cutoff'
+    """
+    require_distribution(dist)
+    # cd per 1000 lamp lumens under the same operating factors as the candela
+    lamp = operating_lamp_flux_lm(dist)
+    if lamp is None or not lamp > 0:
+        lamp = luminous_flux(dist) if flux_lm is None else float(flux_lm)
+    if not lamp > 0:
+        return "non-cutoff"
+    i90, i80 = (x * 1000.0 / lamp for x in _max_at_or_above(dist, (90.0, 80.0)))
+    tol = 1e-9
+    for name, (lim90, lim80) in CUTOFF_LIMITS_CD_PER_KLM.items():
+        if i90 <= lim90 + tol and i80 <= lim80 + tol:
+            return name
+    return "non-cutoff"

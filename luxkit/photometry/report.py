@@ -1,0 +1,218 @@
+"""Every photometric quantity of a distribution at once, and the report of ``luxkit info``.
+
+:func:`summary` computes the zone fluxes once and derives the output ratios,
+zonal lumens, CIE flux code and BUG rating from them, the beam angles of both
+definitions from one set of plane profiles, then the cutoff class, spacing
+criterion and luminance table. :func:`describe` adds what the file holds (its
+metadata, angles and warnings): it is the JSON object of ``luxkit info --json``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ..jsonable import finite_or_none
+from ..distribution import Distribution, require_distribution
+from ..errors import InputError
+from ._engine import exact_down_up, zone_table
+from .beam import beam_from_profiles, plane_profiles
+from .codes import bug_from_table, cutoff_class, flux_code_from_table
+from .flux import input_watts, ratios_from_flux, zonal_from_table
+from .luminance import luminance_table
+from .spacing import spacing_criterion
+
+__all__ = ["SUMMARY_KEYS", "Summary", "summary", "describe"]
+
+
+#: The keys of a :class:`Summary`, in order.
+SUMMARY_KEYS = (
+    "total_flux_lm", "lamp_flux_lm", "lor", "dlor", "ulor", "dff", "max_intensity_cd",
+    "beam_angle_deg", "field_angle_deg", "beam_plane", "beam_angles", "beam_angles_cie",
+    "cie_flux_code", "bug_rating", "bug_zone_lumens", "zonal_lumens", "efficacy_lm_per_w",
+    "cutoff_class", "spacing_criterion", "luminance_cd_m2",
+)
+
+
+class Summary(dict[str, Any]):
+    """Every photometric quantity of a distribution, as JSON-ready values.
+
+    A dict (so ``json.dumps`` takes it as it is) whose keys are also
+    attributes (``s.lor`` is ``s["lor"]``); :meth:`as_dict` gives a plain dict.
+
+    Keys
+    ----
+    total_flux_lm : float
+        The exact integral of the model.
+    lamp_flux_lm : float or None
+        The rated lamp flux (None for absolute photometry).
+    lor, dlor, ulor : float or None
+        Fractions; None for absolute photometry.
+    dff : float or None
+        Downward flux fraction.
+    max_intensity_cd : float
+    beam_angle_deg, field_angle_deg : float or None
+        IES definition, in ``beam_plane`` (C0-C180, or the vertical plane
+        through the axis for type A).
+    beam_plane : str
+    beam_angles, beam_angles_cie : dict
+        ``{plane: {"beam_deg": ..., "field_deg": ...}}`` for the IES and the
+        CIE (centre-beam) definition, every plane.
+    cie_flux_code : str
+        ``"N1 N2 N3 N4 N5"``.
+    bug_rating : str
+        Such as ``"B1 U0 G1"``.
+    bug_zone_lumens, zonal_lumens : dict
+        Lumens per zone.
+    efficacy_lm_per_w : float or None
+        None without input watts.
+    cutoff_class : str
+    spacing_criterion : dict or None
+        ``{"0-180": ..., "90-270": ..., "diagonal": ...}``; None without
+        intensity at nadir.
+    luminance_cd_m2 : dict or None
+        C0/C90/C180/C270 x gamma 45..85; None without a luminous area.
+    """
+
+    def as_dict(self) -> dict[str, Any]:
+        """The values as a plain dict, keys in the order of :data:`SUMMARY_KEYS`."""
+        return dict(self)
+
+    def __getattr__(self, name: str) -> Any:
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+
+def summary(dist: Distribution) -> Summary:
+    """Every photometric quantity of a distribution (see :class:`Summary`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution
+    >>> g = np.arange(0.0, 91.0, 1.0)
+    >>> s = summary(Distribution.from_arrays([0.0], g, [1000 * np.cos(np.radians(g))]))
+    >>> round(s["total_flux_lm"] / np.pi, 1), s.bug_rating, s.lor
+    (1000.0, 'B1 U0 G1', None)
+    """
+    require_distribution(dist)
+    table = zone_table(dist)
+    ratios = ratios_from_flux(dist, *exact_down_up(dist))
+    ies, cie = beam_from_profiles(plane_profiles(dist), ("IES", "CIE"))
+    bug = bug_from_table(dist, table, quadrilateral=None)
+    watts = input_watts(dist)
+    main = 0
+    return Summary(
+        total_flux_lm=ratios.flux_lm,
+        lamp_flux_lm=ratios.lamp_flux_lm,
+        lor=ratios.lor,
+        dlor=ratios.dlor,
+        ulor=ratios.ulor,
+        dff=ratios.dff,
+        max_intensity_cd=float(dist.intensity_cd.max()) if dist.intensity_cd.size else 0.0,
+        beam_angle_deg=finite_or_none(ies.beam_deg[main]),
+        field_angle_deg=finite_or_none(ies.field_deg[main]),
+        beam_plane=ies.planes[main],
+        beam_angles=ies.as_dict(),
+        beam_angles_cie=cie.as_dict(),
+        cie_flux_code=str(flux_code_from_table(table, ratios)),
+        bug_rating=str(bug),
+        bug_zone_lumens=dict(bug.zone_lumens),
+        zonal_lumens=zonal_from_table(table),
+        efficacy_lm_per_w=None if watts is None else ratios.flux_lm / watts,
+        cutoff_class=cutoff_class(dist, flux_lm=ratios.flux_lm),
+        spacing_criterion=_spacing_dict(dist),
+        luminance_cd_m2=_luminance_dict(dist),
+    )
+
+
+def _spacing_dict(dist: Distribution) -> dict[str, float | None] | None:
+    try:
+        sc = spacing_criterion(dist)
+    except InputError:
+        return None
+    return {"0-180": finite_or_none(sc.c0_c180), "90-270": finite_or_none(sc.c90_c270),
+            "diagonal": finite_or_none(sc.diagonal)}
+
+
+def _luminance_dict(dist: Distribution) -> dict[str, dict[str, float | None]] | None:
+    try:
+        return luminance_table(dist).as_dict()
+    except InputError:
+        return None
+
+
+def describe(dist: Distribution) -> dict[str, Any]:
+    """What a distribution's file holds and what it implies: the ``luxkit info --json`` object.
+
+    The file's facts (format, version, names, lamps, angle ranges, factors,
+    luminous opening, TILT, declared LOR/DFF, keywords, warnings; for
+    EULUMDAT its own fields under ``"ldt"``) followed by
+    ``summary(dist).as_dict()``. ``input_watts`` is :func:`input_watts`, the
+    power that the efficacy divides by.
+
+    >>> from luxkit.distribution import Distribution, LampSet, Metadata
+    >>> d = Distribution.from_arrays([0.0], [0.0, 180.0], [[10.0, 10.0]],
+    ...     meta=Metadata("ies", "LM-63-2002", lamps=[LampSet(1, 500.0, watts=5.0)]))
+    >>> info = describe(d)
+    >>> info["input_watts"], round(info["efficacy_lm_per_w"], 4)
+    (5.0, 25.1327)
+    """
+    require_distribution(dist)
+    out = _file_facts(dist)
+    if dist.meta.format == "ldt":
+        out["ldt"] = _ldt_fields(dist)
+    out.update(summary(dist).as_dict())
+    return out
+
+
+def _file_facts(dist: Distribution) -> dict[str, Any]:
+    m = dist.meta
+    ies = m.format == "ies"
+    lamps = [{"count": lp.count, "flux_lm": lp.flux_lm, "watts": lp.watts, "type": lp.lamp_type,
+              "color": lp.color, "cri": lp.cri} for lp in m.lamps]
+    opening = None
+    if m.opening is not None:
+        opening = {"shape": m.opening.shape, "length_m": m.opening.length_m,
+                   "width_m": m.opening.width_m, "height_m": m.opening.height_m}
+    return {
+        "file": m.source,
+        "format": m.format,
+        "version": m.version,
+        "manufacturer": m.manufacturer,
+        "luminaire": m.luminaire,
+        "photometric_type": dist.photometric_type,
+        "symmetry": dist.symmetry,
+        "n_c": int(len(dist.h_stored_deg)),
+        "n_gamma": int(len(dist.v_stored_deg)),
+        "horizontal_angles_deg": [float(dist.h_stored_deg[0]), float(dist.h_stored_deg[-1])],
+        "vertical_angles_deg": [float(dist.v_stored_deg[0]), float(dist.v_stored_deg[-1])],
+        "max_intensity_cd": dist.max_intensity_cd,
+        "lamp_flux_lm": dist.lamp_flux_lm,
+        "absolute_photometry": dist.is_absolute,
+        "lamps": lamps,
+        "candela_multiplier": m.candela_multiplier if ies else None,
+        "ballast_factor": m.ballast_factor if ies else None,
+        "ballast_lamp_factor": m.ballast_lamp_factor if ies else None,
+        "file_generation_type": m.file_generation_type,
+        "input_watts": input_watts(dist),
+        "luminous_opening": opening,
+        "tilt": m.tilt_spec if ies else None,
+        "declared_lor": (m.lorl_pct / 100.0) if m.lorl_pct is not None else None,
+        "declared_dff": (m.dff_pct / 100.0) if m.dff_pct is not None else None,
+        "keywords": dict(m.keywords),
+        "warnings": [str(w) for w in dist.warnings],
+    }
+
+
+def _ldt_fields(dist: Distribution) -> dict[str, Any]:
+    m = dist.meta
+    return {
+        "company": m.company, "ityp": m.ityp, "isym": m.isym,
+        "measurement_report": m.measurement_report, "luminaire_name": m.luminaire_name,
+        "luminaire_number": m.luminaire_number, "file_name": m.file_name,
+        "date_user": m.date_user, "luminaire_dims_m": m.luminaire_dims_m,
+        "luminous_heights_m": m.luminous_heights_m, "conversion_factor": m.conversion_factor,
+        "measurement_tilt_deg": m.measurement_tilt_deg, "direct_ratios": m.direct_ratios,
+    }
