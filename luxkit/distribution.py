@@ -126,7 +126,7 @@ class Metadata:
     Fields that a format does not have are None (or empty).
     """
 
-    format: str  # "ies" or "ldt"
+    format: str  # "ies", "ldt", "tm33" or "gldf"
     version: str  # e.g. "LM-63-2002", "LM-63-1986", "EULUMDAT"
     source: str = "<string>"
     encoding: str = "utf-8"
@@ -163,6 +163,9 @@ class Metadata:
     conversion_factor: float | None = None
     measurement_tilt_deg: float | None = None
     direct_ratios: tuple[float, ...] | None = None
+    #: what a format holds beyond the intensity model (TM-33: emitters, spectral, radiant,
+    #: photon and custom data; GLDF: the product and the variant read), by name
+    extra: dict[str, object] = field(default_factory=dict)
 
     @property
     def manufacturer(self) -> str | None:
