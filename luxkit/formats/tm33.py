@@ -354,7 +354,9 @@ def parse_tm33(data: bytes | str, *, source: str = "<string>", strict: bool = Tr
 
     _header(r, root, meta)
     _luminaire(r, root, meta)
-    ptype = _photometric_type(r, root)
+    ptype, kind = _photometric_type(r, root)
+    if kind:
+        meta.extra["gonioradiometer"] = kind
     emitters = [_emitter(r, e, k + 1, ptype, meta)
                 for k, e in enumerate(r.children(root, "Emitter"))]
     if not emitters:
@@ -452,13 +454,14 @@ def _luminaire(r: _Reader, root, meta: Metadata) -> None:
         meta.extra["_num_emitter"] = n
 
 
-def _photometric_type(r: _Reader, root) -> str:
+def _photometric_type(r: _Reader, root) -> tuple[str, str | None]:
+    """(luxkit photometric type, the gonioradiometer type as written or None)."""
     equipment = r.child(root, "Equipment")
     gonio = r.child(equipment, "Gonioradiometer") if equipment is not None else None
     if gonio is None:
         r.warn(equipment if equipment is not None else root,
                "no <Equipment/Gonioradiometer/Type>: read as type C (CIE_C)")
-        return "C"
+        return "C", None
     kind = r.enum(gonio, "Type", tuple(GONIO_TYPES))
     if kind is None:
         raise r.error(gonio, "expected a <Type> in <Gonioradiometer>, found none")
@@ -470,7 +473,7 @@ def _photometric_type(r: _Reader, root) -> str:
         r.warn(r.child(gonio, "Type"), f"{kind} read as luxkit's type {kind[-1]} (the LM-63 "
                                        "axes, luxkit.geometry); the CIE A-alpha system may be "
                                        "turned 90 deg about the vertical")
-    return GONIO_TYPES[kind]
+    return GONIO_TYPES[kind], kind
 
 
 def _keep(r: _Reader, elem, meta: Metadata) -> None:
