@@ -223,7 +223,7 @@ def parse_xml(data: bytes | str, *, source: str = "<string>", what: str = "an XM
         reason = expat.errors.messages.get(exc.code, str(exc)) if exc.code else str(exc)
         raise _error(f"expected well-formed XML ({what}), found: {reason}", source,
                      exc.lineno, exc.offset + 1, data) from None
-    except (ValueError, AssertionError, RecursionError) as exc:
+    except (ValueError, LookupError, AssertionError, RecursionError) as exc:
         raise _error(f"expected {what}, found unreadable XML ({exc})", source, 0, 0,
                      data) from None
     if root is None:

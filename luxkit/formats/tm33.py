@@ -567,7 +567,6 @@ def _intensity(r: _Reader, data, ptype: str) -> dict:
         val[k] = r.value(p, (p.text or "").strip(), "the <IntData> value")
     hs, ih = np.unique(h, return_inverse=True)
     vs, iv = np.unique(v, return_inverse=True)
-    _check_declared(r, li, len(hs), len(vs), n)
     node = ih * len(vs) + iv
     counts = np.bincount(node, minlength=len(hs) * len(vs))
     if (counts > 1).any():
@@ -579,6 +578,7 @@ def _intensity(r: _Reader, data, ptype: str) -> dict:
         raise r.error(li, f"expected a full grid of {len(hs)} x {len(vs)} = "
                           f"{len(hs) * len(vs)} <IntData> values (every h with every v), found "
                           f"{n}; missing h={hs[miss // len(vs)]:g} v={vs[miss % len(vs)]:g}")
+    _check_declared(r, li, len(hs), len(vs), n)
     values = np.zeros(len(hs) * len(vs))
     values[node] = val
     values = values.reshape(len(hs), len(vs))
@@ -805,12 +805,15 @@ def _restore_luxkit(r: _Reader, c, meta: Metadata) -> None:
         name = (k.get("name") or "").strip().upper()
         if name:
             lines.append((name, k.text or ""))
-    if lines:
-        meta.keyword_lines = lines
-        meta.keywords = {}
-        for key, value in lines:
-            meta.keywords[key] = (meta.keywords[key] + "\n" + value
-                                  if key in meta.keywords else value)
+    # the source's own header (possibly empty) replaces the one the Header defaults gave
+    meta.keyword_lines = lines
+    meta.keywords = {}
+    for key, value in lines:
+        meta.keywords[key] = (meta.keywords[key] + "\n" + value
+                              if key in meta.keywords else value)
+    meta.measurement_report = meta.keywords.get("TEST")
+    meta.luminaire_name = meta.keywords.get("LUMINAIRE")
+    meta.luminaire_number = meta.keywords.get("LUMCAT")
     meta.labels = [(x.text or "") for x in r.children(c, "Label")]
     units = r.number(c, "UnitsType", integer=True)
     if units in (1.0, 2.0):

@@ -147,10 +147,10 @@ def _header(root, dist: Distribution, kw, report) -> None:
         _sub(h, "CatalogNumber", catalog)
     required = [
         ("Description", _first(kw, "LUMINAIRE", "LUMCAT") or meta.luminaire_name,
-         "luminaire", "the luminaire's name ([LUMINAIRE]/[LUMCAT])"),
-        ("Laboratory", _first(kw, "TESTLAB"), "unknown", "the test laboratory ([TESTLAB])"),
+         "luminaire", "luminaire name ([LUMINAIRE]/[LUMCAT])"),
+        ("Laboratory", _first(kw, "TESTLAB"), "unknown", "test laboratory ([TESTLAB])"),
         ("ReportNumber", _first(kw, "TEST") or meta.measurement_report, "unknown",
-         "the test report number ([TEST])"),
+         "test report number ([TEST])"),
     ]
     for tag, value, default, what in required:
         if not value:
