@@ -293,7 +293,9 @@ def test_round_trip_through_tm33_keeps_flux_and_every_node(path):
     d = luxkit.read(path)
     report = _report()
     text = format_tm33(d, report=report)
-    _validate(text)
+    if d.values_stored.size <= 20000:  # xmlschema takes ~40 us per element
+        _validate(text)
+    assert " _ " not in text
     t = parse_tm33(text)
     # TM-33 holds the stored values and the multiplier unchanged
     assert np.array_equal(t.values_stored, d.values_stored)

@@ -554,17 +554,9 @@ def _intensity(r: _Reader, data, ptype: str) -> dict:
     if not points:
         raise r.error(li, "expected <IntData h=.. v=..> values, found none")
     n = len(points)
-    h = np.empty(n)
-    v = np.empty(n)
-    val = np.empty(n)
-    for k, p in enumerate(points):
-        for arr, attr in ((h, "h"), (v, "v")):
-            raw = p.get(attr)
-            if raw is None:
-                raise r.error(p, f"expected the attribute {attr}= (an angle in degrees), found "
-                                 "none")
-            arr[k] = r.value(p, raw.strip(), f"attribute {attr}=")
-        val[k] = r.value(p, (p.text or "").strip(), "the <IntData> value")
+    h = _numbers(r, points, [p.get("h") for p in points], "attribute h=")
+    v = _numbers(r, points, [p.get("v") for p in points], "attribute v=")
+    val = _numbers(r, points, [p.text for p in points], "the <IntData> value")
     hs, ih = np.unique(h, return_inverse=True)
     vs, iv = np.unique(v, return_inverse=True)
     node = ih * len(vs) + iv
@@ -589,6 +581,23 @@ def _intensity(r: _Reader, data, ptype: str) -> dict:
         values = np.maximum(values, 0.0)
     out.update(h_deg=hs, v_deg=vs, values=values, luminous_flux_lm=r.number(data, "LuminousFlux"))
     return out, li
+
+
+def _numbers(r: _Reader, elems, raw: list, what: str) -> np.ndarray:
+    """Floats from many texts at once; the first bad one is reported at its element."""
+    try:
+        if None in raw or any("_" in t for t in raw):
+            raise ValueError
+        out = np.array(raw, dtype=float)
+        if np.isfinite(out).all():
+            return out
+    except (ValueError, TypeError):
+        pass
+    for e, t in zip(elems, raw):  # slow path: find and report the first bad one
+        if t is None:
+            raise r.error(e, f"expected {what} (a number), found none")
+        r.value(e, t.strip(), what)
+    raise r.error(elems[0], f"expected {what} to be numbers")  # pragma: no cover
 
 
 def _check_declared(r: _Reader, li, n_h: int, n_v: int, n: int) -> None:

@@ -282,10 +282,15 @@ def _emitter(root, dist: Distribution, kw, symmetry: str, tol: float, report) ->
         report.note("C270..C90 written as the angles 270..360, 0..90 (TM-33 h is 0..360)")
     v_text = [_num(x) for x in v]
     vals = np.asarray(values, dtype=float)
+    if not np.isfinite(vals).all():
+        raise InputError("cannot write non-finite intensities")
     for i in order:
         ht = _num(h_out[i])
         for j, vt in enumerate(v_text):
-            _sub(li, "IntData", _num(vals[i, j]), h=ht, v=vt)
+            # repr: the shortest text that reads back to the same float (valid xs:float)
+            x = float(vals[i, j])
+            node = ET.SubElement(li, "IntData", {"h": ht, "v": vt})
+            node.text = repr(x) if x != 0 else "0"
     _sub(ld, "LuminousFlux", _num(luminous_flux(dist)))
     _put_kept(e, own, EMITTER_ORDER[EMITTER_ORDER.index("RadiantData"):])
     return set(own_paths)
