@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import glob
 import random
 import warnings
 import xml.etree.ElementTree as ET
