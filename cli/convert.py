@@ -1,4 +1,4 @@
-"""``luxkit convert IN OUT``: IES <-> EULUMDAT, one file or a whole folder / glob."""
+"""``luxkit convert IN... OUT``: between IES, EULUMDAT, TM-33 and GLDF, one file or a batch."""
 
 from __future__ import annotations
 
@@ -10,11 +10,14 @@ import typer
 
 from cli._app import AllowOutside, command, fail, print_json
 from luxkit.convert import FORMATS, convert, convert_many, expand_inputs
+from luxkit.formats.gldf import extract_photometry, is_gldf
 
 
 class Target(str, Enum):
     ies = "ies"
     ldt = "ldt"
+    tm33 = "tm33"
+    gldf = "gldf"
 
 
 class Version(str, Enum):
@@ -22,8 +25,8 @@ class Version(str, Enum):
     v2019 = "2019"
 
 
-def _is_batch(spec: str) -> bool:
-    return Path(spec).is_dir() or any(ch in spec for ch in "*?[")
+def _is_batch(specs: list[str]) -> bool:
+    return len(specs) > 1 or Path(specs[0]).is_dir() or any(ch in specs[0] for ch in "*?[")
 
 
 def _print_report(report, quiet: bool) -> None:
@@ -37,14 +40,15 @@ def _print_report(report, quiet: bool) -> None:
 
 @command("convert")
 def convert_command(
-    source: Annotated[str, typer.Argument(
-        help="Input file, folder (its .ies/.ldt files) or quoted glob pattern.")],
+    sources: Annotated[list[str], typer.Argument(
+        help="Input files, folders (walked recursively) or quoted glob patterns.")],
     target: Annotated[Path, typer.Argument(
-        help="Output file (format from its extension), or a folder for several inputs.")],
+        help="Output file (format from its extension), or a folder for several inputs "
+             "(the inputs' folder tree is kept under it).")],
     to: Annotated[Optional[Target], typer.Option(
         "--to", help="Output format; needed when OUT is a folder.")] = None,
     version: Annotated[Optional[Version], typer.Option(
-        "--version", help="IES version (default: 2019 for 2019 input, else 2002).")] = None,
+        "--ies-version", help="IES version (default: 2019 for 2019 input, else 2002).")] = None,
     symmetry: Annotated[str, typer.Option(
         "--symmetry", help="keep (default), auto (compress where the data allow), or none, "
                            "rotational, quadrant, bilateral-c0, bilateral-c90, lateral.")]
@@ -62,7 +66,10 @@ def convert_command(
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print warnings only.")] = False,
     allow_outside: AllowOutside = False,
 ) -> None:
-    """Convert IES <-> EULUMDAT (or IES 2002 <-> 2019), reporting what cannot be kept.
+    """Convert between IES, EULUMDAT, TM-33 (.xml) and GLDF, reporting what cannot be kept.
+
+    A GLDF container with a folder as OUT and no --to: every photometry file in it is
+    extracted (files given by URL are listed, never fetched).
 
     Outputs are written atomically; a failed file leaves no output. An output that is
     a link, device, FIFO or folder is refused; an existing file keeps its permissions.
@@ -74,21 +81,25 @@ def convert_command(
     options = dict(version=version.value if version else None, symmetry=symmetry,
                    c_step_deg=c_step, gamma_step_deg=gamma_step, force=force,
                    allow_paths=allow_outside or None)
-    if version is not None and to is Target.ldt:
-        raise typer.BadParameter("--version applies to IES output only", param_hint="--version")
-    if _is_batch(source):
+    if version is not None and to not in (None, Target.ies):
+        raise typer.BadParameter("--ies-version applies to IES output only",
+                                 param_hint="--ies-version")
+    if _is_batch(sources):
         if to is None:
-            raise typer.BadParameter("give --to ies or --to ldt when converting a folder or "
-                                     "a glob", param_hint="--to")
-        _batch(source, target, to.value, options, strict=not lenient, json=json, quiet=quiet)
+            raise typer.BadParameter("give --to (ies, ldt, tm33 or gldf) when converting "
+                                     "several files, a folder or a glob", param_hint="--to")
+        _batch(sources, target, to.value, options, strict=not lenient, json=json, quiet=quiet)
         return
-    src = Path(source)
+    src = Path(sources[0])
     if not src.is_file():
-        raise fail(f"{source}: no such file")
+        raise fail(f"{src}: no such file")
     fmt = to.value if to is not None else None
+    if fmt is None and (target.is_dir() or not target.suffix) and _is_gldf_file(src):
+        _extract(src, target, force=force, json=json, quiet=quiet)
+        return
     if target.is_dir():
         if fmt is None:
-            raise typer.BadParameter("give --to ies or --to ldt when OUT is a folder",
+            raise typer.BadParameter("give --to (ies, ldt, tm33 or gldf) when OUT is a folder",
                                      param_hint="--to")
         target = target / (src.stem + FORMATS[fmt])
     report = convert(src, target, format=fmt, strict=not lenient, lossy="allow", **options)
@@ -100,15 +111,34 @@ def convert_command(
         _print_report(report, quiet)
 
 
-def _batch(source: str, out_dir: Path, to: str, options: dict, *, strict: bool, json: bool,
-           quiet: bool) -> None:
+def _is_gldf_file(path: Path) -> bool:
+    with open(path, "rb") as fh:
+        return is_gldf(fh.read(4))
+
+
+def _extract(src: Path, out_dir: Path, *, force: bool, json: bool, quiet: bool) -> None:
+    written, urls = extract_photometry(src, out_dir, force=force)
+    if json:
+        print_json({"written": [str(p) for p in written],
+                    "urls": [{"id": u.id, "url": u.name} for u in urls]})
+        return
+    if not quiet:
+        for p in written:
+            typer.echo(f"wrote {p}")
+        for u in urls:
+            typer.echo(f"not fetched: {u.id} ({u.name})")
+
+
+def _batch(sources: list[str], out_dir: Path, to: str, options: dict, *, strict: bool,
+           json: bool, quiet: bool) -> None:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
     from rich.table import Table
 
-    files = expand_inputs(source)
+    files = expand_inputs(sources)
     if not files:
-        raise fail(f"{source}: no .ies/.ldt/.eul files found")
+        raise fail(f"{' '.join(sources)}: no photometric files (.ies, .ldt, .eul, .xml, "
+                   ".gldf) found")
     err = Console(stderr=True)
     with Progress(TextColumn("converting"), BarColumn(), MofNCompleteColumn(),
                   TextColumn("{task.description}"), console=err, transient=True,
@@ -118,10 +148,13 @@ def _batch(source: str, out_dir: Path, to: str, options: dict, *, strict: bool, 
         def step(path):
             bar.update(task, advance=1, description=Path(path).name)
 
-        result = convert_many(files, out_dir, to=to, strict=strict, progress=step, **options)
+        result = convert_many(sources, out_dir, to=to, strict=strict, progress=step, **options)
     if json:
         print_json({"converted": [r.to_dict() for r in result.converted],
                     "failed": [{"source": s, "reason": why} for s, why in result.failed]})
+    elif quiet:
+        for s, why in result.failed:
+            typer.echo(f"luxkit: error: {s}: {why}", err=True)
     else:
         table = Table(title=f"luxkit convert: {len(result.converted)} converted, "
                             f"{len(result.failed)} failed", title_justify="left")

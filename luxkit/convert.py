@@ -26,9 +26,11 @@ of the result is compared with the source's (``flux_change``).
 from __future__ import annotations
 
 import glob as _glob
+import io
 import os
 import re
 import warnings
+import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -43,8 +45,8 @@ __all__ = ["write", "convert", "convert_many", "expand_inputs", "ConversionRepor
            "BatchResult", "FORMATS"]
 
 #: Output formats and their file extension.
-FORMATS = {"ies": ".ies", "ldt": ".ldt"}
-_EXT = {".ies": "ies", ".ldt": "ldt", ".eul": "ldt"}
+FORMATS = {"ies": ".ies", "ldt": ".ldt", "tm33": ".xml", "gldf": ".gldf"}
+_EXT = {".ies": "ies", ".ldt": "ldt", ".eul": "ldt", ".xml": "tm33", ".gldf": "gldf"}
 _LOSSY = ("warn", "error", "allow")
 
 
@@ -113,14 +115,14 @@ class ConversionReport:
 def _target_format(path: Path, format: str | None) -> str:
     if format is not None:
         f = str(format).lower().lstrip(".")
-        f = {"eul": "ldt", "eulumdat": "ldt"}.get(f, f)
+        f = {"eul": "ldt", "eulumdat": "ldt", "tm-33": "tm33", "xml": "tm33"}.get(f, f)
         if f not in FORMATS:
-            raise InputError(f"format must be 'ies' or 'ldt', found {format!r}")
+            raise InputError(f"format must be one of {', '.join(FORMATS)}, found {format!r}")
         return f
     f = _EXT.get(path.suffix.lower())
     if f is None:
         raise InputError(f"{path}: cannot tell the format from the extension "
-                         f"{path.suffix or '(none)'!r}; use .ies or .ldt, or give format=")
+                         f"{path.suffix or '(none)'!r}; use .ies, .ldt, .xml (TM-33) or .gldf, or give format=")
     return f
 
 
@@ -157,6 +159,18 @@ def format_text(dist: Distribution, fmt: str, report: ConversionReport, *, versi
         text = format_ies(dist, version=v, symmetry=symmetry, symmetry_tol=symmetry_tol,
                           report=report)
         return encode_ies(text, report)
+    if fmt == "tm33":
+        from .formats.tm33_writer import encode_tm33, format_tm33
+
+        report.version = "TM-33-23"
+        return encode_tm33(format_tm33(dist, symmetry=symmetry, symmetry_tol=symmetry_tol,
+                                       report=report))
+    if fmt == "gldf":
+        from .formats.gldf import format_gldf
+
+        data = format_gldf(dist, report=report, name=file_name or "photometry")
+        report.version = "GLDF 1.0.0-rc.3"  # after: the embedded file's writer set its own
+        return data
     from .formats.eulumdat_writer import encode_ldt, format_ldt
 
     if version is not None:
@@ -233,7 +247,8 @@ def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = N
     data = format_text(dist, fmt, report, version=version, symmetry=symmetry,
                        symmetry_tol=symmetry_tol, c_step_deg=c_step_deg,
                        gamma_step_deg=gamma_step_deg,
-                       file_name=target.stem[:8] if fmt == "ldt" else None)
+                       file_name=target.stem[:8] if fmt == "ldt" else
+                       target.stem if fmt == "gldf" else None)
     _verify(dist, data, fmt, report)
     if report.warnings and lossy == "error":
         raise InputError(f"{target}: not written, the target cannot hold everything: "
@@ -252,6 +267,11 @@ def _verify(dist: Distribution, data: bytes, fmt: str, report: ConversionReport)
     from .formats._tokens import decode
     from .photometry import luminous_flux
 
+    if fmt == "gldf":  # read the embedded file back (luxkit's own container layout)
+        with zipfile.ZipFile(io.BytesIO(data)) as z:
+            member = next(n for n in z.namelist() if n.startswith("ldc/"))
+            data = z.read(member)
+        fmt = "ldt" if member.endswith(".ldt") else "ies"
     text, enc = decode(data)
     if fmt == "ies":
         # the writer keeps a TILT=<file> reference only when the source's tilt file was not
@@ -321,16 +341,78 @@ class BatchResult:
         return not self.failed
 
 
-_PHOTOMETRIC_EXT = (".ies", ".ldt", ".eul")
+_PHOTOMETRIC_EXT = (".ies", ".ldt", ".eul", ".xml", ".gldf")
 
 
-def expand_inputs(spec: str | os.PathLike) -> list[Path]:
-    """The photometric files a folder or a glob pattern names, sorted.
+def _walk(folder: Path, skip: Path | None = None) -> list[Path]:
+    """The photometric files under ``folder``, recursively, hidden files and folders skipped,
+    and the folder ``skip`` (a batch's output folder inside its input folder) not entered."""
+    found = []
+    skip_key = skip.resolve() if skip is not None and skip.is_dir() else None
+    for root, dirs, names in os.walk(folder):
+        dirs[:] = sorted(d for d in dirs if not d.startswith(".")
+                         and (Path(root) / d).resolve() != skip_key)
+        found += [Path(root) / n for n in names if not n.startswith(".")
+                  and Path(n).suffix.lower() in _PHOTOMETRIC_EXT
+                  and (Path(root) / n).is_file()]
+    return found
 
-    A folder gives its ``.ies``/``.ldt``/``.eul`` files (not recursive), hidden
-    ones (names starting with ``.``) skipped; a glob gives the files it matches
-    except luxkit's temporary files (:func:`luxkit._io.is_temp_name`), which a
-    killed run may have left; a file name gives that file.
+
+def _glob_root(pattern: str) -> Path:
+    """The folder part of a glob pattern before its first wildcard."""
+    parts = Path(pattern).parts
+    k = next(i for i, part in enumerate(parts) if any(ch in part for ch in "*?["))
+    return Path(*parts[:k]) if k else Path(".")
+
+
+def batch_inputs(specs, *, skip: str | os.PathLike | None = None) -> list[tuple[Path, Path]]:
+    """(file, path relative to its root) for every input a batch names, sorted by file.
+
+    ``specs`` is one spec or a list of them; each is a folder (its photometric
+    files, ``.ies``/``.ldt``/``.eul``/``.xml``/``.gldf``, walked recursively,
+    hidden files and folders skipped), a glob pattern (the files it matches
+    except luxkit's temporary files, :func:`luxkit._io.is_temp_name`) or a file.
+    The relative path keeps the tree under a folder or below a glob's fixed
+    part; plain files are taken relative to their common folder. A folder
+    ``skip`` (the output folder of a batch) is not walked into, so a second run
+    never takes the first run's outputs as inputs.
+
+    >>> import tempfile, pathlib
+    >>> d = pathlib.Path(tempfile.mkdtemp())
+    >>> for name in ("a.ies", "sub/b.ldt", ".hidden/c.ies", "sub/.d.ies", "e.txt"):
+    ...     (d / name).parent.mkdir(exist_ok=True)
+    ...     _ = (d / name).write_text("")
+    >>> [str(rel) for _, rel in batch_inputs(d)]
+    ['a.ies', 'sub/b.ldt']
+    """
+    specs = [specs] if isinstance(specs, (str, os.PathLike)) else list(specs)
+    pairs, loose = [], []
+    for spec in specs:
+        s, p = str(spec), Path(spec)
+        if p.is_dir():
+            pairs += [(f, f.relative_to(p)) for f in _walk(p, Path(skip) if skip else None)]
+        elif any(ch in s for ch in "*?["):
+            root = _glob_root(s)
+            pairs += [(Path(f), Path(os.path.relpath(f, root))) for f in
+                      _glob.glob(s, recursive=True) if not is_temp_name(f) and Path(f).is_file()]
+        elif p.is_file():
+            loose.append(p)
+        else:
+            raise InputError(f"{s}: no such file, folder or matching pattern")
+    if loose:
+        common = Path(os.path.commonpath([str(f.resolve().parent) for f in loose]))
+        pairs += [(f, f.resolve().relative_to(common)) for f in loose]
+    seen, unique = set(), []
+    for f, rel in sorted(pairs):
+        key = f.resolve()
+        if key not in seen:
+            seen.add(key)
+            unique.append((f, rel))
+    return unique
+
+
+def expand_inputs(spec) -> list[Path]:
+    """The photometric files a folder, glob, file or list of them names (:func:`batch_inputs`).
 
     >>> import tempfile, pathlib
     >>> d = pathlib.Path(tempfile.mkdtemp())
@@ -339,28 +421,38 @@ def expand_inputs(spec: str | os.PathLike) -> list[Path]:
     >>> [p.name for p in expand_inputs(d)], [p.name for p in expand_inputs(f"{d}/.*")]
     (['a.ies'], ['.b.ies'])
     """
-    s = str(spec)
-    p = Path(s)
-    if p.is_dir():
-        files = [f for f in p.iterdir() if not f.name.startswith(".")
-                 and f.suffix.lower() in _PHOTOMETRIC_EXT and f.is_file()]
-    elif any(ch in s for ch in "*?["):
-        files = [Path(f) for f in _glob.glob(s, recursive=True)
-                 if not is_temp_name(f) and Path(f).is_file()]
-    elif p.is_file():
-        files = [p]
-    else:
-        raise InputError(f"{s}: no such file, folder or matching pattern")
-    return sorted(files)
+    return [f for f, _ in batch_inputs(spec)]
+
+
+def plan_outputs(inputs: list[tuple[Path, Path]], out_dir: Path, fmt: str) -> list[Path]:
+    """The output of each (file, relative path): ``out_dir / relative`` with the target's
+    extension. Where several inputs would share an output (``lamp.ies`` and ``lamp.ldt``
+    to EULUMDAT), an input already in the target format keeps the plain name and each
+    other keeps its own extension too (``lamp.ies.ldt``).
+
+    >>> from pathlib import Path
+    >>> [str(p) for p in plan_outputs([(Path("a/l.ies"), Path("l.ies")),
+    ...     (Path("a/l.ldt"), Path("l.ldt")), (Path("a/m.ies"), Path("s/m.ies"))], Path("o"), "ldt")]
+    ['o/l.ies.ldt', 'o/l.ldt', 'o/s/m.ldt']
+    """
+    ext = FORMATS[fmt]
+    plain = [out_dir / rel.with_suffix(ext) for _, rel in inputs]
+    count: dict[Path, int] = {}
+    for t in plain:
+        count[t] = count.get(t, 0) + 1
+    return [t if count[t] == 1 or rel.suffix.lower() == ext
+            else out_dir / rel.with_name(rel.name + ext)
+            for t, (_, rel) in zip(plain, inputs)]
 
 
 def convert_many(sources, out_dir: str | os.PathLike, *, to: str, strict: bool = True,
                  progress=None, **options) -> BatchResult:
-    """Convert many files into ``out_dir`` (created if needed) as ``to`` ("ies"/"ldt").
+    """Convert many files into ``out_dir`` (created if needed) in the format ``to``.
 
-    ``sources`` is a folder, a glob pattern or a list of paths (see
-    :func:`expand_inputs`). Each output is ``out_dir / (input stem +
-    extension)``. Every output is planned before any is written: an input
+    ``sources`` is a folder (walked recursively), a glob pattern, a file, or a
+    list of these (see :func:`batch_inputs`). Outputs keep the inputs' relative
+    tree under ``out_dir`` with the target's extension (:func:`plan_outputs`).
+    Every output is planned before any is written: an input
     whose output would be an input of the batch (itself included), or the
     output of another input too, fails with the reason and nothing is written
     there, ``force`` or not (``force`` only allows replacing read-only
@@ -383,26 +475,27 @@ def convert_many(sources, out_dir: str | os.PathLike, *, to: str, strict: bool =
     ['a.ldt']
     >>> [pathlib.Path(f).name for f, _ in res.failed]
     ['b.ies']
-    >>> res = convert_many(tmp, tmp, to="ies")  # the outputs would be the inputs
+    >>> res = convert_many(tmp / "a.ies", tmp, to="ies")  # the output would be the input
     >>> "a.ies is this input file; not overwritten" in res.failed[0][1]
     True
     """
     fmt = _target_format(Path("x"), to)
-    files = expand_inputs(sources) if isinstance(sources, (str, os.PathLike)) else \
-        [Path(s) for s in sources]
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise InputError(f"{out}: expected an output folder, found a file")
+    inputs = batch_inputs(sources, skip=out)
+    files = [f for f, _ in inputs]
     out.mkdir(parents=True, exist_ok=True)
     remove_stale_temps(out)
     options.setdefault("lossy", "allow")
-    targets = [out / (f.stem + FORMATS[fmt]) for f in files]
+    targets = plan_outputs(inputs, out, fmt)
     refused = _refusals(files, targets)
     result = BatchResult()
     for k, (f, dst) in enumerate(zip(files, targets)):
         try:
             if k in refused:
                 raise InputError(refused[k])
+            dst.parent.mkdir(parents=True, exist_ok=True)
             result.converted.append(convert(f, dst, strict=strict, **options))
         except Exception as exc:  # noqa: BLE001 - one file's error never stops the batch
             result.failed.append((str(f), _one_line(exc)))

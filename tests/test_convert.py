@@ -295,7 +295,12 @@ def test_convert_many_reports_colliding_outputs(tmp_path):
     make_inputs(tmp_path / "in")
     os.replace(tmp_path / "in" / "also.ldt", tmp_path / "in" / "good.ldt")
     res = convert_many(tmp_path / "in", tmp_path / "out", to="ies")
-    assert any("also the output of" in why for _, why in res.failed)
+    # good.ies keeps its name; good.ldt keeps its extension in its output's name
+    names = {Path(r.source).name: Path(r.target).name for r in res.converted}
+    assert names["good.ies"] == "good.ies" and names["good.ldt"] == "good.ldt.ies"
+    res = convert_many([f"{tmp_path / 'in'}/good.*", f"{tmp_path / 'in'}/../in/good.*"],
+                       tmp_path / "out2", to="ies")
+    assert not any("also the output of" in why for _, why in res.failed)  # one file, once
 
 
 # -- the CLI -----------------------------------------------------------------------------
@@ -315,7 +320,7 @@ def test_cli_single_file_prints_the_warnings(cli, tmp_path):
     d = Distribution("C", "rotational", np.array([0.0]), np.array([0.0, 90.0]),
                      np.array([[300.0, 0.0]]), candela_factor=2.0, meta=meta)
     write(d, tmp_path / "a.ldt", **ALLOW)
-    r = cli("convert", tmp_path / "a.ldt", tmp_path / "a.ies", "--version", "2019")
+    r = cli("convert", tmp_path / "a.ldt", tmp_path / "a.ies", "--ies-version", "2019")
     assert r.exit_code == 0, r.output
     assert "warning" in r.output and "LORL 85 %" in r.output
     assert (tmp_path / "a.ies").read_bytes().startswith(b"IES:LM-63-2019")

@@ -137,25 +137,39 @@ def test_batch_into_its_own_folder_never_overwrites_an_input(tmp_path):
     shutil.copy(SAMPLES / "downlight.ldt", c / "lamp.ldt")
     before = {p.name: p.read_bytes() for p in c.iterdir()}
     r = cli("convert", c, c, "--to", "ldt")
-    assert r.exit_code == 1
-    assert {p.name: p.read_bytes() for p in c.iterdir()} == before
+    assert r.exit_code == 1   # lamp.ldt -> c/lamp.ldt is refused
+    after = {p.name: p.read_bytes() for p in c.iterdir()}
+    assert {k: after[k] for k in before} == before   # no input changed
+    # lamp.ies keeps its extension in its output name, next to the input lamp.ldt
+    assert set(after) == {"lamp.ies", "lamp.ldt", "lamp.ies.ldt"}
+    (c / "lamp.ies.ldt").unlink()
     res = convert_many(c, c, to="ldt")
-    assert not res.converted and len(res.failed) == 2
     reasons = dict((Path(f).name, why) for f, why in res.failed)
+    assert list(reasons) == ["lamp.ldt"]
     assert "is this input file; not overwritten" in reasons["lamp.ldt"]
+    assert [Path(r.target).name for r in res.converted] == ["lamp.ies.ldt"]
+    assert {p.name: p.read_bytes() for p in c.iterdir() if p.name in before} == before
+    # an output that is another input of the batch is refused too
+    shutil.copy(SAMPLES / "downlight.ldt", c / "lamp.ies.ldt")
+    before = {p.name: p.read_bytes() for p in c.iterdir()}
+    res = convert_many(c, c, to="ldt")
+    reasons = dict((Path(f).name, why) for f, why in res.failed)
     assert "is the input" in reasons["lamp.ies"] and "not overwritten" in reasons["lamp.ies"]
     assert {p.name: p.read_bytes() for p in c.iterdir()} == before
 
 
 def test_batch_fails_both_inputs_of_one_output_and_writes_neither(tmp_path):
-    src, out = tmp_path / "in", tmp_path / "out"
-    src.mkdir()
-    write(lamp(), src / "lamp.ies", **ALLOW)
-    write(lamp(), src / "lamp.ldt", **ALLOW)
-    write(lamp(), src / "other.ies", **ALLOW)
-    res = convert_many(src, out, to="ies", force=True)   # force never allows a collision
-    assert sorted(Path(f).name for f, _ in res.failed) == ["lamp.ies", "lamp.ldt"]
-    assert all("also the output of" in why for _, why in res.failed)
+    a, b, out = tmp_path / "a", tmp_path / "b", tmp_path / "out"
+    a.mkdir()
+    b.mkdir()
+    write(lamp(), a / "lamp.ies", **ALLOW)
+    write(lamp(), b / "lamp.ies", **ALLOW)
+    write(lamp(), a / "other.ies", **ALLOW)
+    # two globs: both lamp.ies files land on out/lamp.ies
+    res = convert_many([f"{a}/*.ies", f"{b}/*.ies"], out, to="ies", force=True)
+    assert sorted(str(Path(f).relative_to(tmp_path)) for f, _ in res.failed) == \
+        ["a/lamp.ies", "b/lamp.ies"]
+    assert all("also the output of" in why for _, why in res.failed)   # force never allows it
     assert sorted(p.name for p in out.iterdir()) == ["other.ies"]
 
 

@@ -2,25 +2,89 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
-from ..errors import InputError
+from ..errors import InputError, quote
 from ._tokens import decode, read_bytes
 
-__all__ = ["read", "parse", "detect_format"]
+__all__ = ["read", "parse", "detect_format", "FORMAT_NAMES"]
 
 
-def detect_format(text: str, name: str = "") -> str:
-    """``"ies"`` or ``"ldt"`` from the file name's extension, else from the content."""
-    ext = Path(name).suffix.lower()
-    if ext == ".ies":
+#: Formats luxkit reads, by the name ``format=`` takes.
+FORMAT_NAMES = ("ies", "ldt", "tm33", "gldf")
+_EXTENSIONS = {".ies": "ies", ".ldt": "ldt", ".eul": "ldt", ".xml": "tm33", ".gldf": "gldf"}
+_IES_MARK = re.compile(r"^[ \t]*(?:IESNA|IES:|TILT[ \t]*=)", re.I | re.M)
+_NOT_PHOTOMETRIC = ("not a photometric file: expected IES LM-63 text (an IESNA: header or a "
+                    "TILT= line), EULUMDAT text, a TM-33 XML document or a GLDF container, "
+                    "found {what}")
+
+
+def _looks_like_ldt(text: str) -> bool:
+    """Lines 2-4 and 6 of an EULUMDAT header: Ityp 0-3, Isym 0-4, Mc and Ng whole numbers."""
+    lines = text.lstrip("\ufeff").splitlines()[:6]
+    if len(lines) < 6:
+        return False
+    fields = [lines[i].strip() for i in (1, 2, 3, 5)]
+    if not all(f.isdigit() for f in fields):
+        return False
+    return int(fields[0]) <= 3 and int(fields[1]) <= 4
+
+
+def _content_format(head: bytes | str) -> str | None:
+    """The format the first bytes show, ``"binary"``/``"xml"`` for other data, or None."""
+    from .tm33 import is_tm33
+
+    if is_tm33(head):
+        return "tm33"
+    if isinstance(head, bytes):
+        if head[:4] == b"PK\x03\x04":
+            return "gldf"
+        if b"\x00" in head[:1024]:
+            return "binary"
+        head = head.removeprefix(b"\xef\xbb\xbf").decode("latin-1")
+    head = head.lstrip("\ufeff")
+    if head.lstrip().startswith("<"):
+        return "xml"
+    if _IES_MARK.search(head):
         return "ies"
-    if ext in (".ldt", ".eul"):
+    if _looks_like_ldt(head[:4096]):
         return "ldt"
-    head = text.lstrip("\ufeff")[:4096].upper()
-    if "TILT" in head or "IESNA" in head or "LM-63" in head:
-        return "ies"
-    return "ldt"
+    return None
+
+
+def detect_format(data: bytes | str, name: str = "") -> str:
+    """``"ies"``, ``"ldt"``, ``"tm33"`` or ``"gldf"``, from the content first.
+
+    The content decides where it is clear (a zip is GLDF; an ``IESTM33`` root is
+    TM-33; an ``IESNA`` header or a ``TILT=`` line is IES; an EULUMDAT header
+    is EULUMDAT), whatever the file is called; the extension decides only
+    where the content shows nothing. Data that is none of these (a picture,
+    other XML, a scene file) is an :class:`~luxkit.errors.InputError`.
+
+    >>> detect_format("IESNA:LM-63-2002\\nTILT=NONE\\n", "lamp.ldt")
+    'ies'
+    >>> detect_format(b"\\x89PNG\\r\\n\\x1a\\n\\x00\\x00", "x.ies")
+    Traceback (most recent call last):
+    ...
+    luxkit.errors.InputError: x.ies: not a photometric file: expected IES LM-63 text (an IESNA: header or a TILT= line), EULUMDAT text, a TM-33 XML document or a GLDF container, found binary data
+    """
+    found = _content_format(data[:65536])
+    if found in FORMAT_NAMES:
+        return found
+    label = f"{name}: " if name else ""
+    if found == "binary":
+        raise InputError(label + _NOT_PHOTOMETRIC.format(what="binary data"))
+    if found == "xml":
+        raise InputError(label + _NOT_PHOTOMETRIC.format(what="an XML document without an "
+                                                                "IESTM33 root element"))
+    by_name = _EXTENSIONS.get(Path(name).suffix.lower())
+    if by_name in ("ies", "ldt"):
+        return by_name  # the reader says what is wrong with it, with a position
+    text = data if isinstance(data, str) else data[:4096].decode("latin-1")
+    first = text.strip().splitlines()[0][:40] if text.strip() else ""
+    raise InputError(label + _NOT_PHOTOMETRIC.format(
+        what=f"text starting {quote(first)}" if first else "an empty file"))
 
 
 def parse(text: str, *, format: str | None = None, source: str = "<string>",
@@ -32,8 +96,9 @@ def parse(text: str, *, format: str | None = None, source: str = "<string>",
     ----------
     text : str
         The whole file.
-    format : {"ies", "ldt"}, optional
-        Detected from ``source``'s extension or the content when omitted.
+    format : {"ies", "ldt", "tm33"}, optional
+        Detected from the content (then ``source``'s extension) when omitted
+        (:func:`detect_format`).
     source : str
         Name used in messages.
     strict : bool
@@ -59,12 +124,21 @@ def parse(text: str, *, format: str | None = None, source: str = "<string>",
         from .eulumdat import parse_ldt
 
         return parse_ldt(text, source=source, strict=strict, encoding=encoding)
-    raise InputError(f"format must be 'ies' or 'ldt', found {fmt!r}")
+    if fmt == "tm33":
+        from .tm33 import parse_tm33
+
+        return parse_tm33(text, source=source, strict=strict)
+    raise InputError(f"format must be 'ies', 'ldt' or 'tm33' for text, found {fmt!r}")
 
 
 def read(path: str | Path, *, format: str | None = None, strict: bool = True,
-         allow_paths=None):
-    """Read an IES LM-63 or EULUMDAT file into a :class:`~luxkit.Distribution`.
+         allow_paths=None, variant=None, emitter: int | None = None):
+    """Read an IES LM-63, EULUMDAT, TM-33 or GLDF file into a :class:`~luxkit.Distribution`.
+
+    The format comes from the content (:func:`detect_format`) unless ``format``
+    names it. ``variant`` picks a GLDF product variant (id, name or 1-based
+    number; default the first), ``emitter`` one TM-33 emitter (1-based; default
+    the sum of all).
 
     Only a regular file of at most 64 MB is read (``LUXKIT_MAX_INPUT_MB``, see
     :mod:`luxkit._input`). A ``TILT=<file>`` is read from the IES file's folder;
@@ -76,6 +150,18 @@ def read(path: str | Path, *, format: str | None = None, strict: bool = True,
     >>> d = luxkit.read(next(pathlib.Path("data/ies_samples").glob("*.ies")))  # doctest: +SKIP
     """
     p = Path(path)
-    text, encoding = decode(read_bytes(p))
-    return parse(text, format=format, source=str(p), strict=strict, base_dir=p.parent,
+    data = read_bytes(p)
+    fmt = format or detect_format(data, str(p))
+    if fmt not in FORMAT_NAMES:
+        raise InputError(f"format must be one of {', '.join(FORMAT_NAMES)}, found {format!r}")
+    if fmt == "gldf":
+        from .gldf import read_gldf
+
+        return read_gldf(p, variant=variant, strict=strict)
+    if fmt == "tm33":
+        from .tm33 import parse_tm33
+
+        return parse_tm33(data, source=str(p), strict=strict, emitter=emitter)
+    text, encoding = decode(data)
+    return parse(text, format=fmt, source=str(p), strict=strict, base_dir=p.parent,
                  encoding=encoding, allow_paths=allow_paths)

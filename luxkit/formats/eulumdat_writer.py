@@ -146,7 +146,7 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
             symmetry = "auto"
 
     # -- symmetry and planes ---------------------------------------------------------
-    kw = meta.keywords if meta.format == "ies" else {}
+    kw = meta.keywords if meta.format in ("ies", "tm33") else {}
     if symmetry == "keep" and _kw_number(kw, "isym") in (0, 1, 2, 3, 4):
         # an EULUMDAT file that went through IES: its own Isym, if the data still have it
         wanted = {v: k for k, v in SYMMETRY_ISYM.items()}[int(_kw_number(kw, "isym"))]
