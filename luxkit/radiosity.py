@@ -1,0 +1,731 @@
+"""Diffuse interreflections on triangle meshes (radiosity), with a final gather.
+
+:func:`solve` takes reflecting surfaces (trimesh meshes, each with a diffuse
+photopic reflectance rho, one value or one per face) and placed luminaires and
+returns a :class:`RadiositySolution`: the patches, their direct and
+interreflected illuminance and their exitance (radiosity) B = rho E in lm/m^2,
+and :meth:`RadiositySolution.indirect_illuminance` at any points. The method
+(docs/radiosity.md gives the reasoning and the measurements):
+
+1. **Patches.** The meshes are split by longest-edge bisection to a target
+   size and refined where the direct illuminance varies steeply
+   (:mod:`luxkit._patches`). A patch receives and reflects on the side its
+   face normal points to; light arriving from behind is absorbed.
+2. **Direct light** on each patch is :func:`luxkit.illuminance` (shadows
+   from all surfaces, embree) at the patch's three degree-2 quadrature points.
+3. **Exchange: stochastic shooting with stored ray links.** From every
+   reflecting patch K rays leave from uniformly random points of the patch in
+   stratified cosine-weighted directions (deterministic hash-based random
+   numbers); embree finds the first patch each hits. Each ray is one K-th of
+   the patch's form-factor row, so the links are a sparse, unbiased estimate
+   of the form factors in O(N K) memory, with exact flux bookkeeping: a shot
+   moves a patch's unshot flux along its rays, all of it. Jacobi sweeps shoot
+   every patch's unshot flux at once until the unshot flux is below
+   ``tolerance`` times the emitted flux. In a closed scene the absorbed flux
+   therefore equals the flux the luminaires put on the patches less the
+   unshot rest.
+4. **Final gather.** The indirect illuminance at a point is
+   sum_j F(x -> j) B_j over the patches it sees, with the exact point-to-
+   triangle form factor (Lambert's contour integral over the triangle clipped
+   to the point's horizon) and one embree visibility ray per pair; so each
+   point averages the (slightly noisy) patch radiosities of the whole scene
+   instead of taking the nearest patch's value. When points x patches exceed
+   :data:`GATHER_PAIRS_MAX` the gather casts stratified cosine rays instead
+   (:data:`GATHER_RAYS` per point), whose cost does not grow with N.
+
+References
+----------
+M. F. Cohen, S. E. Chen, J. R. Wallace, D. P. Greenberg, "A progressive
+refinement approach to fast radiosity image generation", SIGGRAPH 1988;
+P. Bekaert, "Hierarchical and stochastic algorithms for radiosity", 1999
+(stochastic Jacobi radiosity); J. H. Lambert (1760) / D. R. Baum, H. E.
+Rushmeier, J. M. Winget, "Improving radiosity solutions through the use of
+analytically determined form-factors", SIGGRAPH 1989 (point-to-polygon form
+factor).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import time
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+import numpy as np
+
+from . import _patches
+from .errors import InputError
+from .illuminance import SHADOW_OFFSET_M, Luminaire, Occluder, _as_points, _unit_rows, illuminance
+
+__all__ = ["Reflector", "RadiositySolution", "solve", "GATHER_PAIRS_MAX", "GATHER_RAYS"]
+
+#: Target patch count when no patch size is given (the reflecting area is cut
+#: into about this many patches before refinement).
+DEFAULT_PATCHES = 1500
+
+#: Total link rays aimed for; rays per patch = this / patches, a square between 64 and 1024.
+LINK_RAY_BUDGET = 1 << 19
+
+#: Above this many (point, patch) pairs the final gather casts rays instead.
+GATHER_PAIRS_MAX = 30_000_000
+
+#: Rays per point of the ray-cast final gather (a square: stratified 32 x 32).
+GATHER_RAYS = 1024
+
+_RAY_CHUNK = 1 << 20
+
+
+@dataclass(frozen=True, eq=False)
+class Reflector:
+    """A mesh that reflects light diffusely.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Faces receive and reflect light on the side of their normal (the
+        winding); light reaching a face from behind is absorbed.
+    reflectance : float or (n_faces,) float
+        Diffuse photopic reflectance 0..1, one for the mesh or one per face
+        (several materials in one mesh). 0: the mesh absorbs everything (it
+        still blocks light).
+    name : str
+
+    Examples
+    --------
+    >>> import trimesh
+    >>> r = Reflector(trimesh.creation.box(), 0.5, name="box")
+    >>> float(r.reflectance.mean())
+    0.5
+    """
+
+    mesh: object
+    reflectance: object = 0.0
+    name: str = ""
+
+    def __post_init__(self):
+        import trimesh
+
+        if not isinstance(self.mesh, trimesh.Trimesh):
+            raise InputError(f"reflector {self.name!r}: mesh must be a trimesh.Trimesh, found "
+                             f"{type(self.mesh).__name__}")
+        n = len(self.mesh.faces)
+        try:
+            rho = np.asarray(self.reflectance, dtype=float)
+        except (TypeError, ValueError):
+            raise InputError(f"reflector {self.name!r}: reflectance must be a number 0..1 or "
+                             f"one per face, found {self.reflectance!r}") from None
+        if rho.ndim > 1 or (rho.ndim == 1 and len(rho) != n):
+            raise InputError(f"reflector {self.name!r}: reflectance must be one number or one "
+                             f"per face ({n}), found shape {rho.shape}")
+        bad = ~((rho >= 0) & (rho <= 1))
+        if np.any(bad):
+            value = rho if rho.ndim == 0 else rho[np.nonzero(bad)[0][0]]
+            where = "" if rho.ndim == 0 else f" (face {int(np.nonzero(bad)[0][0])})"
+            raise InputError(f"reflector {self.name!r}: reflectance must be in 0..1, found "
+                             f"{float(value)!r}{where}")
+        object.__setattr__(self, "reflectance", np.broadcast_to(rho, (n,)).copy())
+
+
+@dataclass(eq=False)
+class RadiositySolution:
+    """The converged state of :func:`solve`.
+
+    Attributes
+    ----------
+    triangles : (n, 3, 3) float
+        Patch vertices (m).
+    normals, centroids : (n, 3) float
+    areas_m2, reflectance : (n,) float
+    surface_index, face_index : (n,) int
+        The input surface and mesh face of each patch.
+    direct_lx, indirect_lx : (n,) float
+        Patch-average direct and interreflected illuminance (lux). The
+        interreflected part is the stochastic estimate of the exchange (a few
+        per cent of noise per patch at the default ray count); use
+        :meth:`indirect_illuminance` for values at points.
+    exitance_lm_m2 : (n,) float
+        Radiosity B = rho (E_direct + E_indirect), lm/m^2.
+    iterations : int
+        Jacobi sweeps of the exchange.
+    residual : float
+        Unshot flux left, as a fraction of the emitted flux.
+    rays_per_patch : int
+    emitted_lm, direct_lm, absorbed_lm, escaped_lm : float
+        Luminaire flux; flux landing directly on the patches; flux absorbed
+        by the patches (front and back); flux leaving the scene after at
+        least one reflection.
+    seconds : float
+        Wall time of :func:`solve`.
+    surface_names : tuple of str
+    """
+
+    triangles: np.ndarray
+    normals: np.ndarray
+    centroids: np.ndarray
+    areas_m2: np.ndarray
+    reflectance: np.ndarray
+    surface_index: np.ndarray
+    face_index: np.ndarray
+    direct_lx: np.ndarray
+    indirect_lx: np.ndarray
+    iterations: int
+    residual: float
+    rays_per_patch: int
+    emitted_lm: float
+    direct_lm: float
+    absorbed_lm: float
+    escaped_lm: float
+    seconds: float
+    surface_names: tuple
+    _occluder: Occluder
+
+    @property
+    def exitance_lm_m2(self) -> np.ndarray:
+        return self.reflectance * (self.direct_lx + self.indirect_lx)
+
+    @property
+    def luminance_cd_m2(self) -> np.ndarray:
+        """Patch luminance L = rho E / pi (cd/m^2) of the diffuse reflection."""
+        return self.exitance_lm_m2 / math.pi
+
+    @property
+    def n_patches(self) -> int:
+        return len(self.areas_m2)
+
+    def surface_luminance_cd_m2(self) -> np.ndarray:
+        """Area-weighted mean luminance (cd/m^2) of each input surface, (n_surfaces,)."""
+        k = len(self.surface_names)
+        w = np.bincount(self.surface_index, self.areas_m2, minlength=k)
+        s = np.bincount(self.surface_index, self.areas_m2 * self.luminance_cd_m2, minlength=k)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(w > 0, s / np.where(w > 0, w, 1.0), 0.0)
+
+    def indirect_illuminance(self, points, normals, *, rays: int | None = None,
+                             progress: Callable[[int, int], None] | None = None
+                             ) -> np.ndarray:
+        """Interreflected illuminance (lux) at points, by a final gather with visibility.
+
+        Parameters
+        ----------
+        points : (m, 3) float
+        normals : (m, 3) or (3,) float
+            Normals of the receiving surfaces (need not be unit). Points are
+            virtual receivers: they neither block nor reflect light.
+        rays : int, optional
+            None (default): exact point-to-patch form factors with one
+            visibility ray per (point, patch) pair when points x patches is at
+            most :data:`GATHER_PAIRS_MAX`, else :data:`GATHER_RAYS` rays per
+            point. A number: that many stratified cosine-weighted rays per
+            point (rounded up to a square), each taking the radiosity of the
+            patch it hits.
+        progress : callable(done, total), optional
+            Called with the points done.
+
+        Returns
+        -------
+        (m,) float
+            Lux; exactly 0 where no patch with exitance is in view.
+        """
+        pts = _as_points(points, "points")
+        nrm = np.asarray(normals, dtype=float)
+        nrm = np.broadcast_to(nrm, pts.shape) if nrm.shape == (3,) else _as_points(nrm, "normals")
+        if len(nrm) != len(pts):
+            raise InputError(f"normals must have one row per point: {len(pts)} points, "
+                             f"{len(nrm)} normals")
+        nrm = _unit_rows(np.ascontiguousarray(nrm), "normals")
+        out = np.zeros(len(pts))
+        bright = np.nonzero(self.exitance_lm_m2 > 0)[0]
+        if len(pts) == 0 or len(bright) == 0:
+            return out
+        if rays is None and len(pts) * len(bright) > GATHER_PAIRS_MAX:
+            rays = GATHER_RAYS
+        if rays is None:
+            _gather_exact(self, bright, pts, nrm, out, progress)
+        else:
+            side = max(1, math.ceil(math.sqrt(int(rays))))
+            _gather_rays(self, pts, nrm, side, out, progress)
+        return out
+
+
+# ---------------------------------------------------------------------------
+# input checks
+# ---------------------------------------------------------------------------
+
+def _reflectors(surfaces) -> list[Reflector]:
+    if isinstance(surfaces, Reflector):
+        surfaces = [surfaces]
+    out = []
+    for k, s in enumerate(surfaces):
+        if isinstance(s, Reflector):
+            out.append(s)
+        elif isinstance(s, tuple) and len(s) == 2:
+            out.append(Reflector(s[0], s[1], name=f"surface {k}"))
+        else:
+            raise InputError(f"surfaces must be Reflector objects or (mesh, reflectance) pairs; "
+                             f"item {k} is {type(s).__name__}")
+    if not out:
+        raise InputError("radiosity needs at least one surface")
+    return out
+
+
+def _positive(value, what: str, *, integer: bool = False) -> float:
+    ok = not isinstance(value, bool) and isinstance(value, (int, float, np.integer,
+                                                            np.floating))
+    ok = ok and math.isfinite(float(value)) and float(value) > 0
+    if ok and integer:
+        ok = float(value) == int(value)
+    if not ok:
+        kind = "an integer" if integer else "a number"
+        raise InputError(f"{what} must be {kind} > 0, found {value!r}")
+    return float(value)
+
+
+def _emitted_lm(luminaires) -> float:
+    from .photometry import luminous_flux
+
+    return float(sum(luminous_flux(lum.dist) * lum.scale for lum in luminaires))
+
+
+# ---------------------------------------------------------------------------
+# the solver
+# ---------------------------------------------------------------------------
+
+def solve(surfaces, luminaires, *, patch_size_m: float | None = None, tolerance: float = 1e-3,
+          max_iterations: int = 500, rays_per_patch: int | None = None,
+          progress: Callable[[str, int, int], None] | None = None) -> RadiositySolution:
+    """Solve the diffuse interreflections of ``surfaces`` lit by ``luminaires``.
+
+    Parameters
+    ----------
+    surfaces : sequence of Reflector or (trimesh.Trimesh, reflectance) pairs
+        Every surface blocks light; those with reflectance > 0 reflect it.
+    luminaires : Luminaire or sequence of Luminaire
+    patch_size_m : float, optional
+        Longest patch edge before refinement (m). Default: the size that cuts
+        the reflecting area into about :data:`DEFAULT_PATCHES` patches. Faces
+        smaller than this stay whole (one patch per face at least).
+    tolerance : float
+        Stop when the unshot flux is below this fraction of the emitted flux.
+    max_iterations : int
+        Upper bound on Jacobi sweeps.
+    rays_per_patch : int, optional
+        Link rays per reflecting patch (rounded up to a square). Default:
+        :data:`LINK_RAY_BUDGET` / patches, between 64 and 1024.
+    progress : callable(stage, done, total), optional
+        Called as work proceeds; ``stage`` is ``"direct"`` (point-luminaire
+        pairs), ``"links"`` (rays) or ``"exchange"`` (iterations, with the
+        expected total).
+
+    Returns
+    -------
+    RadiositySolution
+
+    Examples
+    --------
+    A closed cube of reflectance 0.5 around an isotropic source: the mean
+    interreflected illuminance is Phi rho / (A (1 - rho)) = Phi / A, and in a
+    closed scene the patches absorb all the emitted flux (less the unshot rest):
+
+    >>> import trimesh
+    >>> from luxkit import Distribution, Luminaire
+    >>> box = trimesh.creation.box(extents=(2, 2, 2))
+    >>> room = trimesh.Trimesh(box.vertices, box.faces[:, ::-1])    # normals inwards
+    >>> iso = Distribution.from_arrays([0.0], [0.0, 180.0], [[100.0, 100.0]])
+    >>> sol = solve([(room, 0.5)], [Luminaire(iso, position=(0.2, 0.1, 0.3))],
+    ...             patch_size_m=0.25)
+    >>> mean = np.average(sol.indirect_lx, weights=sol.areas_m2)
+    >>> round(float(mean) / (sol.emitted_lm / 24.0), 2)
+    1.0
+    >>> bool(sol.residual < 1e-3), round(sol.absorbed_lm / sol.emitted_lm, 2)
+    (True, 1.0)
+
+    At the centre of the floor (the gather from every patch in view):
+
+    >>> round(float(sol.indirect_illuminance([[0, 0, -1.0]], [0, 0, 1])[0]), 1)
+    56.9
+    """
+    t0 = time.perf_counter()
+    refl = _reflectors(surfaces)
+    if isinstance(luminaires, Luminaire):
+        luminaires = [luminaires]
+    luminaires = list(luminaires)
+    for lum in luminaires:
+        if not isinstance(lum, Luminaire):
+            raise InputError(f"luminaires must be Luminaire objects, found {type(lum).__name__}")
+    tol = _positive(tolerance, "tolerance")
+    max_it = int(_positive(max_iterations, "max_iterations", integer=True))
+    patches = _patches.soup([r.mesh for r in refl], [r.reflectance for r in refl])
+    if len(patches) == 0:
+        raise InputError("the surfaces have no faces with area")
+    if patch_size_m is None:
+        lit = patches.reflectance > 0
+        area = float(patches.areas_m2[lit].sum()) if lit.any() else float(
+            patches.areas_m2.sum())
+        size = math.sqrt(4.0 * area / DEFAULT_PATCHES)
+    else:
+        size = _positive(patch_size_m, "patch_size_m")
+    patches = _patches.split_to_size(patches, size)
+    blockers = Occluder([r.mesh for r in refl])
+    patches, direct_q = _direct_refined(patches, luminaires, blockers, progress)
+    direct = direct_q.mean(axis=1)
+    occ = Occluder(_soup_mesh(patches.triangles))
+    if occ.backend != "embree":
+        raise InputError("luxkit.radiosity needs embree ray casting: pip install embreex")
+    areas = patches.areas_m2
+    normals = patches.normals
+    emitted = _emitted_lm(luminaires)
+    direct_lm = float(np.sum(areas * direct))
+    src = np.nonzero(patches.reflectance > 0)[0]
+    if rays_per_patch is None:
+        side = int(np.clip(math.isqrt(LINK_RAY_BUDGET // max(1, len(src))), 8, 32))
+    else:
+        side = math.ceil(math.sqrt(_positive(rays_per_patch, "rays_per_patch", integer=True)))
+    indirect = np.zeros(len(patches))
+    it, unshot_lm, escaped, back = 0, 0.0, 0.0, 0.0
+    first_unshot = patches.reflectance * areas * direct
+    if len(src) and first_unshot.sum() > 0:
+        hits = _links(patches, normals, src, side, occ, progress)
+        indirect, it, unshot_lm, escaped, back = _exchange(
+            hits, src, patches.reflectance, areas, first_unshot, emitted * tol, max_it, progress)
+    absorbed = float(np.sum(areas * (1.0 - patches.reflectance) * (direct + indirect)) + back)
+    return RadiositySolution(
+        triangles=patches.triangles, normals=normals, centroids=patches.centroids,
+        areas_m2=areas, reflectance=patches.reflectance, surface_index=patches.surface_index,
+        face_index=patches.face_index, direct_lx=direct, indirect_lx=indirect, iterations=it,
+        residual=unshot_lm / emitted if emitted > 0 else 0.0, rays_per_patch=side * side,
+        emitted_lm=emitted, direct_lm=direct_lm, absorbed_lm=absorbed, escaped_lm=escaped,
+        seconds=time.perf_counter() - t0, surface_names=tuple(r.name for r in refl),
+        _occluder=occ)
+
+
+def _soup_mesh(triangles: np.ndarray):
+    import trimesh
+
+    n = len(triangles)
+    return trimesh.Trimesh(triangles.reshape(-1, 3), np.arange(3 * n).reshape(-1, 3),
+                           process=False)
+
+
+def _direct_at_quadrature(p: _patches.Patches, luminaires, occ, progress, done_total):
+    """Direct lux at the three quadrature points of every patch, (n, 3)."""
+    q = p.quadrature_points().reshape(-1, 3)
+    nrm = np.repeat(p.normals, 3, axis=0)
+    cb = None
+    if progress is not None:
+        base = done_total[0]
+
+        def cb(done, _total):
+            progress("direct", base + done, base + _total)
+    e = illuminance(q, nrm, luminaires, occ, progress=cb)
+    done_total[0] += len(q) * len(luminaires)
+    return e.reshape(-1, 3)
+
+
+def _direct_refined(p: _patches.Patches, luminaires, occ, progress):
+    """Direct illuminance at the quadrature points, refining steep patches."""
+    counter = [0]
+    direct_q = _direct_at_quadrature(p, luminaires, occ, progress, counter)
+    lit = p.reflectance > 0
+    areas = p.areas_m2
+    mean_lx = float(np.sum(areas[lit] * direct_q[lit].mean(axis=1)) / areas[lit].sum()) \
+        if lit.any() else 0.0
+    for _ in range(_patches.REFINE_LEVELS):
+        idx = _patches.steep(direct_q, p.reflectance, areas, mean_lx)
+        if len(idx) == 0:
+            break
+        keep = np.ones(len(p), dtype=bool)
+        keep[idx] = False
+        new = _patches.split_patches(p.take(idx), np.arange(len(idx)), 2)
+        new_q = _direct_at_quadrature(new, luminaires, occ, progress, counter)
+        p = _patches.Patches.concatenate([p.take(np.nonzero(keep)[0]), new])
+        direct_q = np.concatenate([direct_q[keep], new_q])
+        areas = p.areas_m2
+    return p, direct_q
+
+
+def _links(p: _patches.Patches, normals, src, side: int, occ: Occluder, progress):
+    """First patch hit by each link ray, (len(src), side**2) int32.
+
+    -1: the ray leaves the scene; -2: it hits a patch from behind (absorbed).
+    """
+    k = side * side
+    hits = np.empty((len(src), k), dtype=np.int32)
+    per = max(1, _RAY_CHUNK // k)
+    ray_kernel = _kernels()[0]
+    tri = np.ascontiguousarray(p.triangles)
+    for start in range(0, len(src), per):
+        s = src[start:start + per]
+        origin = np.empty((len(s) * k, 3), dtype=np.float32)
+        direction = np.empty((len(s) * k, 3), dtype=np.float32)
+        ray_kernel(tri, normals, s.astype(np.int64), side, SHADOW_OFFSET_M, occ._centre,
+                   origin, direction)
+        prim = np.asarray(occ._scene.run(origin, direction, query="INTERSECT"), dtype=np.int64)
+        front = np.einsum("ij,ij->i", direction, normals[np.maximum(prim, 0)]) < 0
+        code = np.where(prim < 0, -1, np.where(front, prim, -2))
+        hits[start:start + len(s)] = code.reshape(len(s), k)
+        if progress is not None:
+            progress("links", (start + len(s)) * k, len(src) * k)
+    return hits
+
+
+def _exchange(hits, src, rho, areas, unshot, stop_lm: float, max_it: int, progress):
+    """Jacobi shooting sweeps; returns (indirect lux, iterations, unshot lm, escaped, back)."""
+    shoot = _kernels()[1]
+    indirect = np.zeros(len(areas))
+    escaped = back = 0.0
+    it = 0
+    rho_max = float(rho.max())
+    while it < max_it and unshot.sum() > stop_lm:
+        received = np.zeros(len(areas))
+        out = shoot(hits, src.astype(np.int64), unshot, received)
+        escaped += out[0]
+        back += out[1]
+        indirect += received / areas
+        unshot = rho * received
+        it += 1
+        if progress is not None:
+            left = unshot.sum()
+            more = 0 if left <= stop_lm or rho_max >= 1 else math.ceil(
+                math.log(stop_lm / left) / math.log(rho_max)) if left > 0 else 0
+            progress("exchange", it, it + max(0, min(more, max_it - it)))
+    return indirect, it, float(unshot.sum()), escaped, back
+
+
+# ---------------------------------------------------------------------------
+# the final gather
+# ---------------------------------------------------------------------------
+
+def _gather_exact(sol: RadiositySolution, bright, pts, nrm, out, progress):
+    """Form-factor gather over the patches ``bright`` with a visibility ray per pair."""
+    occ = sol._occluder
+    kern = _kernels()[2]
+    tri = np.ascontiguousarray(sol.triangles[bright])
+    pn = np.ascontiguousarray(sol.normals[bright])
+    b = sol.exitance_lm_m2[bright]
+    per = max(1, (_RAY_CHUNK // 2) // len(bright))
+    for start in range(0, len(pts), per):
+        p = np.ascontiguousarray(pts[start:start + per])
+        q = np.ascontiguousarray(nrm[start:start + per])
+        ff = np.zeros((len(p), len(bright)))
+        target = np.zeros((len(p), len(bright), 3))
+        kern(p, q, tri, pn, ff, target)
+        i, j = np.nonzero(ff > 0)
+        if len(i) == 0:
+            continue
+        origin = p[i] + SHADOW_OFFSET_M * q[i]
+        d = target[i, j] - origin
+        dist = np.linalg.norm(d, axis=1)
+        d /= dist[:, None]
+        tmax = np.maximum(dist - 2 * SHADOW_OFFSET_M, 0.0)
+        blocked = occ._blocked_embree((origin - occ._centre).astype(np.float32),
+                                      d.astype(np.float32), tmax.astype(np.float32))
+        seen = ~blocked
+        out[start:start + per] += np.bincount(i[seen], ff[i[seen], j[seen]] * b[j[seen]],
+                                              minlength=len(p))
+        if progress is not None:
+            progress(start + len(p), len(pts))
+
+
+def _gather_rays(sol: RadiositySolution, pts, nrm, side: int, out, progress):
+    """Ray-cast gather: the mean exitance of the patches hit by cosine-weighted rays."""
+    occ = sol._occluder
+    kern = _kernels()[3]
+    k = side * side
+    b = sol.exitance_lm_m2
+    per = max(1, _RAY_CHUNK // k)
+    for start in range(0, len(pts), per):
+        p = np.ascontiguousarray(pts[start:start + per])
+        q = np.ascontiguousarray(nrm[start:start + per])
+        origin = np.empty((len(p) * k, 3), dtype=np.float32)
+        direction = np.empty((len(p) * k, 3), dtype=np.float32)
+        kern(p, q, side, SHADOW_OFFSET_M, occ._centre, start, origin, direction)
+        prim = np.asarray(occ._scene.run(origin, direction, query="INTERSECT"), dtype=np.int64)
+        ok = prim >= 0
+        safe = np.maximum(prim, 0)
+        ok &= np.einsum("ij,ij->i", direction, sol.normals[safe]) < 0
+        val = np.where(ok, b[safe], 0.0)
+        out[start:start + per] += val.reshape(len(p), k).mean(axis=1)
+        if progress is not None:
+            progress(start + len(p), len(pts))
+
+
+# ---------------------------------------------------------------------------
+# numba kernels (compiled on first use, cached on disk; see luxkit.illuminance)
+# ---------------------------------------------------------------------------
+
+prange = range
+
+
+def _rand(a, b, c):
+    """A uniform number in [0, 1) from three integers (splitmix64 of their mix)."""
+    z = (np.uint64(a) * np.uint64(0x9E3779B97F4A7C15)
+         ^ np.uint64(b) * np.uint64(0xC2B2AE3D27D4EB4F)
+         ^ np.uint64(c) * np.uint64(0x165667B19E3779F9))
+    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    z = z ^ (z >> np.uint64(31))
+    return float(z >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+
+
+def _cosine_dir(nx, ny, nz, u1, u2):
+    """Cosine-weighted direction about the unit normal n from (u1, u2) in [0, 1)^2."""
+    if abs(nx) < 0.6:
+        tx, ty, tz = 0.0, -nz, ny          # n x (1, 0, 0)
+    else:
+        tx, ty, tz = nz, 0.0, -nx          # n x (0, 1, 0)
+    t = math.sqrt(tx * tx + ty * ty + tz * tz)
+    tx, ty, tz = tx / t, ty / t, tz / t
+    bx, by, bz = ny * tz - nz * ty, nz * tx - nx * tz, nx * ty - ny * tx
+    r = math.sqrt(u1)
+    phi = 2.0 * math.pi * u2
+    a, b = r * math.cos(phi), r * math.sin(phi)
+    c = math.sqrt(max(0.0, 1.0 - u1))
+    return (a * tx + b * bx + c * nx, a * ty + b * by + c * ny, a * tz + b * bz + c * nz)
+
+
+def _link_rays(tri, normals, src, side, offset, centre, origin, direction):
+    """Stratified cosine rays from random points of each source patch (float32, centred)."""
+    k = side * side
+    for s in prange(src.shape[0]):
+        i = src[s]
+        nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
+        for m in range(k):
+            r = s * k + m
+            a1 = _rand(i, m, 1)
+            a2 = _rand(i, m, 2)
+            if a1 + a2 > 1.0:
+                a1, a2 = 1.0 - a1, 1.0 - a2
+            u1 = ((m // side) + _rand(i, m, 3)) / side
+            u2 = ((m % side) + _rand(i, m, 4)) / side
+            dx, dy, dz = _cosine_dir(nx, ny, nz, u1, u2)
+            for d in range(3):
+                p = tri[i, 0, d] + a1 * (tri[i, 1, d] - tri[i, 0, d]) \
+                    + a2 * (tri[i, 2, d] - tri[i, 0, d])
+                origin[r, d] = p + offset * normals[i, d] - centre[d]
+            direction[r, 0] = dx
+            direction[r, 1] = dy
+            direction[r, 2] = dz
+
+
+def _gather_ray_dirs(pts, nrm, side, offset, centre, first, origin, direction):
+    """Stratified cosine rays from each point (float32, centred); ``first``: seed offset."""
+    k = side * side
+    for p in prange(pts.shape[0]):
+        nx, ny, nz = nrm[p, 0], nrm[p, 1], nrm[p, 2]
+        key = first + p
+        for m in range(k):
+            r = p * k + m
+            u1 = ((m // side) + _rand(key, m, 5)) / side
+            u2 = ((m % side) + _rand(key, m, 6)) / side
+            dx, dy, dz = _cosine_dir(nx, ny, nz, u1, u2)
+            for d in range(3):
+                origin[r, d] = pts[p, d] + offset * nrm[p, d] - centre[d]
+            direction[r, 0] = dx
+            direction[r, 1] = dy
+            direction[r, 2] = dz
+
+
+def _shoot(hits, src, unshot, received):
+    """Move each source's unshot flux along its rays; returns (escaped, back-face) lm."""
+    k = hits.shape[1]
+    escaped = 0.0
+    back = 0.0
+    for s in range(hits.shape[0]):
+        f = unshot[src[s]] / k
+        if f == 0.0:
+            continue
+        for m in range(k):
+            h = hits[s, m]
+            if h >= 0:
+                received[h] += f
+            elif h == -1:
+                escaped += f
+            else:
+                back += f
+    return escaped, back
+
+
+def _form_factors(pts, nrm, tri, pn, ff, target):
+    """Point-to-triangle form factors, the triangles clipped to each point's horizon.
+
+    ff[p, j] = (1 / 2 pi) |sum over edges of theta_e (n . g_e)| (Lambert), 0 when
+    the triangle faces away or lies behind; target[p, j]: the clipped polygon's
+    vertex mean, where the visibility ray aims.
+    """
+    eps = 1e-9
+    for p in prange(pts.shape[0]):
+        px, py, pz = pts[p, 0], pts[p, 1], pts[p, 2]
+        nx, ny, nz = nrm[p, 0], nrm[p, 1], nrm[p, 2]
+        poly = np.empty((4, 3))
+        for j in range(tri.shape[0]):
+            # the point must be in front of the patch
+            cx = (tri[j, 0, 0] + tri[j, 1, 0] + tri[j, 2, 0]) / 3.0 - px
+            cy = (tri[j, 0, 1] + tri[j, 1, 1] + tri[j, 2, 1]) / 3.0 - py
+            cz = (tri[j, 0, 2] + tri[j, 1, 2] + tri[j, 2, 2]) / 3.0 - pz
+            if cx * pn[j, 0] + cy * pn[j, 1] + cz * pn[j, 2] >= -eps:
+                continue
+            # clip the triangle (relative to the point) to the half-space n . v > 0
+            m = 0
+            for a in range(3):
+                b = (a + 1) % 3
+                ax = tri[j, a, 0] - px
+                ay = tri[j, a, 1] - py
+                az = tri[j, a, 2] - pz
+                bx = tri[j, b, 0] - px
+                by = tri[j, b, 1] - py
+                bz = tri[j, b, 2] - pz
+                ha = ax * nx + ay * ny + az * nz
+                hb = bx * nx + by * ny + bz * nz
+                if ha > eps:
+                    poly[m, 0], poly[m, 1], poly[m, 2] = ax, ay, az
+                    m += 1
+                if (ha > eps) != (hb > eps):
+                    t = (eps - ha) / (hb - ha)
+                    poly[m, 0] = ax + t * (bx - ax)
+                    poly[m, 1] = ay + t * (by - ay)
+                    poly[m, 2] = az + t * (bz - az)
+                    m += 1
+            if m < 3:
+                continue
+            total = 0.0
+            gx = gy = gz = 0.0
+            for a in range(m):
+                b = (a + 1) % m
+                ux, uy, uz = poly[a, 0], poly[a, 1], poly[a, 2]
+                wx, wy, wz = poly[b, 0], poly[b, 1], poly[b, 2]
+                cx = uy * wz - uz * wy
+                cy = uz * wx - ux * wz
+                cz = ux * wy - uy * wx
+                s = math.sqrt(cx * cx + cy * cy + cz * cz)
+                if s > 0.0:
+                    theta = math.atan2(s, ux * wx + uy * wy + uz * wz)
+                    total += theta * (cx * nx + cy * ny + cz * nz) / s
+                gx += ux
+                gy += uy
+                gz += uz
+            ff[p, j] = abs(total) / (2.0 * math.pi)
+            target[p, j, 0] = px + gx / m
+            target[p, j, 1] = py + gy / m
+            target[p, j, 2] = pz + gz / m
+
+
+def _kernels():
+    """Compile (once; cached on disk) the numba kernels."""
+    global _KERNELS, _rand, _cosine_dir, prange
+    if _KERNELS is not None:
+        return _KERNELS
+    try:
+        import numba
+    except ImportError:  # pragma: no cover - numba is a dependency
+        raise InputError("luxkit.radiosity needs numba: pip install numba") from None
+    prange = numba.prange
+    jit = functools.partial(numba.njit, cache=True, error_model="numpy")
+    _rand = jit(inline="always")(_rand)
+    _cosine_dir = jit(inline="always")(_cosine_dir)
+    _KERNELS = (jit(parallel=True)(_link_rays), jit()(_shoot),
+                jit(parallel=True)(_form_factors), jit(parallel=True)(_gather_ray_dirs))
+    return _KERNELS
+
+
+_KERNELS = None
