@@ -56,7 +56,7 @@ def _polygons(mesh, rho, k: int) -> list[str]:
 
 
 def radiance_lux(surfaces, luminaires, points, normals, workdir: Path, *, ab: int = 8,
-                 ad: int = 2048, lw: float = 1e-6, ies_paths=None):
+                 ad: int = 2048, lw: float = 1e-6, lr: int = 100, ies_paths=None):
     """Total illuminance (lux) at points from rtrace, and the rtrace time (s).
 
     ``surfaces``: (mesh, reflectance) pairs; ``luminaires``: luxkit Luminaires
@@ -84,7 +84,7 @@ def radiance_lux(surfaces, luminaires, points, normals, workdir: Path, *, ab: in
     rays = "\n".join(" ".join(f"{x:.9g}" for x in (*p, *n)) for p, n in zip(points, normals))
     t0 = time.perf_counter()
     out = _run(["rtrace", "-h", "-I+", "-ab", str(ab), "-ad", str(ad), "-as", "0", "-aa", "0",
-                "-lw", f"{lw:g}", "-dt", "0", "-dc", "1", "-ds", "0", "scene.oct"], workdir,
+                "-lw", f"{lw:g}", "-lr", str(lr), "-dt", "0", "-dc", "1", "-ds", "0", "scene.oct"], workdir,
                stdin=rays + "\n")
     seconds = time.perf_counter() - t0
     rgb = np.array([[float(x) for x in line.split()] for line in out.strip().splitlines()])
