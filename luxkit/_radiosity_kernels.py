@@ -5,7 +5,7 @@ directions from hash-based random numbers, so results do not depend on
 chunking or threads), the shooting pass over the links, and the clipped
 point-to-triangle form factors of the final gather. As in
 :mod:`luxkit.illuminance`, the kernels are plain functions until
-:func:`_kernels` compiles them and rebinds the helpers they call.
+:func:`kernels` compiles them and rebinds the helpers they call.
 """
 
 from __future__ import annotations
@@ -174,7 +174,7 @@ def _form_factors(pts, nrm, tri, pn, ff, target):
             target[p, j, 2] = pz + gz / m
 
 
-def _kernels():
+def kernels():
     """Compile (once; cached on disk) the numba kernels."""
     global _KERNELS, _rand, _cosine_dir, prange
     if _KERNELS is not None:

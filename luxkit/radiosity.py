@@ -54,9 +54,11 @@ from typing import Callable, Sequence
 import numpy as np
 
 from . import _patches
-from ._radiosity_kernels import _kernels
+from ._radiosity_kernels import kernels
 from .errors import InputError
-from .illuminance import SHADOW_OFFSET_M, Luminaire, Occluder, _as_points, _unit_rows, illuminance
+from .geometry import as_points, unit_rows
+from .illuminance import SHADOW_OFFSET_M, Luminaire, Occluder, illuminance
+from .photometry import luminous_flux
 
 __all__ = ["Reflector", "RadiositySolution", "solve", "GATHER_PAIRS_MAX", "GATHER_RAYS"]
 
@@ -227,13 +229,13 @@ class RadiositySolution:
         (m,) float
             Lux; exactly 0 where no patch with exitance is in view.
         """
-        pts = _as_points(points, "points")
+        pts = as_points(points, "points")
         nrm = np.asarray(normals, dtype=float)
-        nrm = np.broadcast_to(nrm, pts.shape) if nrm.shape == (3,) else _as_points(nrm, "normals")
+        nrm = np.broadcast_to(nrm, pts.shape) if nrm.shape == (3,) else as_points(nrm, "normals")
         if len(nrm) != len(pts):
             raise InputError(f"normals must have one row per point: {len(pts)} points, "
                              f"{len(nrm)} normals")
-        nrm = _unit_rows(np.ascontiguousarray(nrm), "normals")
+        nrm = unit_rows(np.ascontiguousarray(nrm), "normals")
         out = np.zeros(len(pts))
         bright = np.nonzero(self.exitance_lm_m2 > 0)[0]
         if len(pts) == 0 or len(bright) == 0:
@@ -282,8 +284,6 @@ def _positive(value, what: str, *, integer: bool = False) -> float:
 
 
 def _emitted_lm(luminaires) -> float:
-    from .photometry import luminous_flux
-
     return float(sum(luminous_flux(lum.dist) * lum.scale for lum in luminaires))
 
 
@@ -452,7 +452,7 @@ def _links(p: _patches.Patches, normals, src, side: int, occ: Occluder, progress
     k = side * side
     hits = np.empty((len(src), k), dtype=np.int32)
     per = max(1, _RAY_CHUNK // k)
-    ray_kernel = _kernels()[0]
+    ray_kernel = kernels()[0]
     tri = np.ascontiguousarray(p.triangles)
     for start in range(0, len(src), per):
         s = src[start:start + per]
@@ -471,7 +471,7 @@ def _links(p: _patches.Patches, normals, src, side: int, occ: Occluder, progress
 
 def _exchange(hits, src, rho, areas, unshot, stop_lm: float, max_it: int, progress):
     """Jacobi shooting sweeps; returns (indirect lux, iterations, unshot lm, escaped, back)."""
-    shoot = _kernels()[1]
+    shoot = kernels()[1]
     indirect = np.zeros(len(areas))
     escaped = back = 0.0
     it = 0
@@ -499,7 +499,7 @@ def _exchange(hits, src, rho, areas, unshot, stop_lm: float, max_it: int, progre
 def _gather_exact(sol: RadiositySolution, bright, pts, nrm, out, progress):
     """Form-factor gather over the patches ``bright`` with a visibility ray per pair."""
     occ = sol._occluder
-    kern = _kernels()[2]
+    kern = kernels()[2]
     tri = np.ascontiguousarray(sol.triangles[bright])
     pn = np.ascontiguousarray(sol.normals[bright])
     b = sol.exitance_lm_m2[bright]
@@ -530,7 +530,7 @@ def _gather_exact(sol: RadiositySolution, bright, pts, nrm, out, progress):
 def _gather_rays(sol: RadiositySolution, pts, nrm, side: int, out, progress):
     """Ray-cast gather: the mean exitance of the patches hit by cosine-weighted rays."""
     occ = sol._occluder
-    kern = _kernels()[3]
+    kern = kernels()[3]
     k = side * side
     b = sol.exitance_lm_m2
     per = max(1, _RAY_CHUNK // k)
