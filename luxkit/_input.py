@@ -155,7 +155,8 @@ def read_input_bytes(path: str | os.PathLike, *, what: str = "an input file",
 
 def _read_capped(fd: int, p: Path, what: str, cap: int, kind: str) -> bytes:
     """Read ``fd`` to its end, but never more than ``cap + 1`` bytes."""
-    chunks, total = [], 0
+    chunks: list[bytes] = []
+    total = 0
     while total <= cap:
         try:
             chunk = os.read(fd, min(cap + 1 - total, 1 << 20))

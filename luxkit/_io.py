@@ -30,7 +30,7 @@ from .errors import InputError
 try:  # POSIX; elsewhere stale temporary files are recognised by age alone
     import fcntl
 except ImportError:  # pragma: no cover - Windows
-    fcntl = None
+    fcntl = None  # type: ignore[assignment]
 
 __all__ = ["atomic_output", "write_atomic", "check_target", "same_file", "output_conflicts",
            "check_outputs", "Conflict", "is_temp_name",
@@ -244,9 +244,9 @@ def remove_stale_temps(folder: str | os.PathLike) -> list[Path]:
     ['.lamp.ldt.a1b2c3d4.luxkit-tmp']
     """
     now = time.time()
-    removed = []
+    removed: list[Path] = []
     try:
-        names = sorted(e.name for e in os.scandir(folder))
+        names = sorted(e.name for e in os.scandir(os.fspath(folder)))
     except OSError:
         return removed
     for name in names:
@@ -284,7 +284,7 @@ class Conflict(NamedTuple):
     """Why an output may not be written (see :func:`output_conflicts`)."""
 
     #: index of the output in the list given
-    index: int
+    index: int  # type: ignore[assignment]  # (shadows tuple.index, on purpose)
     #: the input it is the same file as, or None
     input: Path | None
     #: index of another output that is the same file, or None
@@ -338,6 +338,7 @@ def check_outputs(outputs: Sequence[str | os.PathLike], inputs: Iterable[str | o
         out = outputs[c.index]
         if c.input is not None:
             raise InputError(f"{out}: refusing to overwrite the input file {c.input}")
+        assert c.other is not None
         raise InputError(f"{out}: two outputs of one run are the same file "
                          f"({outputs[min(c.index, c.other)]} and "
                          f"{outputs[max(c.index, c.other)]})")

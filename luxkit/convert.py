@@ -119,11 +119,11 @@ def _target_format(path: Path, format: str | None) -> str:
         if f not in FORMATS:
             raise InputError(f"format must be one of {', '.join(FORMATS)}, found {format!r}")
         return f
-    f = _EXT.get(path.suffix.lower())
-    if f is None:
+    by_ext = _EXT.get(path.suffix.lower())
+    if by_ext is None:
         raise InputError(f"{path}: cannot tell the format from the extension "
                          f"{path.suffix or '(none)'!r}; use .ies, .ldt, .xml (TM-33) or .gldf, or give format=")
-    return f
+    return by_ext
 
 
 def _same_file(a: str | os.PathLike | None, b: Path) -> bool:
@@ -515,6 +515,7 @@ def _refusals(files: list[Path], targets: list[Path]) -> dict[int, str]:
         elif c.input is not None:
             why[c.index] = f"output {dst} is the input {c.input} of this batch; not overwritten"
         else:
+            assert c.other is not None
             why[c.index] = f"output {dst} is also the output of {files[c.other]}; rename " \
                            "one of them"
     return why

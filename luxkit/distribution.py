@@ -31,6 +31,7 @@ from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 import numpy as np
+import numpy.typing as npt
 
 from . import geometry
 from ._checks import check_number
@@ -572,8 +573,9 @@ class Distribution:
 
     # -- construction -----------------------------------------------------
     @classmethod
-    def from_arrays(cls, h_deg, v_deg, candela, *, photometric_type: str = "C",
-                    symmetry: str | None = None, meta: Metadata | None = None) -> "Distribution":
+    def from_arrays(cls, h_deg: npt.ArrayLike, v_deg: npt.ArrayLike, candela: npt.ArrayLike, *,
+                    photometric_type: str = "C", symmetry: str | None = None,
+                    meta: Metadata | None = None) -> "Distribution":
         """A distribution from angle lists and a candela table (n_h, n_v).
 
         Checked as the readers check files: each angle list finite, strictly
@@ -681,7 +683,7 @@ class Distribution:
         w = span / span.sum()
         return float(w @ first), float(w @ last)
 
-    def intensity_native(self, h_deg, v_deg) -> np.ndarray:
+    def intensity_native(self, h_deg: npt.ArrayLike, v_deg: npt.ArrayLike) -> np.ndarray:
         """Intensity in cd at angles of the file's own photometric type, broadcast.
 
         Type C: (C, gamma); types A/B: (H, V). Periodic in the horizontal angle.
@@ -701,12 +703,12 @@ class Distribution:
         out = np.where(v == v_lo, lo, np.where(v == v_hi, hi, out))
         return out
 
-    def intensity_at(self, directions) -> np.ndarray:
+    def intensity_at(self, directions: npt.ArrayLike) -> np.ndarray:
         """Intensity in cd towards unit (or any non-zero) vectors (..., 3) of the luminaire frame."""
         h, v = geometry.angles_from_direction(self.photometric_type, directions)
         return self.intensity_native(h, v)
 
-    def intensity(self, c_deg, gamma_deg) -> np.ndarray:
+    def intensity(self, c_deg: npt.ArrayLike, gamma_deg: npt.ArrayLike) -> np.ndarray:
         """Intensity in cd in the type C direction (C, gamma), for any photometric type.
 
         >>> d = Distribution.from_arrays([0.0], [0.0, 180.0], [[10.0, 10.0]])
@@ -733,7 +735,7 @@ class Distribution:
         lo, hi = self._pole_values
         return float(lo), float(hi)
 
-    def intensity_grid(self, h_deg, v_deg) -> np.ndarray:
+    def intensity_grid(self, h_deg: npt.ArrayLike, v_deg: npt.ArrayLike) -> np.ndarray:
         """The model on a product grid of native angles: (k, l) cd for h (k,) x v (l,).
 
         Equal to the last bit to ``intensity_native(h[:, None], v[None, :])``
@@ -766,7 +768,7 @@ class Distribution:
             out = np.where(at_lo, lo, np.where(at_hi, hi, out))
         return out
 
-    def plane_rows(self, c_deg) -> np.ndarray:
+    def plane_rows(self, c_deg: npt.ArrayLike) -> np.ndarray:
         """Type C: the model along planes C (k,) at every gamma node: (k, len(v_deg)) cd.
 
         Each row is the expanded grid interpolated in C (the model exactly, off

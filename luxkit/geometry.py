@@ -268,7 +268,8 @@ def type_a_from_direction(d) -> tuple[np.ndarray, np.ndarray]:
     return h, v
 
 
-_TO_DIRECTION = {"C": None, "B": direction_from_type_b, "A": direction_from_type_a}
+_TO_DIRECTION = {"C": direction_from_c_gamma, "B": direction_from_type_b,
+                 "A": direction_from_type_a}
 
 
 def direction_from_angles(photometric_type: str, h_deg, v_deg) -> np.ndarray:
@@ -276,8 +277,6 @@ def direction_from_angles(photometric_type: str, h_deg, v_deg) -> np.ndarray:
 
     For type C the horizontal angle is C and the vertical angle is gamma.
     """
-    if photometric_type == "C":
-        return direction_from_c_gamma(h_deg, v_deg)
     return _TO_DIRECTION[photometric_type](h_deg, v_deg)
 
 

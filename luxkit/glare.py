@@ -287,7 +287,7 @@ def _require_area(dist: Distribution) -> None:
                          f"but the file gives none (a point source)")
 
 
-def _glare_terms(dist, c_deg, gamma_deg, distance_m, p, scale=1.0):
+def _glare_terms(dist: Distribution, c_deg, gamma_deg, distance_m, p, scale=1.0):
     """L^2 omega / p^2 per luminaire (0 where left out) and the mask of counted ones.
 
     ``c_deg, gamma_deg``: direction of the eye in each luminaire's own frame;
@@ -352,7 +352,7 @@ def _zone_share(lo_deg: float, hi_deg: float, cut_deg: float) -> float:
     return float((c[0] - c[1]) / (c[0] - c[2]))
 
 
-def _cumulative_down_flux_lm(dist) -> np.ndarray:
+def _cumulative_down_flux_lm(dist: Distribution) -> np.ndarray:
     """Phi_zL1..4: downward flux (lm) within 41.4, 60, 75.5 and 90 degrees of nadir.
 
     From the exact 10-degree zonal lumens; the zone cut by a cone counts by its
@@ -438,7 +438,7 @@ def _standard_transfer_factors() -> np.ndarray:
     return out
 
 
-def _background_luminance(dist, shr: float) -> np.ndarray:
+def _background_luminance(dist: Distribution, shr: float) -> np.ndarray:
     """L_b (cd/m^2) for the 19 rooms x 5 reflectances, CIE 190 flux transfer."""
     h = UGR_ROOM_HEIGHT_M
     phi_zl = _cumulative_down_flux_lm(dist)
@@ -495,7 +495,7 @@ def _room_geometry(shr: float):
     return out
 
 
-def _view_sums(dist, shr: float) -> np.ndarray:
+def _view_sums(dist: Distribution, shr: float) -> np.ndarray:
     """sum L^2 omega / p^2 per room (19) x view (2)."""
     room, views, gamma, distance, p = _room_geometry(shr)
     out = np.empty((len(UGR_ROOMS), 2))

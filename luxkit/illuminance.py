@@ -61,9 +61,10 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _jit, geometry
 from ._checks import check_number
@@ -160,9 +161,9 @@ class Luminaire:
     """
 
     dist: Distribution
-    position: np.ndarray
-    aim: np.ndarray | None = None
-    direction: np.ndarray | None = None
+    position: npt.ArrayLike
+    aim: npt.ArrayLike | None = None
+    direction: npt.ArrayLike | None = None
     spin_deg: float = 0.0
     flux_lm: float | None = None
     maintenance_factor: float = 1.0
@@ -626,7 +627,7 @@ class Occluder:
     segment (``tfar``), in float32 coordinates relative to the meshes' centre.
     """
 
-    def __init__(self, meshes, *, use_embree: bool | None = None):
+    def __init__(self, meshes: Any, *, use_embree: bool | None = None):
         import trimesh
 
         if isinstance(meshes, Occluder):
@@ -639,9 +640,9 @@ class Occluder:
                 raise InputError(f"occluders must be trimesh.Trimesh meshes, found "
                                  f"{type(m).__name__}")
         meshes = [m for m in meshes if len(m.faces)]
-        self.mesh = trimesh.util.concatenate(meshes) if len(meshes) > 1 else (
+        self.mesh: Any = trimesh.util.concatenate(meshes) if len(meshes) > 1 else (
             meshes[0] if meshes else None)
-        self._scene = None
+        self._scene: Any = None
         self._centre = np.zeros(3)
         if self.mesh is not None and use_embree is not False:
             try:
@@ -676,13 +677,32 @@ class Occluder:
             return np.zeros(n, dtype=bool)
         if self._scene is None:
             return _blocked_numpy(self.mesh.triangles, origins, directions, distances)
-        return self._blocked_embree((origins - self._centre).astype(np.float32),
-                                    directions.astype(np.float32),
-                                    distances.astype(np.float32))
+        return self.blocked_relative((origins - self._centre).astype(np.float32),
+                                     directions.astype(np.float32),
+                                     distances.astype(np.float32))
 
-    def _blocked_embree(self, origins32, directions32, distances32) -> np.ndarray:
-        res = self._scene.run(origins32, directions32, dists=distances32, query="OCCLUDED")
+    @property
+    def centre(self) -> np.ndarray:
+        """(3,) world point that embree's float32 coordinates are relative to (0 without embree)."""
+        return self._centre
+
+    def blocked_relative(self, origins32: np.ndarray, directions32: np.ndarray,
+                         distances32: np.ndarray) -> np.ndarray:
+        """Embree only: :meth:`blocked` for float32 rays whose origins are relative to
+        :attr:`centre` (no conversion)."""
+        res = self._embree().run(origins32, directions32, dists=distances32, query="OCCLUDED")
         return np.asarray(res) != -1
+
+    def first_hits(self, origins32: np.ndarray, directions32: np.ndarray) -> np.ndarray:
+        """Embree only: (n,) int64 index of the first face each float32 ray (origins
+        relative to :attr:`centre`) hits, -1 for none."""
+        return np.asarray(self._embree().run(origins32, directions32, query="INTERSECT"),
+                          dtype=np.int64)
+
+    def _embree(self) -> Any:
+        if self._scene is None:
+            raise InputError("this query needs embree ray casting: pip install embreex")
+        return self._scene
 
     def _shadowed(self, part, lit, p, q, code, lum_pos) -> np.ndarray:
         """``part`` with the occluded entries among ``lit`` set to zero.
@@ -697,14 +717,14 @@ class Occluder:
         # coordinates, would round the ray origins by more than the offset)
         embree = self.backend == "embree"
         kind = np.float32 if embree else np.float64
-        centre = self._centre if embree else np.zeros(3)
+        centre = self.centre if embree else np.zeros(3)
         origin = np.empty((m, 3), dtype=kind)
         direction = np.empty((m, 3), dtype=kind)
         tmax = np.empty(m, dtype=kind)
         _kernels()[2](p, q, lit, lum_pos, centre, SHADOW_OFFSET_M, code == 0, origin,
                       direction, tmax)
         if embree:
-            blocked = self._blocked_embree(origin, direction, tmax)
+            blocked = self.blocked_relative(origin, direction, tmax)
         else:
             blocked = self.blocked(origin, direction, tmax)
         part[lit[blocked]] = 0.0

@@ -458,9 +458,9 @@ def _links(p: _patches.Patches, normals, src, side: int, occ: Occluder, progress
         s = src[start:start + per]
         origin = np.empty((len(s) * k, 3), dtype=np.float32)
         direction = np.empty((len(s) * k, 3), dtype=np.float32)
-        ray_kernel(tri, normals, s.astype(np.int64), side, SHADOW_OFFSET_M, occ._centre,
+        ray_kernel(tri, normals, s.astype(np.int64), side, SHADOW_OFFSET_M, occ.centre,
                    origin, direction)
-        prim = np.asarray(occ._scene.run(origin, direction, query="INTERSECT"), dtype=np.int64)
+        prim = occ.first_hits(origin, direction)
         front = np.einsum("ij,ij->i", direction, normals[np.maximum(prim, 0)]) < 0
         code = np.where(prim < 0, -1, np.where(front, prim, -2))
         hits[start:start + len(s)] = code.reshape(len(s), k)
@@ -518,8 +518,8 @@ def _gather_exact(sol: RadiositySolution, bright, pts, nrm, out, progress):
         dist = np.linalg.norm(d, axis=1)
         d /= dist[:, None]
         tmax = np.maximum(dist - 2 * SHADOW_OFFSET_M, 0.0)
-        blocked = occ._blocked_embree((origin - occ._centre).astype(np.float32),
-                                      d.astype(np.float32), tmax.astype(np.float32))
+        blocked = occ.blocked_relative((origin - occ.centre).astype(np.float32),
+                                       d.astype(np.float32), tmax.astype(np.float32))
         seen = ~blocked
         out[start:start + per] += np.bincount(i[seen], ff[i[seen], j[seen]] * b[j[seen]],
                                               minlength=len(p))
@@ -539,8 +539,8 @@ def _gather_rays(sol: RadiositySolution, pts, nrm, side: int, out, progress):
         q = np.ascontiguousarray(nrm[start:start + per])
         origin = np.empty((len(p) * k, 3), dtype=np.float32)
         direction = np.empty((len(p) * k, 3), dtype=np.float32)
-        kern(p, q, side, SHADOW_OFFSET_M, occ._centre, start, origin, direction)
-        prim = np.asarray(occ._scene.run(origin, direction, query="INTERSECT"), dtype=np.int64)
+        kern(p, q, side, SHADOW_OFFSET_M, occ.centre, start, origin, direction)
+        prim = occ.first_hits(origin, direction)
         ok = prim >= 0
         safe = np.maximum(prim, 0)
         ok &= np.einsum("ij,ij->i", direction, sol.normals[safe]) < 0

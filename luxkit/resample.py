@@ -19,6 +19,7 @@ integral of the bilinear model.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import Callable
 
 import numpy as np
 
@@ -29,7 +30,7 @@ from .errors import InputError
 __all__ = ["resample_to_c", "Resampled", "DEFAULT_GRIDS"]
 
 #: (C step, gamma step) in degrees tried in turn when no grid is given.
-DEFAULT_GRIDS = ((5.0, 2.5), (2.5, 1.25), (1.0, 0.5))
+DEFAULT_GRIDS: tuple[tuple[float, float], ...] = ((5.0, 2.5), (2.5, 1.25), (1.0, 0.5))
 
 
 @dataclass(frozen=True)
@@ -129,7 +130,7 @@ def resample_to_c(dist: Distribution, *, c_step_deg: float | None = None,
     # evaluate the model in stored units (factors 1); the factors are carried over
     base = dist.in_stored_units()
     flux_src = luminous_flux(dist)
-    best = None
+    best: Resampled | None = None
     for c_step, g_step in grids:
         c = _steps(c_step, 360.0, "the C step")
         g = _steps(g_step, 180.0, "the gamma step")
@@ -152,6 +153,7 @@ def resample_to_c(dist: Distribution, *, c_step_deg: float | None = None,
         best = Resampled(out, c_step, g_step, flux_src, luminous_flux(out))
         if abs(best.flux_change) <= flux_tol:
             break
+    assert best is not None  # DEFAULT_GRIDS or the one grid asked for: never empty
     return best
 
 
@@ -192,8 +194,8 @@ def _c_rows(dist: Distribution) -> tuple[np.ndarray, np.ndarray]:
     return dist.h_deg, rows
 
 
-_MIRRORS = {
-    "rotational": None,
+_MIRRORS: dict[str, tuple[Callable[[float], float], ...]] = {
+    "rotational": (),
     "quadrant": (lambda c: 360.0 - c, lambda c: 180.0 - c, lambda c: 180.0 + c),
     "bilateral-c0": (lambda c: 360.0 - c,),
     "bilateral-c90": (lambda c: 180.0 - c,),
@@ -207,7 +209,7 @@ def _key(c) -> float:
 
 def _orbit_table(dist: Distribution):
     h, rows = _c_rows(dist)
-    table = {}
+    table: dict[float, np.ndarray] = {}
     for c, row in zip(h, rows):
         table.setdefault(_key(c), row)
     return table
@@ -321,14 +323,14 @@ def planes(dist: Distribution, symmetry: str, *, close_360: bool, tol: float = 1
             if not np.any(np.abs(targets - need) < 1e-6):
                 raise InputError(f"cannot store the data as {symmetry}: no plane at "
                                  f"C{need % 360:g}")
-    dev = symmetry_deviation(dist, symmetry) if symmetry != "none" else 0.0
-    if dev is None:
+    deviation = symmetry_deviation(dist, symmetry) if symmetry != "none" else 0.0
+    if deviation is None:
         raise InputError(f"cannot store the data as {symmetry}: the C angles are not "
                          "symmetric (the mirror planes are missing)")
     rows = []
     for c in targets:
         row = table[_key(c)]
-        if dev > tol:
+        if deviation > tol:
             if symmetry == "rotational":
                 # span-weighted mean over C
                 h, rs = _c_rows(dist)
@@ -345,4 +347,4 @@ def planes(dist: Distribution, symmetry: str, *, close_360: bool, tol: float = 1
     if symmetry == "none" and close_360:
         h_out = np.concatenate([h_out, [360.0]])
         values = np.concatenate([values, values[:1]], axis=0)
-    return Planes(symmetry, h_out, v, values, dev if dev > tol else 0.0)
+    return Planes(symmetry, h_out, v, values, deviation if deviation > tol else 0.0)

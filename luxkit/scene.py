@@ -68,13 +68,14 @@ import math
 try:
     import tomllib
 except ModuleNotFoundError:  # Python 3.10
-    import tomli as tomllib
+    import tomli as tomllib  # type: ignore[no-redef]
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
 
 from ._input import confined_path, read_input_bytes
+from .distribution import Distribution
 from .errors import EXCERPT_CHARS, InputError, LuxkitError, quote
 from .geometry import unit_vector
 from .illuminance import MODES, Luminaire, illuminance
@@ -315,7 +316,7 @@ class SceneResult:
 
 def tilt_files(dists) -> list[Path]:
     """The TILT files (LM-63 ``TILT=<file>``) the distributions were read with, each once."""
-    found = {}
+    found: dict[str, Path] = {}
     for d in dists:
         tilt = d.meta.tilt
         if tilt is not None and tilt.source != "INCLUDE":
@@ -625,7 +626,7 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
         if shadows:
             scene.occluders.append(mesh)
 
-    dists: dict[Path, object] = {}
+    dists: dict[Path, Distribution] = {}
     for k, lum in enumerate(_table_list(ctx, doc, "luminaire"), 1):
         where = _where("luminaire", k)
         _check_keys(ctx, where, lum, _LUM_KEYS, ("file", "position"))
@@ -708,6 +709,7 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
         if not np.any(axis):
             raise ctx.error(where, "expected 'axis' to be a non-zero vector")
         axis = unit_vector(axis, "axis")  # any finite size: 1e-320 is +z, not 0 lx
+        surf: Grid | MeshSurface
         try:
             if "grid" in s:
                 g = s["grid"]
@@ -758,7 +760,7 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
                 raise
             raise ctx.error(where, str(exc)) from None
         if mode == "semicylindrical":
-            nrm = np.atleast_2d(surf.normal if isinstance(surf, Grid) else surf.normals)
+            nrm = np.atleast_2d(surf.normals[:1] if isinstance(surf, Grid) else surf.normals)
             unit_axis = axis
             across = np.linalg.norm(nrm - np.multiply.outer(nrm @ unit_axis, unit_axis), axis=1)
             if np.any(across < 1e-9):

@@ -264,8 +264,10 @@ class Spectrum:
                 raise reader.error(f"expected a wavelength (nm) and a value, found {found}",
                                    index, column)
             first_data = False
-            wls.append(numbers[0])
-            vals.append(numbers[1])
+            wl_nm, value = numbers[0], numbers[1]
+            assert wl_nm is not None and value is not None
+            wls.append(wl_nm)
+            vals.append(value)
             if len(wls) > 1 and wls[-1] <= wls[-2]:
                 raise reader.error(f"wavelengths must increase, found {wls[-1]:g} after "
                                    f"{wls[-2]:g}", index, line.find(fields[0]) + 1)
@@ -297,6 +299,7 @@ class Spectrum:
         if self.temperature_k is not None:
             return k_max * _blackbody_ratio(self.temperature_k, bool(scotopic))
         wl, s = self.wavelengths_nm, self.values
+        assert wl is not None and s is not None  # a tabulated spectrum
         table_wl, _, _ = _lef(bool(scotopic))
         # S is linear between its samples; V is sampled at 1 nm: integrate S*V on the
         # union of both grids so neither is undersampled.

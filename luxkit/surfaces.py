@@ -22,7 +22,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterator
+from typing import Any, Iterator
 
 import numpy as np
 
@@ -223,7 +223,8 @@ class Grid:
 
     @property
     def normals(self) -> np.ndarray:
-        return np.broadcast_to(self.normal, (self.shape[0] * self.shape[1], 3))
+        # set by __post_init__ (the given normal, or u x v)
+        return np.broadcast_to(np.asarray(self.normal), (self.shape[0] * self.shape[1], 3))
 
     @property
     def area_m2(self) -> float:
@@ -283,7 +284,7 @@ class MeshSurface:
     name : str
     """
 
-    mesh: object
+    mesh: Any
     at: str = "faces"
     max_edge_m: float | None = None
     flip: bool = False

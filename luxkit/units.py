@@ -287,7 +287,7 @@ _LOOKUP, _SHOWN = _build_lookup()
 def _suggest(text: str, lookup: dict[str, str], shown: dict[str, str]) -> str:
     key = _normalise(text)
     close = difflib.get_close_matches(key, list(lookup), n=8, cutoff=0.6)
-    seen: list[str] = []
+    seen: list[tuple[str, str]] = []
     for k in close:
         sym = lookup[k]
         label = shown[k] if shown[k] == sym else f"{shown[k]} ({sym})"

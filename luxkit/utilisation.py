@@ -67,6 +67,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .distribution import Distribution
 from .errors import InputError
 from .photometry import output_ratios, zonal_lumens
 
@@ -134,14 +135,14 @@ CU_COLUMNS = ((0.8, 0.7), (0.8, 0.5), (0.8, 0.3), (0.8, 0.1),
 CU_FLOOR_CAVITY = 0.2
 
 
-def _zone_fractions(dist):
+def _zone_fractions(dist: Distribution):
     """(per-zone downward fractions (9,), Phi_d, Phi_u, basis)."""
     z = zonal_lumens(dist)
     zones = np.array([z[f"{a}-{a + 10}"] for a in range(0, 90, 10)])
     ratios = output_ratios(dist)
     if ratios.flux_lm <= 0:
         raise InputError(f"{dist.meta.source}: the distribution emits no light; no CU")
-    if ratios.dlor is not None:
+    if ratios.dlor is not None and ratios.lamp_flux_lm is not None:
         ref, basis = ratios.lamp_flux_lm * dist.operating_factor, "lamp"
     else:
         ref, basis = ratios.flux_lm, "luminaire"
@@ -247,7 +248,7 @@ class CUTable:
         }
 
 
-def cu_table(dist) -> CUTable:
+def cu_table(dist: Distribution) -> CUTable:
     """The IES zonal-cavity CU table of a luminaire (module docstring).
 
     Examples
@@ -309,7 +310,7 @@ class DirectRatios:
                 "stored": None if self.stored is None else self.stored.tolist()}
 
 
-def _downward_quadrature(dist):
+def _downward_quadrature(dist: Distribution):
     """(tan gamma, cos C, sin C, I dOmega) on the midpoint grid of the lower hemisphere."""
     g = np.arange(_DR_DGAMMA_DEG / 2, 90.0, _DR_DGAMMA_DEG)
     c = np.arange(_DR_DC_DEG / 2, 360.0, _DR_DC_DEG)
@@ -320,7 +321,7 @@ def _downward_quadrature(dist):
     return np.tan(np.radians(g))[None, :], np.cos(cr), np.sin(cr), intensity * d_omega
 
 
-def direct_ratios(dist) -> DirectRatios:
+def direct_ratios(dist: Distribution) -> DirectRatios:
     """Direct ratios for the EULUMDAT room indices, with the stored ones.
 
     Examples
@@ -336,8 +337,8 @@ def direct_ratios(dist) -> DirectRatios:
     """
     tan_g, cos_c, sin_c, flux = _downward_quadrature(dist)
     down = flux.sum()
-    stored = dist.meta.direct_ratios
-    stored = None if stored is None else np.array(stored, dtype=float)
+    declared = dist.meta.direct_ratios
+    stored = None if declared is None else np.array(declared, dtype=float)
     if not down > 0:   # nothing goes down: 0, as EULUMDAT files of uplights store
         return DirectRatios(np.array(ROOM_INDICES), np.zeros(len(ROOM_INDICES)), stored)
     out = []

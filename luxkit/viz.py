@@ -43,11 +43,12 @@ import io
 import os
 import sys
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, Callable, NamedTuple
 
 import numpy as np
 
 from ._io import atomic_output
+from .distribution import Distribution
 from .errors import InputError
 from .geometry import MAX_COORDINATE_M
 
@@ -113,7 +114,7 @@ class IsoluxGrid(NamedTuple):
 # units and labels
 # ---------------------------------------------------------------------------
 
-def intensity_unit_factor(dist, unit: str = "cd") -> float:
+def intensity_unit_factor(dist: Distribution, unit: str = "cd") -> float:
     """The factor that turns candela into ``unit`` (``"cd"`` or ``"cd/klm"``).
 
     For relative photometry cd/klm is cd x 1000 / lamp flux (both under the
@@ -154,7 +155,7 @@ def intensity_unit_factor(dist, unit: str = "cd") -> float:
     raise InputError(f"unit must be one of {', '.join(INTENSITY_UNITS)}; found {unit!r}")
 
 
-def _title(dist, what: str) -> str:
+def _title(dist: Distribution, what: str) -> str:
     meta = getattr(dist, "meta", None)
     name = ""
     if meta is not None:
@@ -217,7 +218,8 @@ def _nice_ticks(vmax: float, nbins: int = 5) -> np.ndarray:
 
     if not (np.isfinite(vmax) and vmax > 0):
         vmax = 1.0
-    ticks = MaxNLocator(nbins=nbins, steps=[1, 2, 2.5, 5, 10]).tick_values(0.0, vmax)
+    ticks = np.asarray(MaxNLocator(nbins=nbins, steps=[1, 2, 2.5, 5, 10]).tick_values(0.0, vmax),
+                       dtype=float)
     ticks = ticks[ticks >= 0]
     while ticks[-1] < vmax * (1 - 1e-9):
         ticks = np.append(ticks, ticks[-1] + (ticks[1] - ticks[0]))
@@ -236,7 +238,7 @@ def _tick_label(v: float) -> str:
 # polar and cartesian curves
 # ---------------------------------------------------------------------------
 
-def _plane_curve(dist, c: float, factor: float, step_deg: float):
+def _plane_curve(dist: Distribution, c: float, factor: float, step_deg: float):
     """Intensity along one plane pair as (signed gamma, value): + for C=c, - for C=c+180."""
     g = np.arange(0.0, 180.0 + step_deg / 2, step_deg)
     g[-1] = 180.0
@@ -266,7 +268,7 @@ def _ring_label_angle(curves, rmax: float) -> float:
     return best
 
 
-def polar_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050, 1200),
+def polar_curve(dist: Distribution, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050, 1200),
                 dpi: float = _DEFAULT_DPI, title: str | None = None, step_deg: float = 0.5):
     """Polar intensity curves of plane pairs, as on a datasheet.
 
@@ -358,7 +360,7 @@ def polar_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050
     return fig
 
 
-def cartesian_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1350, 900),
+def cartesian_curve(dist: Distribution, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1350, 900),
                     dpi: float = _DEFAULT_DPI, title: str | None = None,
                     step_deg: float = 0.5):
     """Cartesian intensity curves I(gamma) of plane pairs.
@@ -434,7 +436,7 @@ def _check_height(height_m) -> float:
     return h
 
 
-def _plane_lux(dist, x, y, h) -> np.ndarray:
+def _plane_lux(dist: Distribution, x, y, h) -> np.ndarray:
     """E on the horizontal plane at ``-h`` (below for h > 0), facing the luminaire."""
     d = np.stack(np.broadcast_arrays(x, y, np.full(np.shape(x), -h)), axis=-1)
     dist3 = np.sqrt(np.sum(d * d, axis=-1))
@@ -446,7 +448,7 @@ def _plane_words(h: float) -> str:
     return f"{abs(h):g} m {'below' if h > 0 else 'above'}"
 
 
-def _auto_extent(dist, h: float, floor_fraction: float) -> float:
+def _auto_extent(dist: Distribution, h: float, floor_fraction: float) -> float:
     """Half width (m) of the square that holds the light above ``floor_fraction`` of E_max."""
     reach = abs(h) * np.tan(np.radians(84.0))
     s = np.linspace(-reach, reach, 241)
@@ -462,7 +464,7 @@ def _auto_extent(dist, h: float, floor_fraction: float) -> float:
     return float(np.ceil(r / step) * step)
 
 
-def isolux_grid(dist, *, height_m: float, extent_m: float | None = None,
+def isolux_grid(dist: Distribution, *, height_m: float, extent_m: float | None = None,
                 n: int = 201) -> IsoluxGrid:
     """Direct illuminance on the horizontal plane ``height_m`` below an untilted luminaire.
 
@@ -528,19 +530,14 @@ def _isolux_levels(emax: float) -> np.ndarray:
         return np.array([1.0])
     lo = emax * 0.02
     k0 = int(np.floor(np.log10(lo)))
-    levels = []
-    for k in range(k0, k0 + 4):
-        for m in (1.0, 2.0, 5.0):
-            v = m * 10.0 ** k
-            if lo * 0.999 <= v < emax:
-                levels.append(v)
-    levels = np.array(levels)
+    candidates = [m * 10.0 ** k for k in range(k0, k0 + 4) for m in (1.0, 2.0, 5.0)]
+    levels = np.array([v for v in candidates if lo * 0.999 <= v < emax])
     while len(levels) > 9:
         levels = levels[1::2] if len(levels) % 2 == 0 else levels[::2]
     return levels
 
 
-def _outline(dist):
+def _outline(dist: Distribution):
     """(kind, length_m, width_m) of the luminaire seen from below, or None."""
     meta = getattr(dist, "meta", None)
     if meta is None:
@@ -560,7 +557,7 @@ def _outline(dist):
     return ("circle" if round_ else "rect"), length, width
 
 
-def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
+def isolux_diagram(dist: Distribution, *, height_m: float, extent_m: float | None = None,
                    levels_lx=None, size_px=(1200, 1050), dpi: float = _DEFAULT_DPI,
                    title: str | None = None, n: int = 241):
     """Isolux diagram: labelled lux contours on the plane ``height_m`` below the luminaire.
@@ -639,7 +636,7 @@ def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
     outline = _outline(dist)
     if outline is not None:
         kind, length, width = outline
-        style = dict(fill=False, edgecolor="#1f4e9c", linewidth=1.4, zorder=5)
+        style: dict[str, Any] = dict(fill=False, edgecolor="#1f4e9c", linewidth=1.4, zorder=5)
         if kind == "rect":
             ax.add_patch(Rectangle((-length / 2, -width / 2), length, width, **style))
         else:
@@ -772,7 +769,7 @@ def _scalar_bar_args(title: str, **extra) -> dict:
     return args
 
 
-def photometric_solid(dist, *, unit: str = "cd", size_px=(1200, 1000),
+def photometric_solid(dist: Distribution, *, unit: str = "cd", size_px=(1200, 1000),
                       off_screen: bool | None = True, step_deg: float = 2.5,
                       title: str | None = None, cmap: str = "plasma",
                       view=(0.5, -2.5, 1.2)):
@@ -858,11 +855,10 @@ def photometric_solid(dist, *, unit: str = "cd", size_px=(1200, 1000),
         plotter.add_point_labels(np.array([d * length * 1.08]), [text], font_size=18,
                                  text_color=colour, shape=None, show_points=False,
                                  always_visible=True, bold=True)
-    tips = np.array(tips)
     plotter.add_text(title if title is not None else _title(dist, "Photometric solid"),
                      position="upper_left", font_size=12, color="black")
     # camera: from -y, a little from +x and above, so C0 is right and nadir down
-    pts = np.concatenate([np.column_stack([x.ravel(), y.ravel(), z.ravel()]), tips])
+    pts = np.concatenate([np.column_stack([x.ravel(), y.ravel(), z.ravel()]), np.array(tips)])
     _fit_camera(plotter, pts, view=view, up=(0.0, 0.0, 1.0),
                 window=(0.04, 0.16, 0.96, 0.9))
     _attach(plotter, {"kind": "solid", "unit": unit, "max_value": vmax, "cmap": cmap,
@@ -1032,7 +1028,7 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
 # ---------------------------------------------------------------------------
 
 #: The kinds :func:`plot` draws, mapped to their functions.
-PLOT_KINDS = {
+PLOT_KINDS: dict[str, Callable[..., Any]] = {
     "polar": polar_curve,
     "cartesian": cartesian_curve,
     "solid": photometric_solid,
@@ -1040,7 +1036,7 @@ PLOT_KINDS = {
 }
 
 
-def plot(dist, kind: str = "polar", **options):
+def plot(dist: Distribution, kind: str = "polar", **options):
     """Draw one picture of ``dist``: ``kind`` is one of :data:`PLOT_KINDS`.
 
     The options go to the picture's function (e.g. ``height_m`` for isolux).

@@ -217,7 +217,7 @@ def grid_cache(dist: Distribution) -> dict:
     return cache
 
 
-def v_weights(dist, los, his, measure: str) -> np.ndarray:
+def v_weights(dist: Distribution, los, his, measure: str) -> np.ndarray:
     """``linear_weights`` over ``dist.v_deg``, cached on the instance.
 
     The zone sets every type C summary needs are integrated in one call (each
@@ -227,7 +227,8 @@ def v_weights(dist, los, his, measure: str) -> np.ndarray:
     cache = grid_cache(dist)
     w = cache.get(key)
     if w is None:
-        sets = [(tuple(los), tuple(his))]
+        sets: tuple[tuple[tuple[float, ...], tuple[float, ...]], ...] = (
+            (tuple(los), tuple(his)),)
         if measure == "sin" and sets[0] in _V_SETS_C:
             sets = _V_SETS_C
         allw = linear_weights(dist.v_deg, [x for lo, _ in sets for x in lo],
@@ -242,7 +243,7 @@ def v_weights(dist, los, his, measure: str) -> np.ndarray:
     return w
 
 
-def h_weights(dist, ranges_deg) -> np.ndarray:
+def h_weights(dist: Distribution, ranges_deg) -> np.ndarray:
     """Horizontal weights (n_h, k) for ranges of the horizontal angle (wrapped, radians).
 
     Cached on the instance (read-only array); the range sets of a type C
@@ -260,7 +261,7 @@ def h_weights(dist, ranges_deg) -> np.ndarray:
     return w
 
 
-def _h_weights_uncached(dist, range_sets) -> list[np.ndarray]:
+def _h_weights_uncached(dist: Distribution, range_sets) -> list[np.ndarray]:
     h = dist.h_deg
     if len(h) == 1 or h[-1] == h[0]:
         # a single plane stands for every horizontal angle
@@ -286,29 +287,29 @@ def _h_weights_uncached(dist, range_sets) -> list[np.ndarray]:
     out, col = [], 0
     for ranges_deg, owner in zip(range_sets, owners):
         w = np.zeros((len(h), len(ranges_deg)))
-        if owner:
+        if owner and parts is not None:
             np.add.at(w.T, np.asarray(owner), parts[:, col:col + len(owner)].T)
         col += len(owner)
         out.append(w)
     return out
 
 
-def _v_measure(dist) -> str:
+def _v_measure(dist: Distribution) -> str:
     return "sin" if dist.photometric_type == "C" else "cos"
 
 
-def _full_range(dist) -> tuple[float, float]:
+def _full_range(dist: Distribution) -> tuple[float, float]:
     return (0.0, 360.0) if dist.photometric_type == "C" else (-180.0, 180.0)
 
 
-def exact_total(dist) -> float:
+def exact_total(dist: Distribution) -> float:
     v_lo, v_hi = (0.0, 180.0) if dist.photometric_type == "C" else (-90.0, 90.0)
     wv = v_weights(dist, (v_lo,), (v_hi,), _v_measure(dist))[:, 0]
     wh = h_weights(dist, [_full_range(dist)])[:, 0]
     return float(wh @ dist.intensity_cd @ wv)
 
 
-def exact_down_up(dist) -> tuple[float, float]:
+def exact_down_up(dist: Distribution) -> tuple[float, float]:
     """Flux below and above the horizontal (gamma < 90, > 90), exact for every type."""
     cd = dist.intensity_cd
     t = dist.photometric_type
@@ -333,7 +334,7 @@ def exact_down_up(dist) -> tuple[float, float]:
 # flux in C sectors x gamma zones
 # ---------------------------------------------------------------------------
 
-def sector_zone_flux(dist, c_ranges_deg, edges_deg) -> np.ndarray:
+def sector_zone_flux(dist: Distribution, c_ranges_deg, edges_deg) -> np.ndarray:
     """Flux (n_sectors, n_zones) in lm: C sectors (wrapped, degrees) x gamma zones.
 
     Exact for type C; a quadrature in the luminaire frame for types A/B,
@@ -356,7 +357,7 @@ _GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(10)
 _C_STEP_DEG = 0.5
 
 
-def _sector_zone_flux_quadrature(dist, c_ranges_deg, edges) -> np.ndarray:
+def _sector_zone_flux_quadrature(dist: Distribution, c_ranges_deg, edges) -> np.ndarray:
     # gamma: 10 Gauss-Legendre nodes per 10 degrees of each zone
     g_nodes, g_w, g_zone = [], [], []
     for k in range(len(edges) - 1):
@@ -390,7 +391,7 @@ def _sector_zone_flux_quadrature(dist, c_ranges_deg, edges) -> np.ndarray:
     return out
 
 
-def zone_table(dist):
+def zone_table(dist: Distribution) -> np.ndarray:
     """Flux per gamma zone (all metric edges) in the forward and back half spaces."""
     return sector_zone_flux(dist, [(-90.0, 90.0), (90.0, 270.0)], ALL_EDGES_DEG)
 

@@ -16,6 +16,7 @@ from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
+import numpy.typing as npt
 
 from .. import _jit
 from .._checks import check_angles
@@ -77,7 +78,7 @@ class PlaneProfiles(NamedTuple):
     centre_cd: float
 
 
-def plane_profiles(dist: Distribution, planes_deg: object = None) -> PlaneProfiles:
+def plane_profiles(dist: Distribution, planes_deg: npt.ArrayLike | None = None) -> PlaneProfiles:
     """The profiles :func:`beam_angles` searches (default planes or ``planes_deg``, type C)."""
     if dist.photometric_type == "C":
         planes = None if planes_deg is None else np.mod(check_angles(planes_deg, "planes_deg"),
@@ -148,7 +149,8 @@ def _plane_names(planes: tuple[float, ...]) -> tuple[str, ...]:
     return tuple(f"C{p:g}-C{p + 180:g}" for p in planes)
 
 
-def beam_angles(dist, *, definition: str = "IES", planes_deg=None) -> BeamAngles:
+def beam_angles(dist: Distribution, *, definition: str = "IES",
+                planes_deg: npt.ArrayLike | None = None) -> BeamAngles:
     """Beam (50 %) and field (10 %) angles per plane, as full angles in degrees.
 
     Parameters

@@ -74,10 +74,10 @@ def flux_code_from_table(table: np.ndarray, ratios: OutputRatios) -> CIEFluxCode
     n123 = [100.0 * c / down if down > 0 else 0.0 for c in cones]
     n4 = 100.0 * ratios.down_lm / total if total > 0 else 0.0
     n5 = 100.0 * ratios.lor if ratios.lor is not None else 100.0
-    return CIEFluxCode(*n123, n4, n5)
+    return CIEFluxCode(n123[0], n123[1], n123[2], n4, n5)
 
 
-def cie_flux_code(dist) -> CIEFluxCode:
+def cie_flux_code(dist: Distribution) -> CIEFluxCode:
     """CIE flux code N1..N5 (CIE 52:1982), on the exact cone angles.
 
     Examples
@@ -167,7 +167,7 @@ def _bug_from_zones(zones: dict, quadrilateral: bool) -> BugRating:
     return BugRating(ratings["B"], ratings["U"], ratings["G"], dict(zones), limiting)
 
 
-def _is_quadrilateral(dist, quadrilateral) -> bool:
+def _is_quadrilateral(dist: Distribution, quadrilateral) -> bool:
     if quadrilateral is None:
         return dist.photometric_type == "C" and dist.symmetry in ("rotational", "quadrant")
     return bool(quadrilateral)
@@ -179,7 +179,7 @@ def bug_from_table(dist: Distribution, table: np.ndarray, *,
     return _bug_from_zones(_bug_zones(table), _is_quadrilateral(dist, quadrilateral))
 
 
-def bug_rating(dist, *, forward_c_deg: float = 0.0, quadrilateral: bool | None = None
+def bug_rating(dist: Distribution, *, forward_c_deg: float = 0.0, quadrilateral: bool | None = None
                ) -> BugRating:
     """IES TM-15-11 Backlight-Uplight-Glare rating (2011 Addendum A tables).
 
@@ -229,7 +229,7 @@ CUTOFF_LIMITS_CD_PER_KLM = {
 }
 
 
-def _max_at_or_above(dist, gammas_deg) -> list[float]:
+def _max_at_or_above(dist: Distribution, gammas_deg) -> list[float]:
     """The model's maximum over gamma >= each of ``gammas_deg`` (all C)."""
     if dist.photometric_type == "C":
         # bilinear cells: the maximum over a gamma range is at a grid plane, at a
@@ -254,7 +254,7 @@ def _max_at_or_above(dist, gammas_deg) -> list[float]:
     return out
 
 
-def cutoff_class(dist, *, flux_lm: float | None = None) -> str:
+def cutoff_class(dist: Distribution, *, flux_lm: float | None = None) -> str:
     """IES cutoff class: ``"full cutoff"``, ``"cutoff"``, ``"semi-cutoff"`` or ``"non-cutoff"``.
 
     The limits are the maximum cd per 1000 **lamp** lumens at or above 90 and

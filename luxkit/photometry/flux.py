@@ -59,7 +59,7 @@ def _zone_mean_intensity(dist: Distribution, gamma_deg: np.ndarray) -> np.ndarra
     return dist.intensity(c[:, None], gamma_deg[None, :]).mean(axis=0)
 
 
-def _flux_zonal(dist) -> float:
+def _flux_zonal(dist: Distribution) -> float:
     edges = np.radians(np.asarray(ZONE_EDGES_DEG))
     omega = TWO_PI * (np.cos(edges[:-1]) - np.cos(edges[1:]))
     mid = np.asarray(ZONE_EDGES_DEG[:-1]) + 5.0
@@ -74,7 +74,7 @@ FLUX_METHODS = {
 
 
 
-def luminous_flux(dist, *, method: str = "exact") -> float:
+def luminous_flux(dist: Distribution, *, method: str = "exact") -> float:
     """Total luminous flux in lumens.
 
     Parameters
@@ -108,7 +108,7 @@ def luminous_flux(dist, *, method: str = "exact") -> float:
     return fn(dist)
 
 
-def zonal_lumens(dist) -> dict[str, float]:
+def zonal_lumens(dist: Distribution) -> dict[str, float]:
     """Flux in lumens per 10-degree gamma zone and over the usual cumulative ranges.
 
     Gamma is measured from nadir in the luminaire frame, whatever the file's
@@ -174,7 +174,7 @@ class OutputRatios:
     lamp_flux_lm: float | None
 
 
-def output_ratios(dist) -> OutputRatios:
+def output_ratios(dist: Distribution) -> OutputRatios:
     """LOR, DLOR, ULOR and DFF (CIE 121:1996; DLOR after CIE S 017 ILV 17-29-053), exact for every photometric type.
 
     Examples
@@ -193,7 +193,7 @@ def output_ratios(dist) -> OutputRatios:
     return ratios_from_flux(dist, down, up)
 
 
-def operating_lamp_flux_lm(dist) -> float | None:
+def operating_lamp_flux_lm(dist: Distribution) -> float | None:
     """The lamps' flux in lm under the operating factors (rated flux x BF [x BLPF]), or None.
 
     The ballast factor (and the 1986/1991 ballast-lamp factor) scale the lamps'
@@ -207,11 +207,13 @@ def operating_lamp_flux_lm(dist) -> float | None:
     return float(lamp) * float(dist.operating_factor)
 
 
-def ratios_from_flux(dist, down: float, up: float) -> OutputRatios:
+def ratios_from_flux(dist: Distribution, down: float, up: float) -> OutputRatios:
+    """The output ratios from the downward and upward flux (lm) of ``dist``."""
     total = down + up
     lamp = operating_lamp_flux_lm(dist)
+    rated = dist.lamp_flux_lm
     dff = down / total if total > 0 else None
-    if lamp is None or not lamp > 0:
+    if lamp is None or not lamp > 0 or rated is None:
         return OutputRatios(None, None, None, dff, total, down, up, None)
     with np.errstate(over="ignore", invalid="ignore"):
         lor = total / lamp
@@ -219,11 +221,11 @@ def ratios_from_flux(dist, down: float, up: float) -> OutputRatios:
         raise InputError(f"expected a lamp flux that gives a finite light output ratio, found "
                          f"{total:g} lm over {lamp:g} lm (rated lamp flux x ballast factor)")
     return OutputRatios(lor, down / lamp, up / lamp, dff, total, down, up,
-                        float(dist.lamp_flux_lm))
+                        float(rated))
 
 
 
-def input_watts(dist) -> float | None:
+def input_watts(dist: Distribution) -> float | None:
     """Input power of the luminaire in W as its file declares it, None if unknown.
 
     IES: line 11's input watts (``meta.input_watts``); EULUMDAT: the first lamp
@@ -247,7 +249,7 @@ def input_watts(dist) -> float | None:
     return w if (w > 0 and np.isfinite(w)) else None
 
 
-def efficacy_lm_per_w(dist, *, flux_lm: float | None = None) -> float | None:
+def efficacy_lm_per_w(dist: Distribution, *, flux_lm: float | None = None) -> float | None:
     """Luminaire efficacy in lm/W: integrated flux over input watts (IES LM-79-19).
 
     The watts are the IES line-11 input watts, or EULUMDAT lamp set 1's

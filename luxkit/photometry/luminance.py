@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from .. import geometry
 from .._checks import check_angles
@@ -29,7 +30,8 @@ def _ellipse_width(a, b, u, w):
     return 2.0 * np.sqrt((a * w) ** 2 + (b * u) ** 2)
 
 
-def projected_area_m2(dist, c_deg, gamma_deg) -> np.ndarray:
+def projected_area_m2(dist: Distribution, c_deg: npt.ArrayLike, gamma_deg: npt.ArrayLike
+                      ) -> np.ndarray:
     """Projected luminous area in m^2 seen from (C, gamma), broadcast.
 
     IES shapes follow Radiance's box/cylinder projections (``boxprojection``,
@@ -121,7 +123,7 @@ class LuminanceTable:
                 for c, row in zip(self.c_deg.tolist(), self.luminance_cd_m2)}
 
 
-def _luminous_area(dist, c, g):
+def _luminous_area(dist: Distribution, c, g):
     """``(area > 0, area or 1 where 0)`` of :func:`projected_area_m2` on C x gamma.
 
     Cached on the instance, keyed by the opening as it is now (the metadata
@@ -145,9 +147,12 @@ def _luminous_area(dist, c, g):
     return got
 
 
-def luminance_table(dist, *, c_deg=(0.0, 90.0, 180.0, 270.0),
-                    gamma_deg=(45.0, 50.0, 55.0, 60.0, 65.0, 70.0, 75.0, 80.0, 85.0)
-                    ) -> LuminanceTable:
+_TABLE_C_DEG = (0.0, 90.0, 180.0, 270.0)
+_TABLE_GAMMA_DEG = (45.0, 50.0, 55.0, 60.0, 65.0, 70.0, 75.0, 80.0, 85.0)
+
+
+def luminance_table(dist: Distribution, *, c_deg: npt.ArrayLike = _TABLE_C_DEG,
+                    gamma_deg: npt.ArrayLike = _TABLE_GAMMA_DEG) -> LuminanceTable:
     """Luminance L = I / A_p in cd/m^2 from the luminous area (:func:`projected_area_m2`).
 
     Raises
