@@ -14,6 +14,7 @@ from typing import Annotated
 
 import typer
 
+import luxkit
 from luxkit import LuxkitError, ParseError
 from luxkit.jsonable import json_ready
 
@@ -77,8 +78,6 @@ def stderr_is_tty() -> bool:
 
 def _print_version(value: bool) -> None:
     if value:
-        import luxkit
-
         typer.echo(f"luxkit {luxkit.__version__}")
         raise typer.Exit()
 

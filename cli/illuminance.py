@@ -29,10 +29,14 @@ from typing import Annotated, Optional
 import numpy as np
 import typer
 
+import luxkit
 from cli._app import AllowOutside, command, print_json
 from luxkit._input import read_input_bytes
 from luxkit._io import check_outputs
 from luxkit.errors import InputError, quote
+from luxkit.illuminance import Luminaire, illuminance
+from luxkit.scene import ResourceLimits, load_scene, power_density, tilt_files
+from luxkit.surfaces import write_points_csv, write_surfaces
 from luxkit.units import FOOT_M, UNITS
 
 #: lux per foot-candle and square metres per square foot, from luxkit's unit table
@@ -157,9 +161,6 @@ def illuminance_command(
     if luminaire is not None or points is not None or position is not None:
         raise InputError("give a scene file or the quick form (--luminaire, --position, "
                          "--points), not both")
-    from luxkit.scene import ResourceLimits, load_scene, power_density
-    from luxkit.surfaces import write_points_csv, write_surfaces
-
     sc = load_scene(scene, allow_paths=allow_outside or None,
                     limits=ResourceLimits.from_strings(limit))
     # no output may be the scene, a mesh, a luminaire or TILT file, or the other output;
@@ -241,10 +242,6 @@ def _print_tables(rows, imperial, sc, scene, schedule, total_w) -> None:
 
 def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out, factor,
            unit, *, allow_paths=None) -> None:
-    import luxkit
-    from luxkit.illuminance import Luminaire, illuminance
-    from luxkit.scene import tilt_files
-
     if luminaire is None or position is None or points is None:
         raise InputError("give a scene file, or --luminaire FILE --position X,Y,Z "
                          "--points FILE.csv")
@@ -262,8 +259,6 @@ def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out
     with _Progress(len(pts), enabled=True) as bar:
         lux = illuminance(pts, nrm, [lum], progress=bar) * factor
     if csv_out is not None:
-        from luxkit.surfaces import write_points_csv
-
         write_points_csv(csv_out, [("", pts, nrm, lux)],
                          value_name="lux" if unit == "lx" else unit, surface_column=False)
     if json:

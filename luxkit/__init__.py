@@ -8,6 +8,7 @@ Public API (see README.md for a tour):
   :class:`InputError`
 """
 
+from ._version import __version__
 from .errors import InputError, LuxkitError, LuxkitWarning, ParseError, ParseWarning, UnitError
 from .distribution import Distribution, LampSet, LuminousOpening, Metadata, Tilt
 from .formats import detect_format, parse, read
@@ -25,7 +26,6 @@ from .illuminance import Luminaire, Occluder, illuminance
 from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
 from .scene import Scene, load_scene
 
-__version__ = "0.1.0"
 
 __all__ = [
     "read",

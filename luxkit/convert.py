@@ -39,7 +39,13 @@ import numpy as np
 from .distribution import Distribution
 from ._io import (check_target, is_temp_name, output_conflicts, remove_stale_temps,
                   same_file, write_atomic)
-from .errors import InputError, LuxkitError, LuxkitWarning
+from .errors import InputError, LuxkitError, LuxkitWarning, ParseError
+from .formats import decode, parse, read
+from .formats.eulumdat_writer import ldt_bytes
+from .formats.gldf import format_gldf
+from .formats.ies_writer import ies_bytes
+from .formats.tm33_writer import encode_tm33, format_tm33
+from .photometry import luminous_flux
 
 __all__ = ["write", "convert", "convert_many", "expand_inputs", "ConversionReport",
            "BatchResult", "FORMATS"]
@@ -152,35 +158,21 @@ def format_text(dist: Distribution, fmt: str, report: ConversionReport, *, versi
                 file_name: str | None = None) -> bytes:
     """The encoded bytes of ``dist`` in format ``fmt`` (losses go to ``report``)."""
     if fmt == "ies":
-        from .formats.ies_writer import encode_ies, format_ies, ies_version
-
-        v = ies_version(dist, version)
-        report.version = "LM-63-" + v
-        text = format_ies(dist, version=v, symmetry=symmetry, symmetry_tol=symmetry_tol,
-                          report=report)
-        return encode_ies(text, report)
+        return ies_bytes(dist, report, version=version, symmetry=symmetry,
+                         symmetry_tol=symmetry_tol)
     if fmt == "tm33":
-        from .formats.tm33_writer import encode_tm33, format_tm33
-
         report.version = "TM-33-23"
         return encode_tm33(format_tm33(dist, symmetry=symmetry, symmetry_tol=symmetry_tol,
                                        report=report))
     if fmt == "gldf":
-        from .formats.gldf import format_gldf
-
         data = format_gldf(dist, report=report, name=file_name or "photometry")
         report.version = "GLDF 1.0.0-rc.3"  # after: the embedded file's writer set its own
         return data
-    from .formats.eulumdat_writer import encode_ldt, format_ldt
-
     if version is not None:
         raise InputError(f"version applies to IES output only, found version={version!r} "
                          "for EULUMDAT")
-    report.version = "EULUMDAT"
-    text = format_ldt(dist, symmetry=symmetry, symmetry_tol=symmetry_tol,
-                      c_step_deg=c_step_deg, gamma_step_deg=gamma_step_deg,
-                      file_name=file_name, report=report)
-    return encode_ldt(text, report)
+    return ldt_bytes(dist, report, symmetry=symmetry, symmetry_tol=symmetry_tol,
+                     c_step_deg=c_step_deg, gamma_step_deg=gamma_step_deg, file_name=file_name)
 
 
 def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = None,
@@ -263,10 +255,6 @@ def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = N
 
 def _verify(dist: Distribution, data: bytes, fmt: str, report: ConversionReport) -> None:
     """Read the written bytes back and compare flux and intensities."""
-    from .formats import parse
-    from .formats._tokens import decode
-    from .photometry import luminous_flux
-
     if fmt == "gldf":  # read the embedded file back (luxkit's own container layout)
         with zipfile.ZipFile(io.BytesIO(data)) as z:
             member = next(n for n in z.namelist() if n.startswith("ldc/"))
@@ -312,8 +300,6 @@ def convert(source: str | os.PathLike, target: str | os.PathLike, *,
     >>> r.format, round(r.flux_change, 12)
     ('ldt', 0.0)
     """
-    from .formats import read
-
     src = Path(source)
     dist = read(src, strict=strict, allow_paths=allow_paths)
     report = write(dist, target, source=src, **options)
@@ -522,8 +508,6 @@ def _refusals(files: list[Path], targets: list[Path]) -> dict[int, str]:
 
 
 def _one_line(exc: BaseException) -> str:
-    from .errors import ParseError
-
     if isinstance(exc, ParseError):
         return exc.one_line()
     if isinstance(exc, OSError):

@@ -24,6 +24,7 @@ from typing import Callable
 import numpy as np
 
 from .distribution import Distribution
+from .geometry import direction_from_angles
 from .photometry import luminous_flux
 from .errors import InputError
 
@@ -86,7 +87,6 @@ def _dark_above_horizon(base: Distribution, c: np.ndarray, g: np.ndarray) -> boo
     if base.photometric_type == "C":
         return bool(np.all(base.grid[:, base.v_deg > 90.0] == 0))
     hh, vv = np.meshgrid(base.h_deg, base.v_deg, indexing="ij")
-    from .geometry import direction_from_angles
     dirs = direction_from_angles(base.photometric_type, hh, vv)
     above = dirs[..., 2] > 1e-9
     return bool(np.all(base.grid[above] == 0))

@@ -70,6 +70,7 @@ try:
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib  # type: ignore[no-redef]
 from dataclasses import dataclass, field, fields
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -77,9 +78,10 @@ import numpy as np
 from ._input import confined_path, read_input_bytes
 from .distribution import Distribution
 from .errors import EXCERPT_CHARS, InputError, LuxkitError, quote
+from .formats import read
 from .geometry import unit_vector
-from .illuminance import MODES, Luminaire, illuminance
-from .photometry import input_watts
+from .illuminance import MODES, Luminaire, Occluder, illuminance
+from .photometry import input_watts, luminous_flux
 from .surfaces import (Grid, MeshSurface, SurfaceStats, csv_bytes, mesh_output_bytes,
                        subdivided_face_count, surface_stats)
 
@@ -196,8 +198,6 @@ def _luminaire_flux_lm(lum: Luminaire) -> float:
     """Initial luminaire flux (lm): the override if given, else the file's integrated flux."""
     if lum.flux_lm is not None:
         return float(lum.flux_lm)
-    from .photometry import luminous_flux
-
     return float(luminous_flux(lum.dist))
 
 
@@ -419,8 +419,6 @@ class Scene:
         the whole scene. The scene is first checked against ``limits`` (default:
         those it was loaded with; see :class:`ResourceLimits`).
         """
-        from .illuminance import Occluder
-
         self.check_resources(limits=limits)
 
         occ = Occluder(self.occluders) if (shadows and self.occluders) else None
@@ -591,10 +589,6 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
     mf = _maintenance_factor(ctx, "", doc.get("maintenance_factor", 1.0))
     check_files = reader is None
     if reader is None:
-        from functools import partial
-
-        from .formats import read
-
         reader = partial(read, allow_paths=allow_paths)
     scene = Scene(maintenance_factor=mf, source=source, limits=limits)
 

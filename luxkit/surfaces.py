@@ -27,6 +27,7 @@ from typing import Any, Iterator
 import numpy as np
 
 from .geometry import as_point3, unit_vector
+from ._io import atomic_output
 from .errors import InputError
 
 __all__ = ["Grid", "MeshSurface", "SurfaceStats", "surface_stats", "en12464_spacing",
@@ -449,8 +450,6 @@ def mesh_output_bytes(n_vertices: int, n_faces: int) -> int:
 def _write_stream(path, pieces) -> Path:
     """Write an iterable of text pieces to ``path`` atomically, fsync'ed, one piece at a time."""
     import os
-
-    from ._io import atomic_output
 
     with atomic_output(path) as tmp:
         with open(tmp, "w", encoding="utf-8", newline="") as fh:

@@ -51,6 +51,10 @@ from ._io import atomic_output
 from .distribution import Distribution
 from .errors import InputError
 from .geometry import MAX_COORDINATE_M
+from .illuminance import Occluder, illuminance
+from .photometry import luminous_flux, operating_lamp_flux_lm
+from .scene import Scene, load_scene
+from .surfaces import MeshSurface
 
 __all__ = [
     "PLOT_KINDS",
@@ -142,8 +146,6 @@ def intensity_unit_factor(dist: Distribution, unit: str = "cd") -> float:
     if unit == "cd":
         return 1.0
     if unit == "cd/klm":
-        from .photometry import luminous_flux, operating_lamp_flux_lm
-
         # the lamps under the same operating factors as the candela (ballast factor)
         flux = operating_lamp_flux_lm(dist)
         if flux is None or not flux > 0:
@@ -871,8 +873,6 @@ def photometric_solid(dist: Distribution, *, unit: str = "cd", size_px=(1200, 10
 # ---------------------------------------------------------------------------
 
 def _load_scene(scene):
-    from .scene import Scene, load_scene
-
     if isinstance(scene, Scene):
         return scene
     if isinstance(scene, (str, os.PathLike)):
@@ -883,8 +883,6 @@ def _load_scene(scene):
 
 def _scene_faces(scene, max_edge_m):
     """(name, MeshSurface) per scene mesh, subdivided for a smooth false colour."""
-    from .surfaces import MeshSurface
-
     meshes = list(scene.meshes.items())
     if not meshes:
         raise InputError(f"{scene.source}: the scene has no meshes to render")
@@ -942,8 +940,6 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
     >>> p = scene_render("data/scenes/office.toml")  # doctest: +SKIP
     >>> save(p, "office.png")                        # doctest: +SKIP
     """
-    from .illuminance import Occluder, illuminance
-
     sc = _load_scene(scene)
     if not sc.luminaires:
         raise InputError(f"{sc.source}: the scene has no luminaires")

@@ -7,6 +7,10 @@ from pathlib import Path
 
 from ..errors import InputError, quote
 from ._tokens import TextReader, decode, parse_number, read_bytes
+from .eulumdat import parse_ldt
+from .gldf import read_gldf
+from .ies import parse_ies
+from .tm33 import is_tm33, parse_tm33
 
 __all__ = ["read", "parse", "detect_format", "FORMAT_NAMES", "decode", "read_bytes",
            "TextReader", "parse_number"]
@@ -34,8 +38,6 @@ def _looks_like_ldt(text: str) -> bool:
 
 def _content_format(head: bytes | str) -> str | None:
     """The format the first bytes show, ``"binary"``/``"xml"`` for other data, or None."""
-    from .tm33 import is_tm33
-
     if is_tm33(head):
         return "tm33"
     if isinstance(head, bytes):
@@ -117,17 +119,11 @@ def parse(text: str, *, format: str | None = None, source: str = "<string>",
     """
     fmt = format or detect_format(text, source)
     if fmt == "ies":
-        from .ies import parse_ies
-
         return parse_ies(text, source=source, strict=strict, base_dir=base_dir,
                          encoding=encoding, allow_paths=allow_paths)
     if fmt == "ldt":
-        from .eulumdat import parse_ldt
-
         return parse_ldt(text, source=source, strict=strict, encoding=encoding)
     if fmt == "tm33":
-        from .tm33 import parse_tm33
-
         return parse_tm33(text, source=source, strict=strict)
     raise InputError(f"format must be 'ies', 'ldt' or 'tm33' for text, found {fmt!r}")
 
@@ -156,12 +152,8 @@ def read(path: str | Path, *, format: str | None = None, strict: bool = True,
     if fmt not in FORMAT_NAMES:
         raise InputError(f"format must be one of {', '.join(FORMAT_NAMES)}, found {format!r}")
     if fmt == "gldf":
-        from .gldf import read_gldf
-
         return read_gldf(p, variant=variant, strict=strict)
     if fmt == "tm33":
-        from .tm33 import parse_tm33
-
         return parse_tm33(data, source=str(p), strict=strict, emitter=emitter)
     text, encoding = decode(data)
     return parse(text, format=fmt, source=str(p), strict=strict, base_dir=p.parent,

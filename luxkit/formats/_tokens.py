@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .._input import read_input_bytes
 from ..errors import ParseError, ParseWarning, quote
 
 _LINE_SPLIT = re.compile(r"\r\n|\r|\n")
@@ -325,6 +326,4 @@ class _NumberStream:
 def read_bytes(path: str | Path, *, what: str = "a photometric file") -> bytes:
     """The bytes of the regular file ``path``, size-capped (:func:`luxkit._input.read_input_bytes`);
     a missing, irregular or too large file is an InputError, not an OSError."""
-    from .._input import read_input_bytes
-
     return read_input_bytes(path, what=what)

@@ -26,7 +26,9 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from xml.parsers import expat
 
+from .._input import read_input_bytes
 from ..errors import ParseError, ParseWarning
+from ._tokens import decode
 
 __all__ = ["XmlDocument", "parse_xml", "read_capped", "MAX_DEPTH", "local_name"]
 
@@ -40,36 +42,15 @@ def read_capped(path: str | Path, *, what: str = "an XML file",
                 max_bytes: int | None = None) -> bytes:
     """The bytes of ``path``, refusing a file over ``max_bytes`` (default 64 MB).
 
-    The single place XML inputs are read; it mirrors
-    ``luxkit._input.read_input_bytes`` so that function can replace it.
+    The single place XML inputs are read: :func:`luxkit._input.read_input_bytes`
+    with the XML defaults.
 
     >>> read_capped("/nonexistent.xml")
     Traceback (most recent call last):
     ...
     luxkit.errors.InputError: /nonexistent.xml: no such file
     """
-    try:
-        from .._input import read_input_bytes  # the shared capped reader, where present
-    except ImportError:
-        read_input_bytes = None
-    if read_input_bytes is not None:
-        return read_input_bytes(path, what=what, max_bytes=max_bytes)
-    from ..errors import InputError
-
-    p = Path(path)
-    cap = MAX_XML_BYTES if max_bytes is None else int(max_bytes)
-    try:
-        with open(p, "rb") as fh:
-            data = fh.read(cap + 1)
-    except FileNotFoundError:
-        raise InputError(f"{p}: no such file") from None
-    except IsADirectoryError:
-        raise InputError(f"{p}: is a directory, expected {what}") from None
-    except OSError as exc:
-        raise InputError(f"{p}: cannot read ({exc.strerror or exc})") from None
-    if len(data) > cap:
-        raise InputError(f"{p}: expected {what} of at most {cap} bytes, found more")
-    return data
+    return read_input_bytes(path, what=what, max_bytes=max_bytes)
 
 
 def local_name(tag: str) -> str:
@@ -137,8 +118,6 @@ def _text_lines(data: bytes | str) -> list[str]:
     if isinstance(data, str):
         text = data
     else:
-        from ._tokens import decode
-
         text = decode(data[:4 * 2 ** 20] if len(data) > 4 * 2 ** 20 else data)[0]
     return text.splitlines()
 

@@ -36,7 +36,7 @@ from ..errors import InputError
 from .ies_writer import (LDT_KEYWORDS, WarningReport, clean_number, encode_cp1252,
                          format_number)
 
-__all__ = ["format_ldt", "encode_ldt", "SYMMETRY_ISYM"]
+__all__ = ["format_ldt", "encode_ldt", "ldt_bytes", "SYMMETRY_ISYM"]
 
 #: luxkit symmetry -> Isym.
 SYMMETRY_ISYM = {"none": 0, "rotational": 1, "bilateral-c0": 2, "bilateral-c90": 3,
@@ -390,6 +390,20 @@ def _area_from_opening(opening):
     return approx[1], approx[2], (f"EULUMDAT cannot describe the IES luminous opening "
                                   f"'{s}'; written as {approx[0]} of {L * 1000:g} x "
                                   f"{W * 1000:g} mm, height {H * 1000:g} mm")
+
+
+def ldt_bytes(dist: Distribution, report, *, symmetry: str = "keep", symmetry_tol: float = 1e-6,
+              c_step_deg: float | None = None, gamma_step_deg: float | None = None,
+              file_name: str | None = None) -> bytes:
+    """The encoded EULUMDAT file of ``dist`` (:func:`format_ldt` then :func:`encode_ldt`).
+
+    ``report.version`` is set to ``"EULUMDAT"``; losses go to ``report``.
+    """
+    report.version = "EULUMDAT"
+    text = format_ldt(dist, symmetry=symmetry, symmetry_tol=symmetry_tol,
+                      c_step_deg=c_step_deg, gamma_step_deg=gamma_step_deg,
+                      file_name=file_name, report=report)
+    return encode_ldt(text, report)
 
 
 def encode_ldt(text: str, report=None) -> bytes:

@@ -62,8 +62,19 @@ import zlib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+import numpy as np
+
+from .._io import write_atomic
+from .._version import __version__
 from ..errors import InputError, LuxkitError, ParseWarning
+from ..photometry import (beam_angles, bug_rating, cie_flux_code, efficacy_lm_per_w,
+                          input_watts, luminous_flux, output_ratios)
+from ._tokens import decode
 from ._xml import XmlDocument, local_name, parse_xml
+from .eulumdat import parse_ldt
+from .eulumdat_writer import ldt_bytes
+from .ies import parse_ies
+from .ies_writer import WarningReport, ies_bytes
 
 __all__ = ["GldfFile", "GldfVariant", "GldfProduct", "open_gldf", "read_gldf", "gldf_info",
            "extract_photometry", "format_gldf", "is_gldf", "MAX_MEMBERS", "MAX_MEMBER_BYTES",
@@ -510,9 +521,6 @@ def read_gldf(path: str | os.PathLike, *, variant=None, strict: bool = True):
         No such variant, a variant without photometry, photometry only at a URL
         (luxkit never fetches), or any container problem (see :func:`open_gldf`).
     """
-    from . import parse
-    from ._tokens import decode
-
     archive, product = _open(path)
     with archive:
         v = product.variant(variant)
@@ -527,8 +535,11 @@ def read_gldf(path: str | os.PathLike, *, variant=None, strict: bool = True):
                              f"{v.file.name!r} is not in the archive")
         fmt = _photometry_format(archive.path, v.file)
         text, encoding = decode(archive.read(v.file.member))
-    dist = parse(text, format=fmt, source=f"{archive.path}!{v.file.member}", strict=strict,
-                 encoding=encoding)
+    source_name = f"{archive.path}!{v.file.member}"
+    if fmt == "ies":  # no TILT file is read from inside a container
+        dist = parse_ies(text, source=source_name, strict=strict, encoding=encoding)
+    else:
+        dist = parse_ldt(text, source=source_name, strict=strict, encoding=encoding)
     notes = list(product.warnings)
     source = str(path)
     if variant is None and len(product.variants) > 1:
@@ -567,8 +578,6 @@ def extract_photometry(path: str | os.PathLike, out_dir: str | os.PathLike, *,
     InputError
         Two files with the same base name, or an existing output (unless ``force``).
     """
-    from .._io import write_atomic
-
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise InputError(f"{out}: expected an output folder, found a file")
@@ -618,11 +627,6 @@ def _fraction(x) -> str:
 
 def _descriptive(parent, dist, report) -> None:
     """``DescriptivePhotometry`` from luxkit's own photometry (fractions, degrees, lm/W)."""
-    import numpy as np
-
-    from ..classification import bug_rating, cie_flux_code
-    from ..photometry import beam_angles, efficacy_lm_per_w, output_ratios
-
     d = _sub(parent, "DescriptivePhotometry")
     r = output_ratios(dist)
     if r.lor is not None:
@@ -652,14 +656,13 @@ def _descriptive(parent, dist, report) -> None:
 
 def _photometry_file(dist, report, stem: str) -> tuple[bytes, str, str]:
     """(bytes, content type, file name) of the photometry file to embed."""
-    from ..convert import format_text
-
     fmt = dist.meta.format
     if fmt not in ("ies", "ldt"):
         fmt = "ldt" if dist.photometric_type == "C" else "ies"
         report.note(f"photometry embedded as {'EULUMDAT' if fmt == 'ldt' else 'IES'} "
                     f"(GLDF holds ldc/eulumdat or ldc/ies)")
-    data = format_text(dist, fmt, report, file_name=stem[:8] if fmt == "ldt" else None)
+    data = (ldt_bytes(dist, report, file_name=stem[:8]) if fmt == "ldt"
+            else ies_bytes(dist, report))
     return data, {"ldt": "ldc/eulumdat", "ies": "ldc/ies"}[fmt], f"{stem}.{fmt}"
 
 
@@ -674,10 +677,6 @@ def format_gldf(dist, *, report=None, name: str = "photometry") -> bytes:
     name : str
         Base name of the embedded file (``ldc/<name>.ldt``).
     """
-    from .. import __version__
-    from ..photometry import input_watts, luminous_flux
-    from .ies_writer import WarningReport
-
     report = report if report is not None else WarningReport()
     meta = dist.meta
     stem = "".join(ch if ch.isalnum() or ch in "-_." else "_" for ch in name) or "photometry"

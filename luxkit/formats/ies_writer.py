@@ -39,8 +39,8 @@ from ..distribution import Distribution, LuminousOpening
 from ..errors import InputError, LuxkitWarning
 from ..geometry import FOOT_M
 
-__all__ = ["format_ies", "encode_ies", "format_number", "ies_version", "HEADERS",
-           "REQUIRED_KEYWORDS", "LDT_KEYWORDS"]
+__all__ = ["format_ies", "encode_ies", "ies_bytes", "format_number", "ies_version", "HEADERS",
+           "REQUIRED_KEYWORDS", "LDT_KEYWORDS", "keywords_from_ldt"]
 
 #: First line per target version.
 HEADERS = {"2002": "IESNA:LM-63-2002", "2019": "IES:LM-63-2019"}
@@ -173,7 +173,7 @@ def _keywords_from_ies(dist: Distribution, version: str, report) -> list[tuple[s
     return out
 
 
-def _keywords_from_ldt(dist: Distribution, report) -> list[tuple[str, str]]:
+def keywords_from_ldt(dist: Distribution, report) -> list[tuple[str, str]]:
     meta = dist.meta
     kw = [("TEST", meta.measurement_report or ""), ("TESTLAB", ""),
           ("ISSUEDATE", meta.date_user or ""), ("MANUFAC", meta.company or "")]
@@ -523,6 +523,23 @@ def format_ies(dist: Distribution, *, version: str | int | None = None,
     for row in np.asarray(values, dtype=float):
         lines += _wrap([format_number(x) for x in row])
     return "\r\n".join(lines) + "\r\n"
+
+
+# the name format_ies uses (until it is split into steps)
+_keywords_from_ldt = keywords_from_ldt
+
+
+def ies_bytes(dist: Distribution, report, *, version: str | int | None = None,
+              symmetry: str = "keep", symmetry_tol: float = 1e-6) -> bytes:
+    """The encoded IES file of ``dist`` (:func:`format_ies` then :func:`encode_ies`).
+
+    ``report.version`` is set to the LM-63 version written; losses go to ``report``.
+    """
+    v = ies_version(dist, version)
+    report.version = "LM-63-" + v
+    text = format_ies(dist, version=v, symmetry=symmetry, symmetry_tol=symmetry_tol,
+                      report=report)
+    return encode_ies(text, report)
 
 
 def encode_ies(text: str, report=None) -> bytes:

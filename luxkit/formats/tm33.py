@@ -73,6 +73,7 @@ from pathlib import Path
 import numpy as np
 
 from ..distribution import Distribution, LampSet, LuminousOpening, Metadata, Tilt, infer_symmetry
+from ..errors import InputError
 from ._xml import XmlDocument, local_name, parse_xml, read_capped
 
 __all__ = ["parse_tm33", "read_tm33", "is_tm33", "Emitter", "ROOTS", "SYMM", "GONIO_TYPES",
@@ -622,8 +623,6 @@ def _chosen(r: _Reader, root, emitters: list[Emitter], emitter: int | None) -> l
     if emitter is not None:
         if isinstance(emitter, bool) or not isinstance(emitter, (int, np.integer)) or \
                 not 1 <= emitter <= len(emitters):
-            from ..errors import InputError
-
             raise InputError(f"{r.doc.source}: emitter must be 1..{len(emitters)} (1-based), "
                              f"found {emitter!r}")
         e = emitters[emitter - 1]

@@ -46,9 +46,12 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
+from .._version import __version__
 from ..distribution import Distribution
 from ..errors import InputError
-from .ies_writer import WarningReport
+from ..photometry import input_watts, luminous_flux
+from ..resample import detect_symmetry, planes
+from .ies_writer import WarningReport, keywords_from_ldt
 from .tm33 import LUXKIT_CUSTOM_NAME
 
 __all__ = ["format_tm33", "encode_tm33", "EMITTER_ORDER", "SYMM_OUT"]
@@ -112,15 +115,13 @@ def _source_keywords(dist: Distribution) -> list[tuple[str, str]]:
     """The source's header as IES keyword lines (EULUMDAT fields as luxkit user keywords)."""
     meta = dist.meta
     if meta.format == "ldt":
-        from .ies_writer import _keywords_from_ldt
-
         class _Silent:
             def warn(self, message):
                 pass
 
             note = warn
 
-        return _keywords_from_ldt(dist, _Silent())
+        return keywords_from_ldt(dist, _Silent())
     lines = list(meta.keyword_lines)
     if not lines and meta.keywords:
         lines = list(meta.keywords.items())
@@ -164,8 +165,6 @@ def _header(root, dist: Distribution, kw, report) -> None:
                     + (f"no date it can be read from ({raw_date!r})" if raw_date else "no date")
                     + f": written {today} (the day of conversion)")
     _sub(h, "ReportDate", date or today)
-    from .. import __version__
-
     _sub(h, "DocumentCreator", f"luxkit {__version__}")
     _sub(h, "DocumentCreationDate", today)
     if raw_date and date is None:
@@ -185,15 +184,11 @@ def _stored(dist: Distribution, symmetry: str, tol: float, report):
     """(symmetry, h, v, values) to write."""
     target = dist.symmetry
     if symmetry == "auto":
-        from ..resample import detect_symmetry
-
         target = detect_symmetry(dist, tol=tol)
     elif symmetry != "keep":
         target = symmetry
     if target == dist.symmetry:
         return target, dist.h_stored_deg, dist.v_stored_deg, dist.values_stored
-    from ..resample import planes
-
     p = planes(dist, target, close_360=False, tol=tol)
     if p.deviation:
         report.warn(f"the data are not {target} symmetric (planes differ by up to "
@@ -207,8 +202,6 @@ def _number_in(text: str | None) -> float | None:
 
 
 def _emitter(root, dist: Distribution, kw, symmetry: str, tol: float, report) -> None:
-    from ..photometry import input_watts, luminous_flux
-
     meta = dist.meta
     lamp = meta.lamps[0] if meta.lamps else None
     e = _sub(root, "Emitter")
