@@ -1,29 +1,93 @@
 """The typer application and the error policy every command shares.
 
-A :class:`luxkit.LuxkitError` becomes one line on stderr and exit code 1;
-usage errors are typer's (exit code 2). No command prints a traceback for bad
-input.
+Every error is one line on stderr, ``luxkit: error: ...``: a
+:class:`luxkit.LuxkitError` (bad data) with exit code 1, a usage error (a bad
+option or argument) with exit code 2 and a pointer to the command's ``-h``. No
+command prints a traceback for bad input. Messages from the library name its
+Python arguments (``force=True``); on the command line they are translated to
+the options (``--force``) by :data:`API_TO_CLI`. ``-h`` is ``--help``; shell
+completion is ``luxkit --install-completion``.
 """
 
 from __future__ import annotations
 
 import functools
+import inspect
 import json
+import re
 import sys
 from typing import Annotated
 
 import typer
+from typer.core import TyperGroup
 
 from luxkit import LuxkitError, ParseError
 
+# typer vendors click in some versions: take its error classes from typer's own BadParameter
+_USAGE_ERROR = next(c for c in typer.BadParameter.__mro__ if c.__name__ == "UsageError")
+_CLICK_ERROR = next(c for c in typer.BadParameter.__mro__ if c.__name__ == "ClickException")
+
+
+def _echo_error(text: str) -> None:
+    typer.echo(f"luxkit: error: {text}", err=True)
+
+
+class _OneLineErrors(TyperGroup):
+    """The group whose usage errors are one ``luxkit: error:`` line, like data errors."""
+
+    def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True,
+             **extra):
+        if not standalone_mode:
+            return super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
+        try:
+            rv = super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
+        except _USAGE_ERROR as exc:
+            path = exc.ctx.command_path if exc.ctx is not None else "luxkit"
+            _echo_error(f"{_one_line(exc.format_message())} (see '{path} -h')")
+            sys.exit(exc.exit_code)
+        except _CLICK_ERROR as exc:
+            _echo_error(_one_line(exc.format_message()))
+            sys.exit(exc.exit_code)
+        except typer.Abort:
+            _echo_error("aborted")
+            sys.exit(1)
+        sys.exit(rv if isinstance(rv, int) else 0)
+
+
 app = typer.Typer(
     name="luxkit",
+    cls=_OneLineErrors,
     help="Goniometric luminaire toolkit: read IES/EULUMDAT files, compute photometric "
          "quantities, convert units and files, and compute illuminance on meshes.",
     no_args_is_help=True,
-    add_completion=False,
+    add_completion=True,
     pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
 )
+
+#: Library argument names as the command line spells them (applied to every error message).
+API_TO_CLI = {
+    r"\bforce=True\b": "--force",
+    r"\ballow_paths=(?:True|\.\.\.)?": "--allow-outside",
+    r"\bluminaire_flux_lm\b": "--lumens",
+    r"\blimits=": "--limit",
+    r"\bstrict=False\b": "--lenient",
+}
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+def cli_wording(message: str) -> str:
+    """``message`` with the library's argument names replaced by the CLI's options.
+
+    >>> cli_wording("refusing to overwrite the input (use force=True / --force)")
+    'refusing to overwrite the input (use --force)'
+    """
+    for pattern, option in API_TO_CLI.items():
+        message = re.sub(pattern, option, message)
+    return re.sub(r"(--[a-z-]+) / \1\b", r"\1", message)
 
 
 #: The ``--allow-outside`` option of every command that reads files named inside other files
@@ -33,16 +97,24 @@ AllowOutside = Annotated[bool, typer.Option(
                             "outside the folder of the file that names them.")]
 
 
-def error_line(exc: BaseException) -> str:
-    """The one-line message for an error."""
+def error_line(exc: BaseException, *, lenient_hint: bool = False) -> str:
+    """The one-line message for an error, in the CLI's words.
+
+    ``lenient_hint`` adds how to read a malformed file anyway (for commands that
+    have ``--lenient``, when it was not given).
+    """
     if isinstance(exc, ParseError):
-        return exc.one_line()
-    return str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        text = exc.one_line()
+        if lenient_hint:
+            text += " (--lenient reads what can be read and lists each repair)"
+    else:
+        text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+    return cli_wording(text)
 
 
 def fail(message: str, code: int = 1) -> "typer.Exit":
     """Print ``luxkit: error: message`` on stderr and return the Exit to raise."""
-    typer.echo(f"luxkit: error: {message}", err=True)
+    _echo_error(message)
     return typer.Exit(code)
 
 
@@ -50,12 +122,15 @@ def command(*args, **kwargs):
     """Like ``app.command`` but turns LuxkitError (and OSError) into one line + exit 1."""
 
     def decorate(func):
+        has_lenient = "lenient" in inspect.signature(func).parameters
+
         @functools.wraps(func)
         def wrapper(*a, **k):
             try:
                 return func(*a, **k)
             except LuxkitError as exc:
-                raise fail(error_line(exc)) from None
+                hint = has_lenient and not k.get("lenient", False)
+                raise fail(error_line(exc, lenient_hint=hint)) from None
             except OSError as exc:
                 name = f"{exc.filename}: " if exc.filename else ""
                 raise fail(f"{name}{exc.strerror or exc}") from None

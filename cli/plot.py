@@ -14,6 +14,7 @@ import typer
 
 import luxkit
 from cli._app import AllowOutside, command
+from luxkit._io import check_outputs
 from luxkit.errors import InputError
 
 
@@ -70,14 +71,11 @@ def _check_output(output: Path | None, show: bool, inputs: list[Path], *,
     if output is not None and show:
         raise InputError("give either -o OUT or --show, not both")
     if output is None and not show:
-        raise InputError("give -o OUT.png (or .svg/.pdf) to write a picture, or --show to "
-                         "open a window")
+        kinds = "OUT.png" if three_d else "OUT.png (or .svg/.pdf)"
+        raise InputError(f"give -o {kinds} to write a picture, or --show to open a window")
     if output is None:
         return
-    out = output.resolve()
-    for p in inputs:
-        if p.exists() and out == p.resolve():
-            raise InputError(f"{output}: refusing to overwrite the input file")
+    check_outputs([output], inputs)
     viz.check_output_path(output, three_d=three_d)
 
 

@@ -51,7 +51,8 @@ def _number(text: str) -> float:
         raise InputError(f"expected a number to convert, found {text!r}") from None
 
 
-@command("units")
+# a negative VALUE (`luxkit units -5 lx fc`) is an argument, not an unknown option
+@command("units", context_settings={"ignore_unknown_options": True})
 def units(
     value: Annotated[Optional[str], typer.Argument(
         help="The value, e.g. 500 (or '500 lx' with FROM omitted).", show_default=False)] = None,
@@ -93,6 +94,9 @@ def units(
     if list_:
         typer.echo(units_table())
         return
+    for arg in (value, from_unit, to_unit):
+        if arg is not None and arg.startswith("--"):
+            raise typer.BadParameter(f"no such option: {arg}")
     if value is None or from_unit is None:
         raise typer.BadParameter("give VALUE FROM TO (or --list)")
     if to_unit is None:

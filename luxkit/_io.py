@@ -98,7 +98,7 @@ def check_target(path: str | os.PathLike, *, force: bool = False) -> int:
                              "regular files")
     if not force and _is_read_only(path, st):
         raise InputError(f"{path}: refusing to replace a read-only file (make it writable, "
-                         "or use force=True / --force)")
+                         "or use force=True)")
     return stat.S_IMODE(st.st_mode) & 0o777
 
 

@@ -239,8 +239,8 @@ def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = N
     fmt = _target_format(target, format)
     src = source if source is not None else dist.meta.source
     if not force and target.exists() and _same_file(src, target):
-        raise InputError(f"{target}: refusing to overwrite the input file (use force=True / "
-                         "--force)")
+        raise InputError(f"{target}: refusing to overwrite the input file (use "
+                         "force=True)")
     check_target(target, force=force)  # before the work; checked again at the rename
     report = ConversionReport(str(src) if src and not str(src).startswith("<") else None,
                               str(target), fmt)

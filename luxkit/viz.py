@@ -176,8 +176,9 @@ def _plane_pairs(planes_deg) -> list[float]:
     if len(planes) > len(_PLANE_STYLES):
         raise InputError(f"at most {len(_PLANE_STYLES)} planes can be drawn, found "
                          f"{len(planes)}")
-    if not all(np.isfinite(planes)):
-        raise InputError(f"planes must be finite angles, found {planes_deg!r}")
+    bad = [p for p in planes if not 0.0 <= p <= 360.0]
+    if bad:
+        raise InputError(f"planes must be C angles from 0 to 360 degrees, found {bad[0]:g}")
     return [p % 360.0 for p in planes]
 
 

@@ -114,7 +114,7 @@ def test_a_read_only_target_needs_force(tmp_path):
     target = tmp_path / "a.ies"
     target.write_bytes(b"read only")
     target.chmod(0o444)
-    with pytest.raises(InputError, match=r"read-only.*writable, or use force=True / --force"):
+    with pytest.raises(InputError, match=r"read-only.*writable, or use force=True\)"):
         write(lamp(), target, **ALLOW)
     assert target.read_bytes() == b"read only"
     write(lamp(), tmp_path / "in.ies", **ALLOW)
