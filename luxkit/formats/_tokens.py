@@ -27,7 +27,8 @@ import numpy as np
 from ..errors import ParseError, ParseWarning
 
 _LINE_SPLIT = re.compile(r"\r\n|\r|\n")
-_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\Z")
+# unambiguous, so a long token that is not a number fails in linear time
+_NUMBER = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?\Z")
 _TOKEN = re.compile(r"[^\s,]+")
 _TOKEN_NO_COMMA = re.compile(r"\S+")
 
@@ -212,11 +213,20 @@ class TextReader:
         token ``back`` places before it (``back=1``: the last number read)."""
         if self._stream is None:
             return self.pos, 1
-        return self._stream.position(max(self._stream.cursor - int(back), 0))
+        return self._stream.position(self._stream.index_back(back))
 
 
 class _NumberStream:
-    """Tokens of the text from one line on, converted to floats in slices."""
+    """Tokens of the text from one line on, converted to floats in slices.
+
+    The work is linear in the size of the text: a slice is converted with numpy
+    in one go; only a slice that fails is checked block by block and, in a
+    failing block, token by token, each token once. A token skipped in lenient
+    mode stays in :attr:`tokens` and its index is recorded in :attr:`removed`;
+    positions are found by a lazy scan of the lines, at most once per line.
+    """
+
+    _BLOCK = 256  # tokens converted together once a slice has failed
 
     def __init__(self, reader: TextReader, start_line: int):
         self.reader = reader
@@ -229,17 +239,26 @@ class _NumberStream:
         self.tokens = block.split()
         # numpy (like float()) accepts '1_000'; photometric numbers never hold '_'
         self.suspicious = "_" in block
-        self.cursor = 0
-        self.removed: list[int] = []  # original indices of tokens skipped in lenient mode
+        self.cursor = 0  # index in ``tokens`` of the next unread token
+        self.removed: list[int] = []  # indices of the tokens skipped in lenient mode, increasing
+        self._removed_less_rank: list[int] = []  # removed[j] - j (non-decreasing), see index_back
         self._line_counts: list[int] = []
         self._scanned = start_line
+        self._columns_line = -1  # the line whose token columns are cached in _columns
+        self._columns: list[int] = []
+
+    def index_back(self, back: int) -> int:
+        """Index in ``tokens`` of the number read ``back`` numbers before the cursor
+        (``back=0``: the next token), not counting skipped tokens."""
+        # the k-th kept token is at index k + (number of j with removed[j] - j <= k)
+        k = max(self.cursor - len(self.removed) - int(back), 0)
+        return k + bisect.bisect_right(self._removed_less_rank, k)
 
     def position(self, k: int) -> tuple[int, int]:
-        """0-based line index and 1-based column of token ``k`` (EOF if past the end).
+        """0-based line index and 1-based column of ``tokens[k]`` (EOF if past the end).
 
         Lines are scanned lazily, only as far as token ``k``.
         """
-        k = self._original_index(k)
         lines = self.reader.lines
         counts = self._line_counts  # cumulative token count after each scanned line
         while (not counts or counts[-1] <= k) and self._scanned < len(lines):
@@ -252,65 +271,78 @@ class _NumberStream:
             return len(lines), 1
         i = bisect.bisect_right(counts, k)
         before = counts[i - 1] if i > 0 else 0
-        pattern = _TOKEN_NO_COMMA if self.reader.decimal_comma else _TOKEN
         line_index = self.start_line + i
-        for n, m in enumerate(pattern.finditer(lines[line_index])):
-            if n == k - before:
-                return line_index, m.start() + 1
-        return line_index, 1
+        columns = self._token_columns(line_index)
+        n = k - before
+        return line_index, (columns[n] if n < len(columns) else 1)
+
+    def _token_columns(self, line_index: int) -> list[int]:
+        """1-based start columns of the tokens of one line (the last line asked is cached)."""
+        if line_index != self._columns_line:
+            pattern = _TOKEN_NO_COMMA if self.reader.decimal_comma else _TOKEN
+            self._columns = [m.start() + 1 for m in pattern.finditer(self.reader.lines[line_index])]
+            self._columns_line = line_index
+        return self._columns
 
     def take(self, count: int, what: str) -> np.ndarray:
         count = int(count)
-        while True:
-            start, stop = self.cursor, self.cursor + count
-            chunk = self.tokens[start:stop]
-            bad = None
-            if len(chunk) < count:
-                bad = self._first_bad(chunk)
-                if bad is None:
-                    # report where the data ran out, and how many were found
-                    line, _ = self.position(len(self.tokens))
-                    raise self.reader.error(
-                        f"expected {count} {what}, found {len(chunk)} before the end of file",
-                        line)
-            else:
-                try:
-                    values = np.array(chunk, dtype=np.float64)
-                    ok = bool(np.isfinite(values).all())
-                except ValueError:
-                    ok = False
-                if ok and not self.suspicious:
-                    break
-                bad = self._first_bad(chunk)
-                if bad is None:
-                    break
-            if self.reader.strict:
-                raise self._bad_token(start + bad, what)
-            self._skip(start + bad, what)
-        self.cursor = stop
+        start, stop = self.cursor, self.cursor + count
+        if stop <= len(self.tokens):
+            values = self._convert(self.tokens[start:stop])
+            if values is not None:
+                self.cursor = stop
+                return values
+        return self._take_checked(count, what)
+
+    def _convert(self, chunk: list[str]) -> np.ndarray | None:
+        """``chunk`` as floats if every token is a number, else None."""
+        try:
+            values = np.array(chunk, dtype=np.float64)
+        except ValueError:
+            return None
+        if not np.isfinite(values).all():
+            return None
+        if self.suspicious and "_" in "".join(chunk):
+            return None
         return values
+
+    def _take_checked(self, count: int, what: str) -> np.ndarray:
+        """:meth:`take` for a slice with a non-number in it or one that runs past the end:
+        raise at the first non-number (strict) or skip each with a warning (lenient)."""
+        parts: list[np.ndarray] = []
+        have = 0
+        i = self.cursor
+        while have < count:
+            if i >= len(self.tokens):
+                # report where the data ran out, and how many were found
+                line, _ = self.position(len(self.tokens))
+                raise self.reader.error(
+                    f"expected {count} {what}, found {have} before the end of file", line)
+            block = self.tokens[i:i + min(count - have, self._BLOCK)]
+            values = self._convert(block)
+            if values is None:
+                kept = []
+                for j, token in enumerate(block):
+                    if parse_number(token) is not None:
+                        kept.append(token)
+                    elif self.reader.strict:
+                        raise self._bad_token(i + j, what)
+                    else:
+                        self._skip(i + j, what)
+                values = np.array(kept, dtype=np.float64)
+            parts.append(values)
+            have += len(values)
+            i += len(block)
+        self.cursor = i
+        return np.concatenate(parts) if len(parts) != 1 else parts[0]
 
     def _skip(self, k: int, what: str) -> None:
         """Lenient mode: drop the non-numeric token ``k`` with a warning."""
         line, col = self.position(k)
         self.reader.warn(f"expected {what} (numbers), found {self.tokens[k]!r}; skipped it",
                          line, col)
-        original = self._original_index(k)
-        self.removed.append(original)
-        self.removed.sort()
-        del self.tokens[k]
-
-    def _original_index(self, k: int) -> int:
-        for r in self.removed:
-            if r <= k:
-                k += 1
-        return k
-
-    def _first_bad(self, chunk: list[str]) -> int | None:
-        for i, t in enumerate(chunk):
-            if parse_number(t) is None:
-                return i
-        return None
+        self._removed_less_rank.append(k - len(self.removed))
+        self.removed.append(k)
 
     def _bad_token(self, k: int, what: str) -> ParseError:
         line, col = self.position(k)

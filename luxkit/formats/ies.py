@@ -55,7 +55,7 @@ _HEADER = re.compile(r"^\s*IES(?:NA)?\s*[:\s]?\s*(?:LM\s*-?\s*63\s*-?\s*)?(\d{2,
 _HEADER_LOOSE = re.compile(r"^\s*(?:ANSI\s*/\s*)?(?:IES(?:NA)?\s*[:\s]?\s*)?"
                            r"LM\s*-?\s*63\s*[-\s]?\s*(\d{4}|\d{2})(?!\d)(.*)$", re.I)
 _KEYWORD = re.compile(r"^\s*\[([^\]]*)\]\s?(.*)$")
-_TILT = re.compile(r"^\s*TILT\s*=\s*(.*?)\s*$", re.I)
+_TILT = re.compile(r"^\s*TILT\s*=(.*)$", re.I)  # the spec is group 1, stripped
 _EXACT_TAGS = {"1986": "(none)", "1991": "IESNA91", "1995": "IESNA:LM-63-1995",
                "2002": "IESNA:LM-63-2002", "2019": "IES:LM-63-2019"}
 _TYPES = {1: "C", 2: "B", 3: "A"}
@@ -63,7 +63,9 @@ _TYPES = {1: "C", 2: "B", 3: "A"}
 
 def _version(first_line: str) -> tuple[str | None, bool]:
     """(year of the version line or None for LM-63-1986, True if the line is a loose form)."""
-    line = first_line.lstrip("\ufeff")
+    # whitespace runs as one space: each pattern matches the same lines either way, and
+    # the patterns' adjacent \s* runs then cannot backtrack quadratically on a long run
+    line = " ".join(first_line.lstrip("\ufeff").split())
     m = _HEADER.match(line)
     loose = False
     if not m:
@@ -121,13 +123,13 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
 
     # -- keywords and labels up to TILT= -----------------------------------
     tilt_spec = None
-    last_key = None
+    keywords = _KeywordText()
     while not r.at_end:
         index = r.pos
         line = r.next_line("a TILT= line")
         m = _TILT.match(line)
         if m:
-            tilt_spec = m.group(1)
+            tilt_spec = m.group(1).strip()
             tilt_index = index
             break
         if year == "1986":
@@ -138,30 +140,24 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
             key = km.group(1).strip().upper()
             value = km.group(2).strip()
             if key == "MORE":
-                if last_key is None:
+                if not keywords.lines:
                     r.problem("expected [MORE] after a keyword line, found it first", index, 1,
                               "kept as a label")
                     meta.labels.append(value)
                     continue
-                meta.keywords[last_key] += "\n" + value
-                k, v = meta.keyword_lines[-1]
-                meta.keyword_lines[-1] = (k, v + "\n" + value)
+                keywords.more(value)
                 continue
             if not key:
                 r.problem("expected a keyword name inside [ ], found '[]'", index, 1,
                           "kept as a label")
                 meta.labels.append(line.rstrip())
                 continue
-            meta.keyword_lines.append((key, value))
-            if key in meta.keywords:
-                meta.keywords[key] += "\n" + value
-            else:
-                meta.keywords[key] = value
-            last_key = key
+            keywords.add(key, value)
         elif line.strip():
             meta.labels.append(line.rstrip())
             r.warn(f"expected a [KEYWORD] line in an {meta.version} header, found "
                    f"{line.strip()[:40]!r}; kept as descriptive text", index, 1)
+    meta.keywords, meta.keyword_lines = keywords.joined()
     if tilt_spec is None:
         raise r.error("expected a TILT= line (TILT=NONE, TILT=INCLUDE or TILT=<file>), "
                       "found end of file", len(r.lines))
@@ -274,6 +270,31 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
 
 
 # ---------------------------------------------------------------------------
+
+class _KeywordText:
+    """The header's keyword values, collected line by line and joined once at the end
+    (a value continued on many [MORE] lines is then read in linear time)."""
+
+    def __init__(self):
+        self.lines: list[tuple[str, list[str]]] = []  # per [KEYWORD] line: key, its lines
+        self.by_key: dict[str, list[str]] = {}  # per key, in first-seen order: all its lines
+
+    def add(self, key: str, value: str) -> None:
+        """A ``[KEY] value`` line (a repeated key continues the key's text on a new line)."""
+        self.lines.append((key, [value]))
+        self.by_key.setdefault(key, []).append(value)
+
+    def more(self, value: str) -> None:
+        """A ``[MORE] value`` line: continues the last keyword line."""
+        key, parts = self.lines[-1]
+        parts.append(value)
+        self.by_key[key].append(value)
+
+    def joined(self) -> tuple[dict[str, str], list[tuple[str, str]]]:
+        """(``Metadata.keywords``, ``Metadata.keyword_lines``), lines joined with newlines."""
+        return ({k: "\n".join(v) for k, v in self.by_key.items()},
+                [(k, "\n".join(v)) for k, v in self.lines])
+
 
 def _whole(r: TextReader, value: float, what: str, *, low: int | None = None,
            high: int | None = None, back: int = 1) -> int:

@@ -31,6 +31,7 @@ Anything the target cannot hold is reported through ``report.warn`` (see
 from __future__ import annotations
 
 import math
+import re
 import warnings
 
 import numpy as np
@@ -54,6 +55,7 @@ LDT_KEYWORDS = {
     "isym": "_ISYM", "flux": "_LUMINAIREFLUX",
 }
 _MAX_LINE = 254  # LM-63-2002: 256 characters including CR LF
+_NOT_SPACE = re.compile(r"\S")
 #: LM-63-1995 keywords that LM-63-2002/2019 do not have and that make readers open files.
 _RETIRED = ("LUMINOUSGEOMETRY",)
 
@@ -241,19 +243,29 @@ def _keywords_from_ldt(dist: Distribution, report) -> list[tuple[str, str]]:
 
 def _split_value(text: str, first_room: int, room: int) -> list[str]:
     """``text`` in pieces of at most ``first_room`` (the first) and ``room`` characters,
-    broken at spaces where possible (the space at a break is dropped)."""
+    broken at spaces where possible (the space at a break is dropped).
+
+    Works with an index into ``text`` (never a copy of the rest), so it is linear in
+    the length of ``text``.
+
+    >>> _split_value("aaa bbb  ccc", 5, 4)
+    ['aaa', 'bbb', 'ccc']
+    >>> _split_value("abcdefgh", 3, 3)
+    ['abc', 'def', 'gh']
+    """
     pieces = []
-    limit = first_room
-    while len(text) > limit:
-        cut = text.rfind(" ", 1, limit + 1)
-        if cut <= 0:  # one word longer than a line: break it
-            pieces.append(text[:limit])
-            text = text[limit:]
+    start, limit = 0, first_room
+    while len(text) - start > limit:
+        cut = text.rfind(" ", start + 1, start + limit + 1)
+        if cut < 0:  # one word longer than a line: break it
+            pieces.append(text[start:start + limit])
+            start += limit
         else:
-            pieces.append(text[:cut].rstrip())
-            text = text[cut + 1:].lstrip()
+            pieces.append(text[start:cut].rstrip())
+            rest = _NOT_SPACE.search(text, cut + 1)  # the rest without its leading blanks
+            start = rest.start() if rest else len(text)
         limit = room
-    pieces.append(text)
+    pieces.append(text[start:])
     return pieces
 
 
