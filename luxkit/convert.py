@@ -80,12 +80,19 @@ class ConversionReport:
     max_intensity_change: float | None = None
     written: bool = False
 
+    def __post_init__(self) -> None:
+        # what warn/note recorded, so that de-duplicating is O(1) per message (a list
+        # scan made a file with many read warnings quadratic)
+        self._seen_warnings, self._seen_notes = set(self.warnings), set(self.notes)
+
     def warn(self, message: str) -> None:
-        if message not in self.warnings:
+        if message not in self._seen_warnings:
+            self._seen_warnings.add(message)
             self.warnings.append(message)
 
     def note(self, message: str) -> None:
-        if message not in self.notes:
+        if message not in self._seen_notes:
+            self._seen_notes.add(message)
             self.notes.append(message)
 
     @property

@@ -169,8 +169,9 @@ def _lamp_sets(p: _LdtReader, n: int) -> tuple[list[tuple[int, str, float, str, 
     r.pos = start + need
 
     out = []
+    first_lines = [idx[0] for idx in indices(layout)]  # line 26a of each set
     for k, (count, lamp_type, flux, color, cri, watts) in enumerate(chosen):
-        index = indices(layout)[k][0]
+        index = first_lines[k]
         if count != round(count):
             r.problem(f"expected a whole number of lamps (line 26a, set {k + 1}), found "
                       f"{_fmt(count)}", index, _column(r.lines[index]),

@@ -560,7 +560,7 @@ def encode_cp1252(text: str, report) -> bytes:
     try:
         data = text.encode("cp1252")
     except UnicodeEncodeError:
-        bad = sorted({ch for ch in text if not _cp1252_ok(ch)})
+        bad = sorted(ch for ch in set(text) if not _cp1252_ok(ch))
         report.warn(f"characters not in Windows-1252 replaced by '?': {''.join(bad)!r}")
         return text.encode("cp1252", errors="replace")
     try:
