@@ -20,7 +20,9 @@ from __future__ import annotations
 
 import bisect
 import re
+from array import array
 from pathlib import Path
+from typing import Iterator
 
 import numpy as np
 
@@ -242,10 +244,11 @@ class _NumberStream:
         self.cursor = 0  # index in ``tokens`` of the next unread token
         self.removed: list[int] = []  # indices of the tokens skipped in lenient mode, increasing
         self._removed_less_rank: list[int] = []  # removed[j] - j (non-decreasing), see index_back
-        self._line_counts: list[int] = []
+        self._line_counts = array("q")  # cumulative token count after each scanned line
         self._scanned = start_line
-        self._columns_line = -1  # the line whose token columns are cached in _columns
-        self._columns: list[int] = []
+        self._columns_line = -1  # the line whose token columns are kept in _columns
+        self._columns = array("q")
+        self._column_matches: Iterator[re.Match] = iter(())
 
     def index_back(self, back: int) -> int:
         """Index in ``tokens`` of the number read ``back`` numbers before the cursor
@@ -272,17 +275,26 @@ class _NumberStream:
         i = bisect.bisect_right(counts, k)
         before = counts[i - 1] if i > 0 else 0
         line_index = self.start_line + i
-        columns = self._token_columns(line_index)
-        n = k - before
-        return line_index, (columns[n] if n < len(columns) else 1)
+        return line_index, self._column(line_index, k - before)
 
-    def _token_columns(self, line_index: int) -> list[int]:
-        """1-based start columns of the tokens of one line (the last line asked is cached)."""
+    def _column(self, line_index: int, n: int) -> int:
+        """1-based start column of token ``n`` of a line (1 if there is none).
+
+        The line is scanned only as far as token ``n``; the columns found are kept
+        for the line asked last, so positions asked in order cost one scan of it.
+        """
         if line_index != self._columns_line:
             pattern = _TOKEN_NO_COMMA if self.reader.decimal_comma else _TOKEN
-            self._columns = [m.start() + 1 for m in pattern.finditer(self.reader.lines[line_index])]
             self._columns_line = line_index
-        return self._columns
+            self._columns = array("q")
+            self._column_matches = pattern.finditer(self.reader.lines[line_index])
+        columns = self._columns
+        while len(columns) <= n:
+            m = next(self._column_matches, None)
+            if m is None:
+                return 1
+            columns.append(m.start() + 1)
+        return columns[n]
 
     def take(self, count: int, what: str) -> np.ndarray:
         count = int(count)
