@@ -9,20 +9,23 @@ Cases (inputs are generated in memory, sizes double up to ``--max-mb``):
   on ``[MORE]`` lines) and as LM-63-2019 (one line), each read back;
 - ``ies-data`` / ``ldt-data``: a large valid candela block, read and written.
 
-For each case the script prints the time per size, the time per MB, and the
-ratio of the time per MB at the largest size to that at the smallest (close to
-1 means linear; a quadratic path doubles it with every doubling of the size).
+For each case the script prints the time per size (the best of up to three
+runs within about a second), the time per MB, and the ratio of the time per MB
+at the largest size to that at the smallest (close to 1 means linear; a
+quadratic path doubles it with every doubling of the size; cache effects and a
+shared machine move it by some tens of percent).
 Timings are printed, never asserted.
 
     python benchmarks/bench_linear.py [--max-mb 16] [--steps 5] [--cases more,lenient]
 
 The default run (largest input 16 MB, five sizes per case) takes about a
-minute; ``--max-mb 64`` reaches the 64 MB input cap.
+minute; ``--max-mb 64 --steps 6`` reaches the 64 MB input cap (about three minutes).
 """
 
 from __future__ import annotations
 
 import argparse
+import gc
 import time
 import warnings
 
@@ -121,6 +124,21 @@ CASES = {
 }
 
 
+def _best_time(run, data, *, runs: int = 3, budget_s: float = 1.0) -> tuple[float, int]:
+    """(shortest time of up to ``runs`` runs, bytes processed); stops repeating once the
+    runs took ``budget_s`` (the machine may be shared: the minimum is the least disturbed)."""
+    best, spent = float("inf"), 0.0
+    for _ in range(runs):
+        gc.collect()
+        start = time.perf_counter()
+        processed = run(data)
+        elapsed = time.perf_counter() - start
+        best, spent = min(best, elapsed), spent + elapsed
+        if spent >= budget_s:
+            break
+    return best, processed
+
+
 def bench(name: str, sizes_mb: list[float]) -> None:
     make, run, what = CASES[name]
     print(f"\n{name}: {what}")
@@ -129,9 +147,7 @@ def bench(name: str, sizes_mb: list[float]) -> None:
     per_mb = []
     for size in sizes_mb:
         data = make(int(size * MB))
-        start = time.perf_counter()
-        processed = run(data)
-        elapsed = time.perf_counter() - start
+        elapsed, processed = _best_time(run, data)
         per_mb.append(elapsed / (processed / MB))
         print(f"  {processed / MB:9.2f} {elapsed:9.3f} {per_mb[-1]:9.4f}")
         del data
