@@ -215,5 +215,5 @@ def confined_path(name: str, base_dir: str | os.PathLike | None, allow_paths: Al
         return target
     where = (f"outside {named_in}'s folder {os.path.realpath(base)}" if base_dir is not None
              else f"not in an allowed folder ({named_in} was given as text, without base_dir)")
-    raise InputError(f"{what} {quote(name, EXCERPT_CHARS)} is {where}; allow it with allow_paths= "
-                     "(CLI: --allow-outside)")
+    raise InputError(f"{what} {quote(name, EXCERPT_CHARS)} is {where}; allow it with "
+                     "allow_paths=")

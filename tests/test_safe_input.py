@@ -83,7 +83,7 @@ def test_tilt_file_outside_the_folder_is_refused_unread(tmp_path, spec):
         luxkit.read(path)
     text = str(err.value)
     assert err.value.source == str(path) and err.value.line == 3
-    assert "outside the IES file's folder" in text and "--allow-outside" in text
+    assert "outside the IES file's folder" in text and "allow_paths=" in text and "--allow-outside" not in text
     assert "SECRET" not in text
 
 
@@ -340,3 +340,17 @@ def test_regular_small_inputs_still_read(tmp_path):
     pts.write_text("x,y,z,nx,ny,nz\n0,0,0,0,0,1\n")
     p, n = read_points_csv(pts)
     np.testing.assert_array_equal(n, [[0, 0, 1]])
+
+
+def test_tilt_file_name_too_long_for_the_file_system_is_a_positioned_problem(tmp_path):
+    import luxkit
+
+    text = ("IESNA:LM-63-2002\nTILT=" + "a" * 300 + ".ies\n1 1000 1 3 1 1 2 0 0 0\n1 1 10\n"
+            "0 45 90\n0\n1 2 3\n")
+    path = tmp_path / "long.ies"
+    path.write_text(text)
+    with pytest.raises(luxkit.ParseError, match="expected a tilt file name") as err:
+        luxkit.read(path)
+    assert (err.value.line, err.value.column) == (2, 6)
+    d = luxkit.read(path, strict=False)
+    assert d.meta.tilt is None and any("tilt file name" in w.message for w in d.warnings)

@@ -416,7 +416,12 @@ def _read_tilt_file(r: TextReader, name: str, line: int, base_dir, allow_paths) 
     try:
         path = confined_path(name, base_dir, allow_paths, what="the tilt file",
                              named_in="the IES file")
-        if not path.exists():
+        try:
+            found = path.exists()
+        except OSError as exc:  # e.g. a name too long for the file system
+            raise InputError(f"expected a tilt file name, found {quote(name, EXCERPT_CHARS)} "
+                             f"({exc.strerror or exc})") from None
+        if not found:
             raise InputError(f"expected the tilt file {quote(name, EXCERPT_CHARS)} next to the "
                              f"IES file (in {base_dir or '.'}), found no such file")
         data = read_input_bytes(path, what="a tilt file")
