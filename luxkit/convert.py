@@ -95,12 +95,19 @@ class ConversionReport:
     max_intensity_change: float | None = None
     written: bool = False
 
+    def __post_init__(self) -> None:
+        # what warn/note recorded, so that de-duplicating is O(1) per message (a list
+        # scan made a file with many read warnings quadratic)
+        self._seen_warnings, self._seen_notes = set(self.warnings), set(self.notes)
+
     def warn(self, message: str) -> None:
-        if message not in self.warnings:
+        if message not in self._seen_warnings:
+            self._seen_warnings.add(message)
             self.warnings.append(message)
 
     def note(self, message: str) -> None:
-        if message not in self.notes:
+        if message not in self._seen_notes:
+            self._seen_notes.add(message)
             self.notes.append(message)
 
     @property
@@ -231,8 +238,8 @@ def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = N
     fmt = _target_format(target, format)
     src = source if source is not None else dist.meta.source
     if not force and target.exists() and _same_file(src, target):
-        raise InputError(f"{target}: refusing to overwrite the input file (use force=True / "
-                         "--force)")
+        raise InputError(f"{target}: refusing to overwrite the input file (use "
+                         "force=True)")
     check_target(target, force=force)  # before the work; checked again at the rename
     report = ConversionReport(str(src) if src and not str(src).startswith("<") else None,
                               str(target), fmt)

@@ -231,7 +231,8 @@ class RadiositySolution:
         """
         pts = as_points(points, "points")
         nrm = np.asarray(normals, dtype=float)
-        nrm = np.broadcast_to(nrm, pts.shape) if nrm.shape == (3,) else as_points(nrm, "normals")
+        nrm = (np.broadcast_to(nrm, pts.shape) if nrm.shape == (3,)
+               else as_points(nrm, "normals", coordinates=False))
         if len(nrm) != len(pts):
             raise InputError(f"normals must have one row per point: {len(pts)} points, "
                              f"{len(nrm)} normals")
