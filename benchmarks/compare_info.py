@@ -27,7 +27,8 @@ import math
 import sys
 from pathlib import Path
 
-DEFAULT_CORPUS = Path("/work/shared/photometry/corpus")  # overridable with --corpus
+#: the corpus next to the checkout, as tests/conftest.py finds it (--corpus to change)
+DEFAULT_CORPUS = Path(__file__).resolve().parents[2] / "shared" / "photometry" / "corpus"
 
 
 def corpus_files(corpus: Path, samples: Path) -> list[Path]:
@@ -65,6 +66,7 @@ def _extras(path: Path) -> dict:
     except luxkit.LuxkitError as exc:
         out["beam_error"] = str(exc).splitlines()[0]
     out["beam_cie"] = luxkit.beam_angles(dist, definition="CIE").as_dict()
+    out["written"] = _written(dist)
     out["tilted_30_flux"] = luxkit.luminous_flux(luxkit.tilted(dist, 30.0))
     out["tilted_30_grid"] = luxkit.tilted(dist, 30.0).intensity(cc, gg).tolist()
     try:
@@ -87,6 +89,39 @@ def _extras(path: Path) -> dict:
                 pts, [0.3, -0.4, 0.8], [lum], mode=mode)).tolist() if normal else None
         except luxkit.LuxkitError as exc:
             out[f"lux_{mode}_error"] = str(exc).splitlines()[0]
+    return out
+
+
+class _Notes:
+    """A writer report that keeps every loss and note."""
+
+    def __init__(self):
+        self.lines: list[str] = []
+
+    def warn(self, message):
+        self.lines.append("warn: " + message)
+
+    def note(self, message):
+        self.lines.append("note: " + message)
+
+
+def _written(dist) -> dict:
+    """The IES and EULUMDAT text the writers make of ``dist``, with their notes."""
+    import re
+
+    from luxkit.formats.eulumdat_writer import format_ldt
+    from luxkit.formats.ies_writer import format_ies
+
+    out = {}
+    for name, fn in (("ies", format_ies), ("ldt", format_ldt)):
+        notes = _Notes()
+        try:
+            text = fn(dist, report=notes)
+        except Exception as exc:  # noqa: BLE001 - a refusal is a result too
+            text = f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
+        # the date a writer stamps is not a result
+        out[name] = {"text": re.sub(r"\d{4}-\d{2}-\d{2}", "<date>", text),
+                     "notes": notes.lines}
     return out
 
 

@@ -7,7 +7,7 @@ Two forms:
   watts, mounting height, aim per ``[[luminaire]]`` table, the total power),
   then per surface the area, points, Emin, Eavg, Emax, U0 = Emin/Eavg,
   Ud = Emin/Emax and the power density (W/m², and W/m² per 100 lx of Eavg;
-  standards brief section 6.4). JSON: ``luminaires`` stays the number of placed
+  as EN 12464-1 reports list them). JSON: ``luminaires`` stays the number of placed
   luminaires; the schedule is ``luminaire_schedule``, with ``total_power_w``
   (null if any file gives no watts) and per surface ``power_density_w_m2`` and
   ``power_density_w_m2_per_100lx`` (SI also with ``--imperial``). A scene above

@@ -870,7 +870,7 @@ class Distribution:
         takes it too and LOR is unchanged. Without tilt data the distribution
         itself is returned. Apply it once: the angle is the installed tilt as
         LM-63's lamp-to-luminaire geometry (``meta.tilt.geometry``) defines it
-        (IES LM-63-2002 section 5.6); luxkit does not derive it from an aim.
+        (IES LM-63-2002); luxkit does not derive it from an aim.
 
         >>> meta = Metadata("ies", "LM-63-2002", tilt=Tilt(1, np.array([0.0, 90.0]),
         ...                                                np.array([1.0, 0.8])))

@@ -1,6 +1,6 @@
 """Discomfort glare: the CIE 117 UGR formula and the CIE 190 tabular method.
 
-The formula (CIE 117-1995 eq. 1, standards.md 4.9)::
+The formula (CIE 117-1995, equation 1)::
 
     UGR = 8 log10( 0.25 / L_b  *  sum_i  L_i^2 omega_i / p_i^2 )
 
@@ -98,7 +98,7 @@ References
 ----------
 CIE 117-1995 *Discomfort glare in interior lighting*; CIE 190:2010
 *Calculation and presentation of unified glare rating tables for indoor
-lighting luminaires*; /work/shared/docs/standards.md 4.8-4.9 and next-wave.md 3;
+lighting luminaires*;
 eulumdat-ugr 1.0.2 (123VincentB, MIT) for the transcribed tables.
 """
 

@@ -4,7 +4,8 @@ A :class:`Luminaire` is a :class:`~luxkit.Distribution` placed in the world:
 a position, an aim of its photometric axis and a spin about that axis (the
 pose of :func:`luxkit.geometry.aim_rotation`), optionally a flux override and
 a maintenance factor. :func:`illuminance` sums, over luminaires, the direct
-illuminance that each point receives (standards brief sections 3.4 and 5.3)::
+illuminance that each point receives (the point-source inverse-square and
+cosine laws; CIE 140 / EN 13201-3 for the cylindrical kinds)::
 
     v = Q - P,  d = |v|,  u = R^T v / d       (direction in the luminaire frame)
     E(Q) = I(u) max(0, n . (-v/d)) / d^2      (planar, on the surface of normal n)

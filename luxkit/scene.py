@@ -56,8 +56,8 @@ a scene is estimated before memory is taken for it and bounded by
 :class:`ResourceLimits` (points, mesh faces, luminaires, point-luminaire pairs,
 output bytes; ``--limit NAME=N`` on the command line).
 
-:meth:`Scene.schedule` gives the luminaire schedule of standards brief section
-6.4 (file, count, flux, watts, mounting height, aim per ``[[luminaire]]``
+:meth:`Scene.schedule` gives the luminaire schedule an illuminance report lists
+(EN 12464-1 and IES LM-72 practice: file, count, flux, watts, mounting height, aim per ``[[luminaire]]``
 table) and :attr:`Scene.total_power_w` the installed power;
 :func:`power_density` turns that into W/m^2 and W/m^2 per 100 lx.
 """
@@ -220,7 +220,7 @@ class LuminaireEntry:
 
 @dataclass(frozen=True)
 class ScheduleRow:
-    """One line of the luminaire schedule (standards brief section 6.4).
+    """One line of the luminaire schedule (file, count, flux, watts, mounting height, aim).
 
     Attributes
     ----------

@@ -5,8 +5,8 @@ A calculation surface is a set of points with normals and area weights:
 - :class:`Grid`: a rectangle given by an origin and two edge vectors ``u`` and
   ``v``, optionally shrunk by a border band on all four sides (EN 12464-1's
   0.5 m band at the walls), divided into cells no larger than a spacing (or
-  EN 12464-1's automatic spacing of the reduced rectangle, standards brief
-  section 6.1); one point at the centre of each cell; one normal for all
+  EN 12464-1's automatic spacing of the reduced rectangle, p = 0.2 x
+  5^log10(d) m); one point at the centre of each cell; one normal for all
   (``u x v`` unless given).
 - :class:`MeshSurface`: the faces (centroids, face normals, face areas) or the
   vertices (vertex normals, one third of the adjacent face areas) of a mesh.

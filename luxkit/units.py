@@ -31,7 +31,8 @@ radiant exposure        J/m2       mJ/cm2 (10), J/cm2 (1e4)
 ======================  =========  =========================================
 
 Within a kind a conversion needs nothing else. Across kinds it needs what
-links the two (standards.md section 5.3), and :class:`~luxkit.UnitError`
+links the two (the inverse-square and cosine laws, the Lambertian
+surface L = rho E / pi, the cone solid angle), and :class:`~luxkit.UnitError`
 names what is missing:
 
 =======================  ==================  ====================================

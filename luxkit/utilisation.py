@@ -2,7 +2,7 @@
 
 IES coefficient of utilisation (:func:`cu_table`)
 -------------------------------------------------
-The zonal-cavity method of ANSI/IES LS-6 (standards.md 4.10, next-wave.md 4),
+The zonal-cavity method of ANSI/IES LS-6-20 (and the IES Lighting Handbook),
 from the luminaire's exact 10-degree zonal lumens. With Phi_d and Phi_u the
 downward and upward flux as fractions of the lamp flux (DLOR, ULOR; for
 absolute photometry fractions of the luminaire flux, DFF and 1 - DFF)::
@@ -20,7 +20,7 @@ absolute photometry fractions of the luminaire flux, DFF and 1 - DFF)::
 
 and at RCR = 0 the limit ``CU = (Phi_d + rcc Phi_u) / (1 - rcc rfc)``. The
 multiplier constants :data:`ZONAL_MULTIPLIER_A` / :data:`ZONAL_MULTIPLIER_B`
-are LS-6's, as written out in next-wave.md 4. The form factor is computed
+are LS-6's. The form factor is computed
 exactly (:func:`parallel_rectangles_view_factor`); it agrees with the
 tabulated 0.827, 0.689, ... 0.202 for RCR 1..10 within 0.0025 (0.0024 at RCR 9,
 where the table reads 0.231 against 0.2286). The table has the
@@ -56,8 +56,7 @@ everywhere).
 
 References
 ----------
-ANSI/IES LS-6-20; IES Lighting Handbook (zonal-cavity method); CIE 52-1982;
-/work/shared/docs/standards.md 4.10 and next-wave.md 4.
+ANSI/IES LS-6-20; IES Lighting Handbook (zonal-cavity method); CIE 52-1982.
 """
 
 from __future__ import annotations

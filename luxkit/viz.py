@@ -51,7 +51,7 @@ from ._io import atomic_output
 from .distribution import Distribution
 from .errors import InputError
 from .geometry import MAX_COORDINATE_M
-from .illuminance import Occluder, illuminance
+from .illuminance import Luminaire, Occluder, illuminance
 from .photometry import luminous_flux, operating_lamp_flux_lm
 from .scene import Scene, load_scene
 from .surfaces import MeshSurface
@@ -440,11 +440,15 @@ def _check_height(height_m) -> float:
 
 
 def _plane_lux(dist: Distribution, x, y, h) -> np.ndarray:
-    """E on the horizontal plane at ``-h`` (below for h > 0), facing the luminaire."""
-    d = np.stack(np.broadcast_arrays(x, y, np.full(np.shape(x), -h)), axis=-1)
-    dist3 = np.sqrt(np.sum(d * d, axis=-1))
-    cd = np.nan_to_num(dist.intensity_at(d))
-    return cd * abs(h) / dist3 ** 3
+    """E (lx) on the horizontal plane at ``-h`` (below for h > 0), facing the luminaire.
+
+    :func:`luxkit.illuminance` of the untilted luminaire at the origin (its TILT
+    factor at tilt 0 included), on the points (x, y, -h).
+    """
+    xs, ys = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+    points = np.column_stack([xs.ravel(), ys.ravel(), np.full(xs.size, -h)])
+    lum = Luminaire(dist, position=(0.0, 0.0, 0.0))
+    return illuminance(points, (0.0, 0.0, float(np.sign(h))), [lum]).reshape(xs.shape)
 
 
 def _plane_words(h: float) -> str:

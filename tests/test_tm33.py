@@ -22,8 +22,6 @@ from luxkit.formats.tm33_writer import format_tm33
 HERE = Path(__file__).parent
 SAMPLES = sorted((HERE.parent / "data" / "ies_samples").glob("*.[il][ed][st]"))
 CORPUS = Path(__file__).resolve().parents[2] / "shared" / "photometry" / "corpus"
-if not CORPUS.is_dir():
-    CORPUS = Path("/work/shared/photometry/corpus")
 SCHEMA = HERE / "data" / "tm33" / "tm-33-23.xsd"
 
 

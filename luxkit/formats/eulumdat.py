@@ -30,8 +30,7 @@ photometry: 26c is then the luminaire flux, kept in ``candela_factor``.
 References
 ----------
 EULUMDAT specification (A. Stockmar, 1990) as reproduced by helios32.com
-"Eulumdat.htm" and the AGi32 Photometric Toolbox documentation; luxkit
-``standards.md`` section 2 and section 7 (pitfalls 5, 6, 7, 13, 14, 17).
+"Eulumdat.htm" and the AGi32 Photometric Toolbox documentation.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """EULUMDAT (``.ldt``) writer.
 
-One field per line, Windows-1252 text, CR LF line ends (standards.md section 2):
+One field per line, Windows-1252 text, CR LF line ends (the EULUMDAT specification):
 lines 1-25, the lamp sets (six lines per set), the 10 direct ratios, all Mc C
 angles, the Ng gamma angles and the intensities in cd/1000 lm, one value per
 line, the planes of the symmetry indicator Isym only:
@@ -11,7 +11,7 @@ Isym  luxkit symmetry        stored planes
 0     ``"none"``             C0 ... C360 - Dc (a C360 plane is dropped: it is C0)
 1     ``"rotational"``       C0 (Mc = 24, Dc = 15 listed, as most files do)
 2     ``"bilateral-c0"``     C0 ... C180
-3     ``"bilateral-c90"``    C270 -> C0 -> C90 (standards.md 2.3)
+3     ``"bilateral-c90"``    C270 -> C0 -> C90 (EULUMDAT Isym 3)
 4     ``"quadrant"``         C0 ... C90
 ====  =====================  ==============================================
 

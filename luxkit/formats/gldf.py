@@ -4,7 +4,7 @@ A GLDF file is a zip archive with ``product.xml`` at its root and the assets in
 folders named after the first part of each file's ``contentType`` (``ldc/``
 for photometry, ``geo/``, ``image/``, ...). Photometry is found by following
 **Variant -> Emitter -> (Equipment ->) LightSource / Photometry -> File**
-(next-wave.md section 2):
+(the GLDF 1.0 schema, gldf.io):
 
 - ``Variant``: every ``emitterId`` under it (``Geometry/EmitterReference``,
   ``SimpleGeometryReference``, ``ModelGeometryReference/EmitterReference``, or

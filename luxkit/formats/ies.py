@@ -1,6 +1,6 @@
 """IES LM-63 reader: 1986 (no header line), 1991, 1995, 2002 and 2019.
 
-Layout (standards.md section 1)::
+Layout (IES LM-63-2002; LM-63-2019)::
 
     <version line>          absent in LM-63-1986
     <keyword/label lines>   [KEYWORD] value, [MORE] continues the previous keyword
@@ -436,7 +436,7 @@ def _read_tilt_file(r: TextReader, name: str, line: int, base_dir, allow_paths) 
 
 
 # ---------------------------------------------------------------------------
-# luminous opening shapes (standards.md 1.5)
+# luminous opening shapes (the signs of LM-63 line 10: width, length, height)
 # ---------------------------------------------------------------------------
 
 def _sign(x: float, tol: float = 1e-9) -> int:

@@ -1,6 +1,6 @@
 """IES LM-63-2002 and LM-63-2019 writer.
 
-What is written (standards.md section 1):
+What is written (IES LM-63-2002 and LM-63-2019):
 
 - the version line ``IESNA:LM-63-2002`` or ``IES:LM-63-2019``, then the four
   required keywords ``[TEST] [TESTLAB] [ISSUEDATE] [MANUFAC]`` in that order,

@@ -1,6 +1,6 @@
 """IES TM-33 reader: ANSI/IES TM-33-18 (= ATLA S001 = UNI 11733) and TM-33-23.
 
-Roots and versions (next-wave.md section 1):
+Roots and versions (ANSI/IES TM-33-18, ATLA S001, UNI 11733, TM-33-23):
 
 ========================  ===========  ======================
 root element              Version      ``meta.version``
@@ -22,7 +22,7 @@ What is read:
 - ``Equipment/Gonioradiometer/Type`` -> the photometric type: ``IES_C`` and
   ``CIE_C`` are type C; ``IES_B``/``IES_A`` are luxkit's (LM-63) types B/A;
   ``CIE_B``/``CIE_A`` are read as the same with a warning (the CIE A-alpha
-  system may be turned 90 deg about the vertical, standards.md 3.3);
+  system may be turned 90 deg about the vertical, CIE 121:1996);
   ``CUSTOM`` has no defined axes and is an error; no gonioradiometer: type C,
   with a warning;
 - every ``Emitter`` (:class:`Emitter` in ``meta.extra["emitters"]``: quantity,

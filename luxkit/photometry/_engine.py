@@ -92,7 +92,7 @@ def piece_weights(a, b, p, q, measure: str):
     """Weights (wa, wb) of the left/right samples of cells [a, b] for pieces [p, q] in them.
 
     Elementwise on equal-shaped arrays (radians); 0 where the piece is empty or
-    the cell has no width. The closed form (standards.md 4.1) loses ~eps/h^2 to
+    the cell has no width. The closed form loses ~eps/h^2 to
     cancellation, so narrow pieces (< 0.05 rad) use 4-point Gauss-Legendre
     instead (exact for degree-7 polynomials; relative error < 1e-15 on such
     pieces); the closed form is skipped when every piece is narrow. The linear
