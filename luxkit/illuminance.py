@@ -808,88 +808,110 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
     if mode not in MODES:
         raise InputError(f"mode must be one of {', '.join(MODES)}; found {mode!r}")
     code = MODES[mode]
-    cn, cs = _GEO_WEIGHTS[code]
     pts = as_points(points, "points")
     n = len(pts)
     ax = unit_vector(axis, "axis")
-    # normals stay as given (one vector, or (n, 3)); they are made unit per chunk so
-    # memory stays O(chunk) besides the inputs
-    if normals is None:
-        if code != 1:
-            raise InputError(f"normals are required for mode={mode!r}")
-        nrm = np.zeros(3)
-    else:
-        nrm = np.asarray(normals, dtype=float)
-        if nrm.shape != (3,):
-            nrm = as_points(nrm, "normals", coordinates=False)
-            if len(nrm) != n:
-                raise InputError(f"normals must have one row per point: {n} points, "
-                                 f"{len(nrm)} normals")
-        elif not np.all(np.isfinite(nrm)):
-            raise InputError(f"normals must be finite, found {nrm.tolist()}")
-        if code == 1:
-            nrm = np.zeros(3)
+    facing = _Facing(normals, n, code, mode, ax)
+    if n:
+        facing.unit(0, min(n, 1))  # validate one vector early
+    luminaires = _luminaire_list(luminaires)
+    out = np.zeros(n)
+    if n == 0 or not luminaires:
+        return out
+    occ = None
+    if occluders is not None:
+        occ = occluders if isinstance(occluders, Occluder) else Occluder(occluders)
+        if occ.backend == "none":
+            occ = None
+    _accumulate(out, pts, facing, _Packed(luminaires), occ, max(1, int(chunk_size)), progress)
+    if not np.isfinite(out).all():  # the ranges above should make this unreachable
+        bad = int(np.flatnonzero(~np.isfinite(out))[0])
+        raise InputError(f"illuminance at point {bad} {pts[bad].tolist()} is not finite "
+                         f"({out[bad]:g})")
+    return out
 
-    def unit_normals(start, stop):
-        q = nrm if nrm.ndim == 1 else nrm[start:stop]
-        if code == 1:
+
+class _Facing:
+    """The receiving normals of :func:`illuminance`, made unit chunk by chunk.
+
+    They stay as given (one vector, or (n, 3)), so memory stays O(chunk) besides the
+    inputs; semi-cylinder facing directions are projected perpendicular to the axis.
+    """
+
+    def __init__(self, normals, n: int, code: int, mode: str, axis: np.ndarray):
+        self.code, self.axis = code, axis
+        self.cn, self.cs = _GEO_WEIGHTS[code]
+        if normals is None:
+            if code != 1:
+                raise InputError(f"normals are required for mode={mode!r}")
+            nrm = np.zeros(3)
+        else:
+            nrm = np.asarray(normals, dtype=float)
+            if nrm.shape != (3,):
+                nrm = as_points(nrm, "normals", coordinates=False)
+                if len(nrm) != n:
+                    raise InputError(f"normals must have one row per point: {n} points, "
+                                     f"{len(nrm)} normals")
+            elif not np.all(np.isfinite(nrm)):
+                raise InputError(f"normals must be finite, found {nrm.tolist()}")
+            if code == 1:
+                nrm = np.zeros(3)
+        self.normals = nrm
+
+    def unit(self, start: int, stop: int) -> np.ndarray:
+        """(stop - start, 3) unit facing directions of points start..stop."""
+        q = self.normals if self.normals.ndim == 1 else self.normals[start:stop]
+        if self.code == 1:
             return np.zeros((stop - start, 3))
-        if code == 2:
-            q = q - np.multiply.outer(q @ ax, ax)
-        what = ("semicylinder facing directions (perpendicular to the axis)" if code == 2
+        if self.code == 2:
+            q = q - np.multiply.outer(q @ self.axis, self.axis)
+        what = ("semicylinder facing directions (perpendicular to the axis)" if self.code == 2
                 else "normals")
         q = np.atleast_2d(q)
         q = unit_rows(q, what, start if len(q) > 1 else 0)
         return np.broadcast_to(q, (stop - start, 3)) if len(q) == 1 else q
 
-    if n:
-        unit_normals(0, min(n, 1))  # validate one vector early
+
+def _luminaire_list(luminaires) -> list[Luminaire]:
     if isinstance(luminaires, Luminaire):
         luminaires = [luminaires]
     luminaires = list(luminaires)
     for lum in luminaires:
         if not isinstance(lum, Luminaire):
             raise InputError(f"luminaires must be Luminaire objects, found {type(lum).__name__}")
-    out = np.zeros(n)
-    if n == 0 or not luminaires:
-        return out
-    chunk = max(1, int(chunk_size))
-    packed = _Packed(luminaires)
+    return luminaires
+
+
+def _accumulate(out: np.ndarray, pts: np.ndarray, facing: _Facing, packed: _Packed,
+                occ: Occluder | None, chunk: int,
+                progress: Callable[[int, int], None] | None) -> None:
+    """``out += E`` of every luminaire, chunk by chunk (luminaire by luminaire with shadows)."""
+    n, n_lum = len(pts), len(packed.lum_scale)
     kern = _kernels()[0]
     tables = (packed.ints, packed.floats, packed.h, packed.v, packed.cd, packed.htab,
               packed.vtab)
-    occ = None
-    if occluders is not None:
-        occ = occluders if isinstance(occluders, Occluder) else Occluder(occluders)
-        if occ.backend == "none":
-            occ = None
-    total = n * len(luminaires)
+    total = n * n_lum
     done = 0
     for start in range(0, n, chunk):
         stop = min(n, start + chunk)
         p = pts[start:stop]
-        q = unit_normals(start, stop)
-        cols = (*np.ascontiguousarray(p.T), *np.ascontiguousarray(q.T), cn, cs, ax)
+        q = facing.unit(start, stop)
+        cols = (*np.ascontiguousarray(p.T), *np.ascontiguousarray(q.T), facing.cn, facing.cs,
+                facing.axis)
         if occ is None:
             kern(*cols, packed.lum_pos, packed.lum_rot, packed.lum_dist,
                  packed.lum_scale, *tables, out[start:stop])
-        else:
-            part = np.empty(stop - start)
-            for k in range(len(luminaires)):
-                part[:] = 0.0
-                kern(*cols, *packed.subset(k), *tables, part)
-                lit = np.nonzero(part > 0.0)[0]
-                if len(lit):
-                    out[start:stop] += occ._shadowed(part, lit, p, q, code, packed.lum_pos[k])
-                done += stop - start
-                if progress is not None:
-                    progress(done, total)
+            done += (stop - start) * n_lum
+            if progress is not None:
+                progress(done, total)
             continue
-        done += (stop - start) * len(luminaires)
-        if progress is not None:
-            progress(done, total)
-    if not np.isfinite(out).all():  # the ranges above should make this unreachable
-        bad = int(np.flatnonzero(~np.isfinite(out))[0])
-        raise InputError(f"illuminance at point {bad} {pts[bad].tolist()} is not finite "
-                         f"({out[bad]:g})")
-    return out
+        part = np.empty(stop - start)
+        for k in range(n_lum):
+            part[:] = 0.0
+            kern(*cols, *packed.subset(k), *tables, part)
+            lit = np.nonzero(part > 0.0)[0]
+            if len(lit):
+                out[start:stop] += occ._shadowed(part, lit, p, q, facing.code, packed.lum_pos[k])
+            done += stop - start
+            if progress is not None:
+                progress(done, total)

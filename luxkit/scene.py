@@ -574,200 +574,248 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
     """
     limits = ResourceLimits() if limits is None else limits
     ctx = _Ctx(source)
-    base = Path(base_dir)
+    doc = _scene_document(ctx, text)
+    mf = _maintenance_factor(ctx, "", doc.get("maintenance_factor", 1.0))
+    files = _SceneFiles(Path(base_dir), allow_paths, reader)
+    scene = Scene(maintenance_factor=mf, source=source, limits=limits)
+    for k, m in enumerate(_table_list(ctx, doc, "mesh"), 1):
+        _add_mesh(ctx, _where("mesh", k), m, scene, files)
+    for k, lum in enumerate(_table_list(ctx, doc, "luminaire"), 1):
+        _add_luminaires(ctx, _where("luminaire", k), lum, scene, files)
+    for k, s in enumerate(_table_list(ctx, doc, "surface"), 1):
+        _add_surface(ctx, _where("surface", k), s, scene)
+    scene.check_resources()
+    return scene
+
+
+def _scene_document(ctx, text: str) -> dict:
+    """The TOML document, with only the known top-level keys."""
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{source}: invalid TOML: {exc}") from None
+        raise InputError(f"{ctx.source}: invalid TOML: {exc}") from None
     except RecursionError:
-        raise InputError(f"{source}: invalid scene: arrays or tables nested too deep to "
+        raise InputError(f"{ctx.source}: invalid scene: arrays or tables nested too deep to "
                          "read (a scene needs at most 3 levels)") from None
     allowed = {"mesh", "luminaire", "surface", "maintenance_factor", "title"}
     unknown = sorted(set(doc) - allowed)
     if unknown:
         raise ctx.error("", f"unknown key {unknown[0]!r} (valid: {', '.join(sorted(allowed))})")
-    mf = _maintenance_factor(ctx, "", doc.get("maintenance_factor", 1.0))
-    check_files = reader is None
-    if reader is None:
-        reader = partial(read, allow_paths=allow_paths)
-    scene = Scene(maintenance_factor=mf, source=source, limits=limits)
+    return doc
 
-    for k, m in enumerate(_table_list(ctx, doc, "mesh"), 1):
-        where = _where("mesh", k)
-        _check_keys(ctx, where, m, _MESH_KEYS, ("name", "file"))
-        name = _string(ctx, where, "name", m["name"])
-        if name in scene.meshes:
-            raise ctx.error(where, f"duplicate mesh name {name!r}")
-        file = _string(ctx, where, "file", m["file"])
-        mesh_path = _scene_path(ctx, where, base, file, allow_paths, "the mesh file")
-        mesh = _load_mesh(ctx, where, mesh_path, file)
-        if "transform" in m:
-            t = m["transform"]
-            ok = isinstance(t, list) and len(t) == 4 and all(
-                isinstance(r, list) and len(r) == 4 and all(
-                    isinstance(x, (int, float)) and not isinstance(x, bool) for x in r) for r in t)
-            if not ok:
-                raise ctx.error(where, f"expected 'transform' as a 4x4 matrix (4 rows of 4 "
-                                       f"numbers), found {_fmt(t)}")
-            mesh = mesh.copy()
-            mesh.apply_transform(np.asarray(t, dtype=float))
-        shadows = m.get("casts_shadows", True)
-        if not isinstance(shadows, bool):
-            raise ctx.error(where, f"expected 'casts_shadows' as true or false, found "
-                                   f"{_fmt(shadows)}")
-        scene.meshes[name] = mesh
-        scene.files.append(mesh_path)
-        if shadows:
-            scene.occluders.append(mesh)
 
-    dists: dict[Path, Distribution] = {}
-    for k, lum in enumerate(_table_list(ctx, doc, "luminaire"), 1):
-        where = _where("luminaire", k)
-        _check_keys(ctx, where, lum, _LUM_KEYS, ("file", "position"))
-        path = _scene_path(ctx, where, base, _string(ctx, where, "file", lum["file"]),
-                           allow_paths, "the luminaire file")
-        if path not in dists:
-            if check_files and not path.is_file():
-                raise ctx.error(where, f"luminaire file {lum['file']!r} not found")
-            try:
-                dists[path] = reader(path)
-            except FileNotFoundError:
-                raise ctx.error(where, f"luminaire file {lum['file']!r} not found") from None
-            except OSError as exc:
-                raise ctx.error(where, f"cannot read {lum['file']!r}: "
-                                       f"{exc.strerror or exc}") from None
-            except LuxkitError as exc:
-                first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-                raise ctx.error(where, f"cannot read {lum['file']!r}: {first}") from None
-            scene.files.append(path)
-        dist = dists[path]
-        pos = _numbers(ctx, where, "position", lum["position"])
-        if "aim" in lum and "direction" in lum:
-            raise ctx.error(where, "give either 'aim' (a target point) or 'direction', not both")
-        aim = _numbers(ctx, where, "aim", lum["aim"]) if "aim" in lum else None
-        direction = _numbers(ctx, where, "direction", lum["direction"]) \
-            if "direction" in lum else None
-        if direction is not None and not np.any(direction):
-            raise ctx.error(where, "expected 'direction' to be a non-zero vector")
-        if aim is not None and np.array_equal(aim, pos):
-            raise ctx.error(where, "the 'aim' point is the luminaire position")
-        spin = _number(ctx, where, "spin_deg", lum.get("spin_deg", 0.0))
-        if "flux_lm" in lum and "flux" in lum:
-            raise ctx.error(where, "give 'flux_lm' or 'flux', not both")
-        flux = lum.get("flux_lm", lum.get("flux"))
-        if flux is not None:
-            flux = _number(ctx, where, "flux_lm", flux, positive=True)
-        lmf = _maintenance_factor(ctx, where, lum.get("maintenance_factor", mf))
-        offsets = [np.zeros(3)]
-        if "array" in lum:
-            arr = lum["array"]
-            _check_keys(ctx, f"{where} array", arr, _ARRAY_KEYS, ("count", "spacing"))
-            cnt = arr["count"]
-            if not (isinstance(cnt, list) and len(cnt) == 2 and all(
-                    isinstance(c, int) and not isinstance(c, bool) and c >= 1 for c in cnt)):
-                raise ctx.error(where, f"expected 'array.count' as 2 integers >= 1, found "
-                                       f"{_fmt(cnt)}")
-            sp = _numbers(ctx, where, "array.spacing", arr["spacing"], count=2)
-            limits.check("luminaires", len(scene.luminaires) + cnt[0] * cnt[1],
-                         f"luminaires with this array of {cnt[0]} x {cnt[1]}",
-                         f"{source}: {where}: ")
-            offsets = [np.array([i * sp[0], j * sp[1], 0.0])
-                       for j in range(cnt[1]) for i in range(cnt[0])]
-        name = lum.get("name", Path(str(lum["file"])).stem)
-        if not isinstance(name, str):
-            raise ctx.error(where, f"expected 'name' as a string, found {_fmt(name)}")
-        placed = []
-        for n_off, off in enumerate(offsets):
-            try:
-                placed.append(Luminaire(
-                    dist, position=pos + off, aim=None if aim is None else aim + off,
-                    direction=direction, spin_deg=spin, flux_lm=flux,
-                    maintenance_factor=lmf,
-                    name=name if len(offsets) == 1 else f"{name}[{n_off}]"))
-            except InputError as exc:
-                raise ctx.error(where, str(exc)) from None
-        scene.luminaires.extend(placed)
-        scene.entries.append(LuminaireEntry(name, str(lum["file"]), tuple(placed)))
+class _SceneFiles:
+    """Where a scene's files may come from, and the distributions read so far (each once)."""
 
-    for k, s in enumerate(_table_list(ctx, doc, "surface"), 1):
-        where = _where("surface", k)
-        _check_keys(ctx, where, s, _SURF_KEYS, ("name",))
-        name = _string(ctx, where, "name", s["name"])
-        if ("grid" in s) == ("mesh" in s):
-            raise ctx.error(where, "give exactly one of 'grid' and 'mesh'")
-        mode = s.get("mode", "planar")
-        if mode not in MODES:
-            raise ctx.error(where, f"expected 'mode' as one of {', '.join(MODES)}, found "
-                                   f"{_fmt(mode)}")
-        axis = _numbers(ctx, where, "axis", s["axis"]) if "axis" in s else np.array([0, 0, 1.0])
-        if not np.any(axis):
-            raise ctx.error(where, "expected 'axis' to be a non-zero vector")
-        axis = unit_vector(axis, "axis")  # any finite size: 1e-320 is +z, not 0 lx
-        surf: Grid | MeshSurface
+    def __init__(self, base: Path, allow_paths, reader):
+        self.base = base
+        self.allow_paths = allow_paths
+        self.check_files = reader is None  # a caller's reader may take names that are no files
+        self.reader = partial(read, allow_paths=allow_paths) if reader is None else reader
+        self.dists: dict[Path, Distribution] = {}
+
+    def path(self, ctx, where: str, name: str, what: str) -> Path:
+        return _scene_path(ctx, where, self.base, name, self.allow_paths, what)
+
+
+def _add_mesh(ctx, where: str, m: dict, scene: Scene, files: _SceneFiles) -> None:
+    """One ``[[mesh]]`` table: the mesh (transformed), as an occluder unless told not."""
+    _check_keys(ctx, where, m, _MESH_KEYS, ("name", "file"))
+    name = _string(ctx, where, "name", m["name"])
+    if name in scene.meshes:
+        raise ctx.error(where, f"duplicate mesh name {name!r}")
+    file = _string(ctx, where, "file", m["file"])
+    mesh_path = files.path(ctx, where, file, "the mesh file")
+    mesh = _load_mesh(ctx, where, mesh_path, file)
+    if "transform" in m:
+        t = m["transform"]
+        ok = isinstance(t, list) and len(t) == 4 and all(
+            isinstance(r, list) and len(r) == 4 and all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) for x in r) for r in t)
+        if not ok:
+            raise ctx.error(where, f"expected 'transform' as a 4x4 matrix (4 rows of 4 "
+                                   f"numbers), found {_fmt(t)}")
+        mesh = mesh.copy()
+        mesh.apply_transform(np.asarray(t, dtype=float))
+    shadows = m.get("casts_shadows", True)
+    if not isinstance(shadows, bool):
+        raise ctx.error(where, f"expected 'casts_shadows' as true or false, found "
+                               f"{_fmt(shadows)}")
+    scene.meshes[name] = mesh
+    scene.files.append(mesh_path)
+    if shadows:
+        scene.occluders.append(mesh)
+
+
+def _luminaire_file(ctx, where: str, lum: dict, scene: Scene, files: _SceneFiles
+                    ) -> Distribution:
+    """The distribution of a ``[[luminaire]]`` table's file (read once per file)."""
+    path = files.path(ctx, where, _string(ctx, where, "file", lum["file"]), "the luminaire file")
+    if path in files.dists:
+        return files.dists[path]
+    if files.check_files and not path.is_file():
+        raise ctx.error(where, f"luminaire file {lum['file']!r} not found")
+    try:
+        dist = files.reader(path)
+    except FileNotFoundError:
+        raise ctx.error(where, f"luminaire file {lum['file']!r} not found") from None
+    except OSError as exc:
+        raise ctx.error(where, f"cannot read {lum['file']!r}: "
+                               f"{exc.strerror or exc}") from None
+    except LuxkitError as exc:
+        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ctx.error(where, f"cannot read {lum['file']!r}: {first}") from None
+    files.dists[path] = dist
+    scene.files.append(path)
+    return dist
+
+
+def _luminaire_pose(ctx, where: str, lum: dict):
+    """(position, aim point or None, direction or None, spin in degrees)."""
+    pos = _numbers(ctx, where, "position", lum["position"])
+    if "aim" in lum and "direction" in lum:
+        raise ctx.error(where, "give either 'aim' (a target point) or 'direction', not both")
+    aim = _numbers(ctx, where, "aim", lum["aim"]) if "aim" in lum else None
+    direction = _numbers(ctx, where, "direction", lum["direction"]) \
+        if "direction" in lum else None
+    if direction is not None and not np.any(direction):
+        raise ctx.error(where, "expected 'direction' to be a non-zero vector")
+    if aim is not None and np.array_equal(aim, pos):
+        raise ctx.error(where, "the 'aim' point is the luminaire position")
+    return pos, aim, direction, _number(ctx, where, "spin_deg", lum.get("spin_deg", 0.0))
+
+
+def _array_offsets(ctx, where: str, lum: dict, scene: Scene) -> list[np.ndarray]:
+    """The offsets of the placed copies: one, or ``array.count`` on ``array.spacing``."""
+    if "array" not in lum:
+        return [np.zeros(3)]
+    arr = lum["array"]
+    _check_keys(ctx, f"{where} array", arr, _ARRAY_KEYS, ("count", "spacing"))
+    cnt = arr["count"]
+    if not (isinstance(cnt, list) and len(cnt) == 2 and all(
+            isinstance(c, int) and not isinstance(c, bool) and c >= 1 for c in cnt)):
+        raise ctx.error(where, f"expected 'array.count' as 2 integers >= 1, found "
+                               f"{_fmt(cnt)}")
+    sp = _numbers(ctx, where, "array.spacing", arr["spacing"], count=2)
+    scene.limits.check("luminaires", len(scene.luminaires) + cnt[0] * cnt[1],
+                       f"luminaires with this array of {cnt[0]} x {cnt[1]}",
+                       f"{ctx.source}: {where}: ")
+    return [np.array([i * sp[0], j * sp[1], 0.0]) for j in range(cnt[1]) for i in range(cnt[0])]
+
+
+def _add_luminaires(ctx, where: str, lum: dict, scene: Scene, files: _SceneFiles) -> None:
+    """One ``[[luminaire]]`` table: its file placed once or as an array."""
+    _check_keys(ctx, where, lum, _LUM_KEYS, ("file", "position"))
+    dist = _luminaire_file(ctx, where, lum, scene, files)
+    pos, aim, direction, spin = _luminaire_pose(ctx, where, lum)
+    if "flux_lm" in lum and "flux" in lum:
+        raise ctx.error(where, "give 'flux_lm' or 'flux', not both")
+    flux = lum.get("flux_lm", lum.get("flux"))
+    if flux is not None:
+        flux = _number(ctx, where, "flux_lm", flux, positive=True)
+    lmf = _maintenance_factor(ctx, where, lum.get("maintenance_factor",
+                                                  scene.maintenance_factor))
+    offsets = _array_offsets(ctx, where, lum, scene)
+    name = lum.get("name", Path(str(lum["file"])).stem)
+    if not isinstance(name, str):
+        raise ctx.error(where, f"expected 'name' as a string, found {_fmt(name)}")
+    placed = []
+    for n_off, off in enumerate(offsets):
         try:
-            if "grid" in s:
-                g = s["grid"]
-                _check_keys(ctx, f"{where} grid", g, _GRID_KEYS, ("origin", "u", "v"))
-                for key in ("at", "max_edge", "flip"):
-                    if key in s:
-                        raise ctx.error(where, f"{key!r} applies to mesh surfaces only")
-                spacing = g.get("spacing", "auto")
-                if spacing == "auto":
-                    spacing = None
-                else:
-                    spacing = _number(ctx, where, "grid.spacing", spacing, positive=True)
-                normal = g.get("normal", s.get("normal"))
-                if "border" in g and "border" in s:
-                    raise ctx.error(where, "give 'border' once (in the grid or the surface)")
-                border = _number(ctx, where, "border", g.get("border", s.get("border", 0.0)),
-                                 low=0.0)
-                surf = Grid(_numbers(ctx, where, "grid.origin", g["origin"]),
-                            _numbers(ctx, where, "grid.u", g["u"]),
-                            _numbers(ctx, where, "grid.v", g["v"]), spacing_m=spacing,
-                            normal=None if normal is None else
-                            _numbers(ctx, where, "normal", normal), name=name,
-                            border_m=border)
-            else:
-                mname = _string(ctx, where, "mesh", s["mesh"])
-                if mname not in scene.meshes:
-                    known = ", ".join(map(repr, scene.meshes)) or "none"
-                    raise ctx.error(where, f"unknown mesh {mname!r} (meshes: {known})")
-                for key in ("normal", "border"):
-                    if key in s:
-                        raise ctx.error(where, f"{key!r} applies to grids only")
-                at = s.get("at", "faces")
-                if at not in ("faces", "vertices"):
-                    raise ctx.error(where, f"expected 'at' as 'faces' or 'vertices', found "
-                                           f"{_fmt(at)}")
-                max_edge = s.get("max_edge")
-                if max_edge is not None:
-                    max_edge = _number(ctx, where, "max_edge", max_edge, positive=True)
-                flip = s.get("flip", False)
-                if not isinstance(flip, bool):
-                    raise ctx.error(where, f"expected 'flip' as true or false, found "
-                                           f"{_fmt(flip)}")
-                mesh = scene.meshes[mname]
-                _check_mesh_size(ctx, where, scene, mesh, at, max_edge)
-                surf = MeshSurface(mesh, at=at, max_edge_m=max_edge, flip=flip, name=name)
+            placed.append(Luminaire(
+                dist, position=pos + off, aim=None if aim is None else aim + off,
+                direction=direction, spin_deg=spin, flux_lm=flux,
+                maintenance_factor=lmf,
+                name=name if len(offsets) == 1 else f"{name}[{n_off}]"))
         except InputError as exc:
-            if str(exc).startswith(source):
-                raise
             raise ctx.error(where, str(exc)) from None
-        if mode == "semicylindrical":
-            nrm = np.atleast_2d(surf.normals[:1] if isinstance(surf, Grid) else surf.normals)
-            unit_axis = axis
-            across = np.linalg.norm(nrm - np.multiply.outer(nrm @ unit_axis, unit_axis), axis=1)
-            if np.any(across < 1e-9):
-                what = ("give the grid a 'normal': the direction the half-cylinders face, "
-                        "not parallel to the axis" if isinstance(surf, Grid) else
-                        "its mesh has faces whose normal is parallel to the axis")
-                raise ctx.error(where, f"mode 'semicylindrical' needs facing directions "
-                                       f"across the axis {axis.tolist()}; {what}")
-        scene.surfaces.append(SceneSurface(name, surf, mode, tuple(axis)))
-        limits.check("points", scene.n_points, "calculation points up to this surface",
-                     f"{source}: {where}: ")
-    scene.check_resources()
-    return scene
+    scene.luminaires.extend(placed)
+    scene.entries.append(LuminaireEntry(name, str(lum["file"]), tuple(placed)))
+
+
+def _grid_surface(ctx, where: str, s: dict, name: str) -> Grid:
+    g = s["grid"]
+    _check_keys(ctx, f"{where} grid", g, _GRID_KEYS, ("origin", "u", "v"))
+    for key in ("at", "max_edge", "flip"):
+        if key in s:
+            raise ctx.error(where, f"{key!r} applies to mesh surfaces only")
+    spacing = g.get("spacing", "auto")
+    if spacing == "auto":
+        spacing = None
+    else:
+        spacing = _number(ctx, where, "grid.spacing", spacing, positive=True)
+    normal = g.get("normal", s.get("normal"))
+    if "border" in g and "border" in s:
+        raise ctx.error(where, "give 'border' once (in the grid or the surface)")
+    border = _number(ctx, where, "border", g.get("border", s.get("border", 0.0)), low=0.0)
+    return Grid(_numbers(ctx, where, "grid.origin", g["origin"]),
+                _numbers(ctx, where, "grid.u", g["u"]),
+                _numbers(ctx, where, "grid.v", g["v"]), spacing_m=spacing,
+                normal=None if normal is None else _numbers(ctx, where, "normal", normal),
+                name=name, border_m=border)
+
+
+def _mesh_surface(ctx, where: str, s: dict, name: str, scene: Scene) -> MeshSurface:
+    mname = _string(ctx, where, "mesh", s["mesh"])
+    if mname not in scene.meshes:
+        known = ", ".join(map(repr, scene.meshes)) or "none"
+        raise ctx.error(where, f"unknown mesh {mname!r} (meshes: {known})")
+    for key in ("normal", "border"):
+        if key in s:
+            raise ctx.error(where, f"{key!r} applies to grids only")
+    at = s.get("at", "faces")
+    if at not in ("faces", "vertices"):
+        raise ctx.error(where, f"expected 'at' as 'faces' or 'vertices', found {_fmt(at)}")
+    max_edge = s.get("max_edge")
+    if max_edge is not None:
+        max_edge = _number(ctx, where, "max_edge", max_edge, positive=True)
+    flip = s.get("flip", False)
+    if not isinstance(flip, bool):
+        raise ctx.error(where, f"expected 'flip' as true or false, found {_fmt(flip)}")
+    mesh = scene.meshes[mname]
+    _check_mesh_size(ctx, where, scene, mesh, at, max_edge)
+    return MeshSurface(mesh, at=at, max_edge_m=max_edge, flip=flip, name=name)
+
+
+def _check_semicylinders(ctx, where: str, surf: Grid | MeshSurface, axis: np.ndarray) -> None:
+    """Semi-cylindrical illuminance needs facing directions across the cylinder axis."""
+    nrm = np.atleast_2d(surf.normals[:1] if isinstance(surf, Grid) else surf.normals)
+    across = np.linalg.norm(nrm - np.multiply.outer(nrm @ axis, axis), axis=1)
+    if np.any(across < 1e-9):
+        what = ("give the grid a 'normal': the direction the half-cylinders face, "
+                "not parallel to the axis" if isinstance(surf, Grid) else
+                "its mesh has faces whose normal is parallel to the axis")
+        raise ctx.error(where, f"mode 'semicylindrical' needs facing directions "
+                               f"across the axis {axis.tolist()}; {what}")
+
+
+def _add_surface(ctx, where: str, s: dict, scene: Scene) -> None:
+    """One ``[[surface]]`` table: a grid or a mesh surface, its mode and axis."""
+    _check_keys(ctx, where, s, _SURF_KEYS, ("name",))
+    name = _string(ctx, where, "name", s["name"])
+    if ("grid" in s) == ("mesh" in s):
+        raise ctx.error(where, "give exactly one of 'grid' and 'mesh'")
+    mode = s.get("mode", "planar")
+    if mode not in MODES:
+        raise ctx.error(where, f"expected 'mode' as one of {', '.join(MODES)}, found "
+                               f"{_fmt(mode)}")
+    axis = _numbers(ctx, where, "axis", s["axis"]) if "axis" in s else np.array([0, 0, 1.0])
+    if not np.any(axis):
+        raise ctx.error(where, "expected 'axis' to be a non-zero vector")
+    axis = unit_vector(axis, "axis")  # any finite size: 1e-320 is +z, not 0 lx
+    surf: Grid | MeshSurface
+    try:
+        surf = (_grid_surface(ctx, where, s, name) if "grid" in s
+                else _mesh_surface(ctx, where, s, name, scene))
+    except InputError as exc:
+        if str(exc).startswith(ctx.source):
+            raise
+        raise ctx.error(where, str(exc)) from None
+    if mode == "semicylindrical":
+        _check_semicylinders(ctx, where, surf, axis)
+    scene.surfaces.append(SceneSurface(name, surf, mode, tuple(axis)))
+    scene.limits.check("points", scene.n_points, "calculation points up to this surface",
+                       f"{ctx.source}: {where}: ")
 
 
 def _check_mesh_size(ctx, where: str, scene: Scene, mesh, at: str, max_edge) -> None:
