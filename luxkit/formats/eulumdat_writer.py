@@ -29,10 +29,14 @@ and TILT data are dropped, each with a warning through ``report``.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from ..distribution import Distribution, LampSet
 from ..errors import InputError
+from ..photometry import luminous_flux, output_ratios
+from ..resample import detect_symmetry, planes, resample_to_c, symmetry_deviation
 from .ies_writer import (LDT_KEYWORDS, WarningReport, clean_number, encode_cp1252,
                          format_number)
 
@@ -128,28 +132,54 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
     """
     report = report if report is not None else WarningReport()
     meta = dist.meta
-    from ..photometry import luminous_flux, output_ratios
-    from ..resample import detect_symmetry, planes, resample_to_c, symmetry_deviation
+    dist, symmetry = _as_type_c(dist, symmetry, c_step_deg, gamma_step_deg, report)
+    kw = meta.keywords if meta.format in ("ies", "tm33") else {}
+    target = _ldt_symmetry(dist, symmetry, symmetry_tol, kw, report)
+    c_all, gamma, values = _ldt_planes(dist, target, symmetry_tol, report)
+    sets, set1_flux, cfli = _lamp_sets(dist, kw, report)
+    k = dist.factor * 1000.0 / (set1_flux * cfli)
+    if abs(k - 1.0) < 1e-12:
+        k = 1.0
+    lorl, dff, ratios = _ratio_fields(dist, kw, sets, set1_flux, report)
+    text = _text_fields(dist, kw, target, file_name, report)
+    out = _lines_1_to_25(text, target, c_all, gamma, dff, lorl, cfli, len(sets), report)
+    for s in sets:
+        flux = s.flux_lm
+        if flux is None:  # absolute set 1 of an LDT source: 26c is the luminaire flux
+            flux = set1_flux if s is sets[0] else 0.0
+        out += [str(int(s.count)), _text(s.lamp_type, "lamp type", report), format_number(flux),
+                _text(s.color, "lamp colour", report), _text(s.cri, "CRI", report),
+                format_number(s.watts or 0.0)]
+    out += [format_number(x) for x in ratios]
+    out += [format_number(c) for c in c_all]
+    out += [format_number(g) for g in gamma]
+    out += [format_number(x) for x in (values * k).ravel()]
+    return "\r\n".join(out) + "\r\n"
 
-    # -- photometric type and tilt ---------------------------------------------
+
+def _as_type_c(dist: Distribution, symmetry: str, c_step_deg: float | None,
+               gamma_step_deg: float | None, report) -> tuple[Distribution, str]:
+    """The distribution as type C (types A/B resampled; then symmetry "keep" is "auto")."""
+    meta = dist.meta
     if meta.tilt is not None or (meta.tilt_spec or "NONE").upper() not in ("NONE", ""):
         report.warn(f"EULUMDAT has no TILT data; the tilt table (TILT={meta.tilt_spec}) is "
                     "dropped and the intensities are those of the measurement position")
-    if dist.photometric_type != "C":
-        r = resample_to_c(dist, c_step_deg=c_step_deg, gamma_step_deg=gamma_step_deg)
-        report.warn(f"type {dist.photometric_type} data resampled to type C (EULUMDAT holds "
-                    f"C-gamma only) on a grid of {r.grid_text}, exact at the grid nodes; "
-                    f"flux {r.flux_source_lm:.6g} -> {r.flux_resampled_lm:.6g} lm "
-                    f"({100 * r.flux_change:+.3f} %)")
-        dist = r.dist
-        if symmetry == "keep":
-            symmetry = "auto"
+    if dist.photometric_type == "C":
+        return dist, symmetry
+    r = resample_to_c(dist, c_step_deg=c_step_deg, gamma_step_deg=gamma_step_deg)
+    report.warn(f"type {dist.photometric_type} data resampled to type C (EULUMDAT holds "
+                f"C-gamma only) on a grid of {r.grid_text}, exact at the grid nodes; "
+                f"flux {r.flux_source_lm:.6g} -> {r.flux_resampled_lm:.6g} lm "
+                f"({100 * r.flux_change:+.3f} %)")
+    return r.dist, ("auto" if symmetry == "keep" else symmetry)
 
-    # -- symmetry and planes ---------------------------------------------------------
-    kw = meta.keywords if meta.format in ("ies", "tm33") else {}
+
+def _ldt_symmetry(dist: Distribution, symmetry: str, symmetry_tol: float, kw: dict,
+                  report) -> str:
+    """The symmetry to write: asked, detected, stored, or a source LDT's own Isym keyword."""
     if symmetry == "keep" and _kw_number(kw, "isym") in (0, 1, 2, 3, 4):
         # an EULUMDAT file that went through IES: its own Isym, if the data still have it
-        wanted = {v: k for k, v in SYMMETRY_ISYM.items()}[int(_kw_number(kw, "isym"))]
+        wanted = {v: k for k, v in SYMMETRY_ISYM.items()}[int(_kw_number(kw, "isym") or 0)]
         dev = symmetry_deviation(dist, wanted) if wanted != "none" else 0.0
         if dev is not None and dev <= symmetry_tol:
             symmetry = wanted
@@ -165,11 +195,16 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
     if target not in SYMMETRY_ISYM:
         raise InputError(f"symmetry for EULUMDAT must be keep, auto, none, rotational, "
                          f"bilateral-c0, bilateral-c90 or quadrant; found {symmetry!r}")
+    return target
+
+
+def _ldt_planes(dist: Distribution, target: str, symmetry_tol: float, report
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(every C angle Mc, the gamma angles from 0, the stored planes' values)."""
     p = planes(dist, target, close_360=False, tol=symmetry_tol)
     if p.deviation:
         report.warn(f"the data are not {target} symmetric (planes differ by up to "
                     f"{100 * p.deviation:.3g} % of the maximum); mirrored planes averaged")
-    isym = SYMMETRY_ISYM[target]
     if target == "rotational":
         c_all = np.arange(_ROTATIONAL_MC) * (360.0 / _ROTATIONAL_MC)
     else:
@@ -196,64 +231,76 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
                     f"{gamma[0] - pre[-1]:g} deg instead of stepping at {gamma[0]:g})")
         gamma = np.concatenate([pre, gamma])
         values = np.concatenate([np.zeros((len(values), len(pre))), values], axis=1)
+    return c_all, gamma, values
 
-    # -- lamp sets and the cd/klm scale -----------------------------------------------
-    lamps = list(meta.lamps)
-    if meta.format == "ldt" and lamps:
+
+def _lamp_sets(dist: Distribution, kw: dict, report) -> tuple[list[LampSet], float, float]:
+    """(the lamp sets, the flux of set 1 that cd/klm refers to, CFLI)."""
+    meta = dist.meta
+    if meta.format == "ldt" and meta.lamps:
         cfli = meta.conversion_factor or 1.0
-        set1_flux = dist.candela_factor / cfli * 1000.0  # 26c of set 1 (both kinds)
-        sets = lamps
-    else:
-        cfli = 1.0
-        lamp = lamps[0] if lamps else None
-        watts = meta.input_watts if meta.input_watts is not None else \
-            (lamp.watts if lamp is not None else None)
-        lamp_type = (kw.get("LAMP") or kw.get("LAMPCAT") or
-                     (lamp.lamp_type if lamp is not None else "") or "")
-        color = kw.get(LDT_KEYWORDS["color"]) or kw.get("COLORTEMP") or \
-            (lamp.color if lamp is not None else "")
-        cri = kw.get(LDT_KEYWORDS["cri"]) or kw.get("CRI") or \
-            (lamp.cri if lamp is not None else "")
-        if lamp is not None and lamp.flux_lm is not None and lamp.flux_lm > 0:
-            set1_flux = float(lamp.flux_lm)
-            count = lamp.count if lamp.count > 0 else 1
-        elif _kw_number(kw, "flux"):
-            set1_flux = _kw_number(kw, "flux")
-            count = -(lamp.count if lamp is not None and lamp.count > 0 else 1)
-            report.note(f"absolute photometry: lamp count {count}, 26c = luminaire flux "
-                        f"{set1_flux:.6g} lm from [{LDT_KEYWORDS['flux']}]")
-        else:
-            set1_flux = clean_number(luminous_flux(dist))
-            if set1_flux <= 0:
-                raise InputError("cannot write absolute photometry that emits no flux as "
-                                 "EULUMDAT (its intensities are relative to the flux)")
-            count = -(lamp.count if lamp is not None and lamp.count > 0 else 1)
-            report.note(f"absolute photometry: lamp count {count}, 26c = luminaire flux "
-                        f"{set1_flux:.6g} lm integrated from the model")
-        sets = [LampSet(count, set1_flux, watts, _text(lamp_type, "lamp type", report),
-                        _text(color, "lamp colour", report), _text(cri, "CRI", report))]
-        for i in range(2, 100):
-            raw = kw.get(f"{LDT_KEYWORDS['set']}{i}")
-            if raw is None:
-                break
-            f = raw.split(";")
-            if len(f) != 6:
-                report.warn(f"[{LDT_KEYWORDS['set']}{i}] not understood: {raw!r}; ignored")
-                continue
-            try:
-                sets.append(LampSet(int(float(f[0])), float(f[2]) if f[2] else None,
-                                    float(f[5]) if f[5] else None, f[1], f[3], f[4]))
-            except ValueError:
-                report.warn(f"[{LDT_KEYWORDS['set']}{i}] not understood: {raw!r}; ignored")
-        if dist.operating_factor != 1.0:
-            report.warn(f"EULUMDAT has no ballast factor; BF {dist.operating_factor:g} folded "
-                        "into the intensities")
-    k = dist.factor * 1000.0 / (set1_flux * cfli)
-    if abs(k - 1.0) < 1e-12:
-        k = 1.0
-    cd_klm = values * k
+        return list(meta.lamps), dist.candela_factor / cfli * 1000.0, cfli  # 26c of set 1
+    lamp = meta.lamps[0] if meta.lamps else None
+    watts = meta.input_watts if meta.input_watts is not None else \
+        (lamp.watts if lamp is not None else None)
+    lamp_type = (kw.get("LAMP") or kw.get("LAMPCAT") or
+                 (lamp.lamp_type if lamp is not None else "") or "")
+    color = kw.get(LDT_KEYWORDS["color"]) or kw.get("COLORTEMP") or \
+        (lamp.color if lamp is not None else "")
+    cri = kw.get(LDT_KEYWORDS["cri"]) or kw.get("CRI") or \
+        (lamp.cri if lamp is not None else "")
+    count, set1_flux = _set_1(dist, lamp, kw, report)
+    sets = [LampSet(count, set1_flux, watts, _text(lamp_type, "lamp type", report),
+                    _text(color, "lamp colour", report), _text(cri, "CRI", report))]
+    sets += _keyword_sets(kw, report)
+    if dist.operating_factor != 1.0:
+        report.warn(f"EULUMDAT has no ballast factor; BF {dist.operating_factor:g} folded "
+                    "into the intensities")
+    return sets, set1_flux, 1.0
 
-    # -- LORL, DFF, direct ratios -------------------------------------------------------
+
+def _set_1(dist: Distribution, lamp: LampSet | None, kw: dict, report) -> tuple[int, float]:
+    """(lamp count, flux) of set 1 of a non-EULUMDAT source; a negative count is absolute."""
+    if lamp is not None and lamp.flux_lm is not None and lamp.flux_lm > 0:
+        return (lamp.count if lamp.count > 0 else 1), float(lamp.flux_lm)
+    count = -(lamp.count if lamp is not None and lamp.count > 0 else 1)
+    declared = _kw_number(kw, "flux")
+    if declared:
+        report.note(f"absolute photometry: lamp count {count}, 26c = luminaire flux "
+                    f"{declared:.6g} lm from [{LDT_KEYWORDS['flux']}]")
+        return count, declared
+    flux = clean_number(luminous_flux(dist))
+    if flux <= 0:
+        raise InputError("cannot write absolute photometry that emits no flux as "
+                         "EULUMDAT (its intensities are relative to the flux)")
+    report.note(f"absolute photometry: lamp count {count}, 26c = luminaire flux "
+                f"{flux:.6g} lm integrated from the model")
+    return count, flux
+
+
+def _keyword_sets(kw: dict, report) -> list[LampSet]:
+    """Lamp sets 2.. kept as luxkit keywords by an earlier EULUMDAT -> IES conversion."""
+    sets = []
+    for i in range(2, 100):
+        raw = kw.get(f"{LDT_KEYWORDS['set']}{i}")
+        if raw is None:
+            break
+        f = raw.split(";")
+        if len(f) != 6:
+            report.warn(f"[{LDT_KEYWORDS['set']}{i}] not understood: {raw!r}; ignored")
+            continue
+        try:
+            sets.append(LampSet(int(float(f[0])), float(f[2]) if f[2] else None,
+                                float(f[5]) if f[5] else None, f[1], f[3], f[4]))
+        except ValueError:
+            report.warn(f"[{LDT_KEYWORDS['set']}{i}] not understood: {raw!r}; ignored")
+    return sets
+
+
+def _ratio_fields(dist: Distribution, kw: dict, sets: list[LampSet], set1_flux: float,
+                  report) -> tuple[float, float, list[float]]:
+    """(LORL %, DFF %, the ten direct ratios): declared, from keywords, or integrated."""
+    meta = dist.meta
     if meta.format == "ldt" and meta.lorl_pct is not None:
         lorl, dff = meta.lorl_pct, meta.dff_pct if meta.dff_pct is not None else 0.0
     else:
@@ -261,98 +308,114 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
         # a distribution that emits nothing is a legal file: LORL 0, and DFF (0/0) written
         # as 0, the value a blank DFF line reads as
         down = output_ratios(dist).down_lm
-        lorl = _kw_number(kw, "lorl")
-        dff = _kw_number(kw, "dff")
-        if lorl is None:
-            lorl = 100.0 if sets[0].count < 0 else 100.0 * flux / set1_flux
-            lorl = clean_number(lorl, 10)
-        if dff is None:
+        kw_lorl, kw_dff = _kw_number(kw, "lorl"), _kw_number(kw, "dff")
+        if kw_lorl is None:
+            lorl = clean_number(100.0 if sets[0].count < 0 else 100.0 * flux / set1_flux, 10)
+        else:
+            lorl = kw_lorl
+        if kw_dff is None:
             dff = clean_number(100.0 * down / flux, 10) if flux > 0 else 0.0
+        else:
+            dff = kw_dff
     ratios = meta.direct_ratios if meta.format == "ldt" else \
         _numbers(kw.get(LDT_KEYWORDS["ratios"]), 10)
     if ratios is None:
         ratios = [0.0] * 10
         report.note("direct ratios not known; written as 0")
+    return lorl, dff, list(ratios)
 
-    # -- text fields and dimensions -----------------------------------------------------
+
+class _TextFields(NamedTuple):
+    """EULUMDAT lines 1-2, 8-12 and the dimensions (lines 13-19, 25)."""
+
+    company: str
+    ityp: int | None
+    report_no: str
+    name: str
+    number: str
+    file_name: str | None
+    date: str
+    dims_m: tuple[float, ...]
+    area_m: tuple[float, float]
+    heights_m: tuple[float, ...]
+    tilt_deg: float
+
+
+def _text_fields(dist: Distribution, kw: dict, target: str, file_name: str | None,
+                 report) -> _TextFields:
+    """The text fields and dimensions: the source's own (EULUMDAT) or mapped from IES."""
+    meta = dist.meta
     if meta.format == "ldt":
-        company, report_no = meta.company, meta.measurement_report
-        name, number = meta.luminaire_name, meta.luminaire_number
-        fname = meta.file_name or file_name
-        date = meta.date_user
-        ityp = meta.ityp
-        dims = meta.luminaire_dims_m
-        heights = meta.luminous_heights_m
         area = (meta.opening.length_m, 0.0 if meta.opening.shape == "circular"
                 else meta.opening.width_m) if meta.opening is not None else (0.0, 0.0)
-        tilt = meta.measurement_tilt_deg or 0.0
-    else:
-        company = kw.get("MANUFAC", "")
-        report_no = kw.get("TEST", "")
-        name = kw.get("LUMINAIRE", "")
-        number = kw.get("LUMCAT", "")
-        fname = kw.get(LDT_KEYWORDS["file"]) or file_name
-        date = kw.get("ISSUEDATE") or kw.get("DATE") or kw.get("TESTDATE") or ""
-        ityp_kw = _kw_number(kw, "ityp")
-        ityp = int(ityp_kw) if ityp_kw is not None else (1 if target == "rotational" else 3)
-        area, h_open, shape_note = _area_from_opening(meta.opening)
-        if shape_note:
-            report.warn(shape_note)
-        dims_mm = _numbers(kw.get(LDT_KEYWORDS["dims"]), 3)
-        dims = tuple(x / 1000 for x in dims_mm) if dims_mm else \
-            (area[0], area[1], h_open)
-        if not dims_mm and any(dims):
-            report.note("EULUMDAT luminaire dimensions set to the IES luminous opening")
-        h_mm = _numbers(kw.get(LDT_KEYWORDS["heights"]), 4)
-        heights = tuple(x / 1000 for x in h_mm) if h_mm else (h_open,) * 4
-        tilt = _kw_number(kw, "tilt") or 0.0
-        used = {"MANUFAC", "TEST", "LUMINAIRE", "LUMCAT", "ISSUEDATE", "LAMP"} | \
-            set(LDT_KEYWORDS.values())
-        lost = [k for k in kw if k not in used and not k.startswith(LDT_KEYWORDS["set"])
-                and kw[k].strip()]
-        if lost:
-            report.warn("EULUMDAT has no field for the keywords [" + "], [".join(lost)
-                        + "]; dropped")
-        if meta.labels:
-            report.warn(f"{len(meta.labels)} descriptive label line(s) dropped (EULUMDAT has "
-                        "no field for them)")
-        if meta.format == "ies" and meta.version == "LM-63-2019" and \
-                meta.file_generation_type is not None and \
-                round(meta.file_generation_type, 5) != 1.00001:
-            report.warn(f"EULUMDAT has no file generation type; "
-                        f"{meta.file_generation_type:.5f} dropped")
-    dims = dims or (0.0, 0.0, 0.0)
-    heights = heights or (0.0, 0.0, 0.0, 0.0)
+        return _TextFields(meta.company, meta.ityp, meta.measurement_report,
+                           meta.luminaire_name, meta.luminaire_number,
+                           meta.file_name or file_name, meta.date_user,
+                           meta.luminaire_dims_m or (0.0, 0.0, 0.0), area,
+                           meta.luminous_heights_m or (0.0, 0.0, 0.0, 0.0),
+                           meta.measurement_tilt_deg or 0.0)
+    ityp_kw = _kw_number(kw, "ityp")
+    area, h_open, shape_note = _area_from_opening(meta.opening)
+    if shape_note:
+        report.warn(shape_note)
+    dims_mm = _numbers(kw.get(LDT_KEYWORDS["dims"]), 3)
+    dims = tuple(x / 1000 for x in dims_mm) if dims_mm else (area[0], area[1], h_open)
+    if not dims_mm and any(dims):
+        report.note("EULUMDAT luminaire dimensions set to the IES luminous opening")
+    h_mm = _numbers(kw.get(LDT_KEYWORDS["heights"]), 4)
+    heights = tuple(x / 1000 for x in h_mm) if h_mm else (h_open,) * 4
+    _warn_dropped_ies_fields(meta, kw, report)
+    return _TextFields(
+        kw.get("MANUFAC", ""),
+        int(ityp_kw) if ityp_kw is not None else (1 if target == "rotational" else 3),
+        kw.get("TEST", ""), kw.get("LUMINAIRE", ""), kw.get("LUMCAT", ""),
+        kw.get(LDT_KEYWORDS["file"]) or file_name,
+        kw.get("ISSUEDATE") or kw.get("DATE") or kw.get("TESTDATE") or "",
+        dims or (0.0, 0.0, 0.0), area, heights or (0.0, 0.0, 0.0, 0.0),
+        _kw_number(kw, "tilt") or 0.0)
 
-    def mm(x):
-        return format_number(clean_number(float(x) * 1000.0, 10))
 
-    out = [
-        _text(company, "company", report), str(int(ityp if ityp is not None else 3)),
-        str(isym), str(len(c_all)),
+def _warn_dropped_ies_fields(meta, kw: dict, report) -> None:
+    """Warn of the IES keywords, labels and file generation type EULUMDAT cannot hold."""
+    used = {"MANUFAC", "TEST", "LUMINAIRE", "LUMCAT", "ISSUEDATE", "LAMP"} | \
+        set(LDT_KEYWORDS.values())
+    lost = [k for k in kw if k not in used and not k.startswith(LDT_KEYWORDS["set"])
+            and kw[k].strip()]
+    if lost:
+        report.warn("EULUMDAT has no field for the keywords [" + "], [".join(lost)
+                    + "]; dropped")
+    if meta.labels:
+        report.warn(f"{len(meta.labels)} descriptive label line(s) dropped (EULUMDAT has "
+                    "no field for them)")
+    if meta.format == "ies" and meta.version == "LM-63-2019" and \
+            meta.file_generation_type is not None and \
+            round(meta.file_generation_type, 5) != 1.00001:
+        report.warn(f"EULUMDAT has no file generation type; "
+                    f"{meta.file_generation_type:.5f} dropped")
+
+
+def _mm(x: float) -> str:
+    return format_number(clean_number(float(x) * 1000.0, 10))
+
+
+def _lines_1_to_25(t: _TextFields, target: str, c_all: np.ndarray, gamma: np.ndarray,
+                   dff: float, lorl: float, cfli: float, n_sets: int, report) -> list[str]:
+    """EULUMDAT lines 1 to 25 (up to the number of lamp sets)."""
+    return [
+        _text(t.company, "company", report), str(int(t.ityp if t.ityp is not None else 3)),
+        str(SYMMETRY_ISYM[target]), str(len(c_all)),
         format_number(360.0 / _ROTATIONAL_MC if target == "rotational"
                       else _step(c_all, 360.0)),
         str(len(gamma)), format_number(_step(gamma)),
-        _text(report_no, "measurement report", report), _text(name, "luminaire name", report),
-        _text(number, "luminaire number", report), _text(fname, "file name", report),
-        _text(date, "date/user", report),
-        mm(dims[0]), mm(dims[1]), mm(dims[2]), mm(area[0]), mm(area[1]),
-        *(mm(h) for h in heights),
-        format_number(dff), format_number(lorl), format_number(cfli), format_number(tilt),
-        str(len(sets)),
+        _text(t.report_no, "measurement report", report),
+        _text(t.name, "luminaire name", report),
+        _text(t.number, "luminaire number", report), _text(t.file_name, "file name", report),
+        _text(t.date, "date/user", report),
+        _mm(t.dims_m[0]), _mm(t.dims_m[1]), _mm(t.dims_m[2]), _mm(t.area_m[0]),
+        _mm(t.area_m[1]), *(_mm(h) for h in t.heights_m),
+        format_number(dff), format_number(lorl), format_number(cfli), format_number(t.tilt_deg),
+        str(n_sets),
     ]
-    for s in sets:
-        flux = s.flux_lm
-        if flux is None:  # absolute set 1 of an LDT source: 26c is the luminaire flux
-            flux = set1_flux if s is sets[0] else 0.0
-        out += [str(int(s.count)), _text(s.lamp_type, "lamp type", report), format_number(flux),
-                _text(s.color, "lamp colour", report), _text(s.cri, "CRI", report),
-                format_number(s.watts or 0.0)]
-    out += [format_number(x) for x in ratios]
-    out += [format_number(c) for c in c_all]
-    out += [format_number(g) for g in gamma]
-    out += [format_number(x) for x in cd_klm.ravel()]
-    return "\r\n".join(out) + "\r\n"
 
 
 def _kw_number(kw: dict, name: str) -> float | None:

@@ -39,6 +39,7 @@ import numpy as np
 from ..distribution import Distribution, LuminousOpening
 from ..errors import InputError, LuxkitWarning
 from ..geometry import FOOT_M
+from ..resample import detect_symmetry, planes
 
 __all__ = ["format_ies", "encode_ies", "ies_bytes", "format_number", "ies_version", "HEADERS",
            "REQUIRED_KEYWORDS", "LDT_KEYWORDS", "keywords_from_ldt"]
@@ -424,100 +425,109 @@ def format_ies(dist: Distribution, *, version: str | int | None = None,
     """
     report = report if report is not None else WarningReport()
     v_out = ies_version(dist, version)
-    meta = dist.meta
-    ptype = dist.photometric_type
+    lines = _header_lines(dist, v_out, report) + _tilt_lines(dist, v_out, report)
+    if dist.photometric_type == "C":
+        h, v, values = _type_c_planes(dist, symmetry, symmetry_tol, report)
+    else:
+        h, v, values = _type_ab_planes(dist, symmetry, symmetry_tol, report)
+    lines += _lines_10_11(dist, v_out, len(h), len(v), report)
+    lines += _wrap([format_number(a) for a in v])
+    lines += _wrap([format_number(a) for a in h])
+    for row in np.asarray(values, dtype=float):
+        lines += _wrap([format_number(x) for x in row])
+    return "\r\n".join(lines) + "\r\n"
 
-    # -- header ------------------------------------------------------------
+
+def _header_lines(dist: Distribution, v_out: str, report) -> list[str]:
+    """The version line and the keyword lines."""
+    meta = dist.meta
     if meta.format == "ldt":
-        kw = _keywords_from_ldt(dist, report)
+        kw = keywords_from_ldt(dist, report)
     else:
         kw = _keywords_from_ies(dist, v_out, report)
     if meta.format == "ies" and meta.version == "LM-63-2019" and v_out == "2002" \
             and meta.file_generation_type is not None:
         report.warn(f"LM-63-2002 has no file generation type; {meta.file_generation_type:.5f} "
                     "dropped")
-    lines = [HEADERS[v_out]] + _keyword_lines(kw, v_out, report)
+    return [HEADERS[v_out]] + _keyword_lines(kw, v_out, report)
 
-    # -- TILT ------------------------------------------------------------------
+
+def _tilt_lines(dist: Distribution, v_out: str, report) -> list[str]:
+    """``TILT=NONE``, or ``TILT=INCLUDE`` with the tilt data, or a kept file reference."""
+    meta = dist.meta
     tilt = meta.tilt
     spec = (meta.tilt_spec or "NONE").strip()
     if tilt is not None:
         if spec.upper() not in ("INCLUDE", "NONE"):
             report.note(f"tilt file {spec!r} embedded as TILT=INCLUDE")
-        lines.append("TILT=INCLUDE")
-        lines.append(str(int(tilt.geometry)))
-        lines.append(str(len(tilt.angles_deg)))
-        lines += _wrap([format_number(a) for a in tilt.angles_deg])
-        lines += _wrap([format_number(f) for f in tilt.factors])
-    elif spec.upper() not in ("NONE", "INCLUDE", ""):
-        if v_out == "2019":
-            report.warn(f"the tilt file {spec!r} was not read and LM-63-2019 cannot refer to "
-                        "one; written TILT=NONE")
-            lines.append("TILT=NONE")
-        else:
-            report.warn(f"the tilt file {spec!r} was not read; the reference is kept")
-            lines.append(f"TILT={spec}")
+        return (["TILT=INCLUDE", str(int(tilt.geometry)), str(len(tilt.angles_deg))]
+                + _wrap([format_number(a) for a in tilt.angles_deg])
+                + _wrap([format_number(f) for f in tilt.factors]))
+    if spec.upper() in ("NONE", "INCLUDE", ""):
+        return ["TILT=NONE"]
+    if v_out == "2019":
+        report.warn(f"the tilt file {spec!r} was not read and LM-63-2019 cannot refer to "
+                    "one; written TILT=NONE")
+        return ["TILT=NONE"]
+    report.warn(f"the tilt file {spec!r} was not read; the reference is kept")
+    return [f"TILT={spec}"]
+
+
+def _type_c_planes(dist: Distribution, symmetry: str, symmetry_tol: float, report):
+    """(h, v, values) of a type C file in the symmetry asked for (IES angle sets)."""
+    if symmetry == "keep":
+        target = dist.symmetry
+    elif symmetry == "auto":
+        target = detect_symmetry(dist, tol=symmetry_tol)
     else:
-        lines.append("TILT=NONE")
+        target = symmetry
+    if target == "bilateral-c90":
+        report.note("symmetry about C90-C270 has no properly closed IES angle set; "
+                    "written as the full 0..360 set")
+        target = "none"
+    if target not in ("rotational", "quadrant", "bilateral-c0", "none"):
+        raise InputError(f"symmetry for an IES type C file must be keep, auto, rotational, "
+                         f"quadrant, bilateral-c0 or none; found {symmetry!r}")
+    h_st = dist.h_stored_deg
+    proper = (target == dist.symmetry and abs(h_st[0]) < 1e-9
+              and any(abs(h_st[-1] - e) < 1e-9 for e in (0.0, 90.0, 180.0, 360.0)))
+    if proper:
+        return h_st, dist.v_stored_deg, dist.values_stored
+    p = planes(dist, target, close_360=True, tol=symmetry_tol)
+    if p.deviation:
+        report.warn(f"the data are not {target} symmetric (planes differ by up to "
+                    f"{100 * p.deviation:.3g} % of the maximum); mirrored planes "
+                    "averaged")
+    if dist.symmetry == "none" and abs(h_st[-1] - 360.0) > 1e-9 and target == "none":
+        report.note(f"horizontal angles closed with a C360 plane equal to C0 (the "
+                    f"source ended at {h_st[-1]:g})")
+    return p.h_deg, p.v_deg, p.values
 
-    # -- angles and values -----------------------------------------------------
-    if ptype == "C":
-        if symmetry == "keep":
-            target = dist.symmetry
-        elif symmetry == "auto":
-            from ..resample import detect_symmetry
 
-            target = detect_symmetry(dist, tol=symmetry_tol)
-        else:
-            target = symmetry
-        if target == "bilateral-c90":
-            report.note("symmetry about C90-C270 has no properly closed IES angle set; "
-                        "written as the full 0..360 set")
-            target = "none"
-        if target not in ("rotational", "quadrant", "bilateral-c0", "none"):
-            raise InputError(f"symmetry for an IES type C file must be keep, auto, rotational, "
-                             f"quadrant, bilateral-c0 or none; found {symmetry!r}")
-        h_st = dist.h_stored_deg
-        proper = (target == dist.symmetry and abs(h_st[0]) < 1e-9
-                  and any(abs(h_st[-1] - e) < 1e-9 for e in (0.0, 90.0, 180.0, 360.0)))
-        if proper:
-            h, v, values = h_st, dist.v_stored_deg, dist.values_stored
-        else:
-            from ..resample import planes
+def _type_ab_planes(dist: Distribution, symmetry: str, symmetry_tol: float, report):
+    """(h, v, values) of a type A/B file, ``"none"`` or ``"lateral"``."""
+    target = dist.symmetry if symmetry in ("keep",) else symmetry
+    if symmetry == "auto":
+        target = detect_symmetry(dist, tol=symmetry_tol)
+    if target not in ("none", "lateral"):
+        raise InputError(f"symmetry for an IES type {dist.photometric_type} file must be keep, "
+                         f"auto, none or lateral; found {symmetry!r}")
+    p = planes(dist, target, close_360=False, tol=symmetry_tol)
+    if p.deviation:
+        report.warn(f"the data are not laterally symmetric (planes differ by up to "
+                    f"{100 * p.deviation:.3g} % of the maximum); mirrored planes averaged")
+    return p.h_deg, p.v_deg, p.values
 
-            p = planes(dist, target, close_360=True, tol=symmetry_tol)
-            if p.deviation:
-                report.warn(f"the data are not {target} symmetric (planes differ by up to "
-                            f"{100 * p.deviation:.3g} % of the maximum); mirrored planes "
-                            "averaged")
-            if dist.symmetry == "none" and abs(h_st[-1] - 360.0) > 1e-9 and target == "none":
-                report.note(f"horizontal angles closed with a C360 plane equal to C0 (the "
-                            f"source ended at {h_st[-1]:g})")
-            h, v, values = p.h_deg, p.v_deg, p.values
-    else:
-        target = dist.symmetry if symmetry in ("keep",) else symmetry
-        if symmetry == "auto":
-            from ..resample import detect_symmetry
 
-            target = detect_symmetry(dist, tol=symmetry_tol)
-        if target not in ("none", "lateral"):
-            raise InputError(f"symmetry for an IES type {ptype} file must be keep, auto, none or "
-                             f"lateral; found {symmetry!r}")
-        from ..resample import planes
-
-        p = planes(dist, target, close_360=False, tol=symmetry_tol)
-        if p.deviation:
-            report.warn(f"the data are not laterally symmetric (planes differ by up to "
-                        f"{100 * p.deviation:.3g} % of the maximum); mirrored planes averaged")
-        h, v, values = p.h_deg, p.v_deg, p.values
-
-    # -- line 10 and 11 ------------------------------------------------------------
+def _lines_10_11(dist: Distribution, v_out: str, n_h: int, n_v: int, report) -> list[str]:
+    """LM-63 lines 10 (lamps, multiplier, angle counts, type, units, opening) and 11."""
+    meta = dist.meta
     n_lamps, per_lamp, multiplier, bf, watts = _lamp_fields(dist, report)
     units = meta.units_type if meta.format == "ies" and meta.units_type in (1, 2) else 2
     width, length, height = opening_fields(meta.opening, units_type=units)
-    ptype_code = {"C": 1, "B": 2, "A": 3}[ptype]
+    ptype_code = {"C": 1, "B": 2, "A": 3}[dist.photometric_type]
     line10 = [str(int(n_lamps)), format_number(per_lamp), format_number(multiplier),
-              str(len(v)), str(len(h)), str(ptype_code), str(units),
+              str(n_v), str(n_h), str(ptype_code), str(units),
               format_number(width), format_number(length), format_number(height)]
     if v_out == "2019":
         fg = meta.file_generation_type if meta.format == "ies" and \
@@ -528,17 +538,7 @@ def format_ies(dist: Distribution, *, version: str | int | None = None,
         second = _filegen_text(fg)
     else:
         second = "1"
-    lines.append(" ".join(line10))
-    lines.append(" ".join([format_number(bf), second, format_number(watts or 0.0)]))
-    lines += _wrap([format_number(a) for a in v])
-    lines += _wrap([format_number(a) for a in h])
-    for row in np.asarray(values, dtype=float):
-        lines += _wrap([format_number(x) for x in row])
-    return "\r\n".join(lines) + "\r\n"
-
-
-# the name format_ies uses (until it is split into steps)
-_keywords_from_ldt = keywords_from_ldt
+    return [" ".join(line10), " ".join([format_number(bf), second, format_number(watts or 0.0)])]
 
 
 def ies_bytes(dist: Distribution, report, *, version: str | int | None = None,
