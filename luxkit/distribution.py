@@ -29,6 +29,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -240,7 +241,7 @@ class Metadata:
     direct_ratios: tuple[float, ...] | None = None
     #: what a format holds beyond the intensity model (TM-33: emitters, spectral, radiant,
     #: photon and custom data; GLDF: the product and the variant read), by name
-    extra: dict[str, object] = field(default_factory=dict)
+    extra: dict[str, Any] = field(default_factory=dict)
 
     @property
     def manufacturer(self) -> str | None:

@@ -280,7 +280,8 @@ def parse_ldt(text: str, *, source: str = "<string>", strict: bool = True,
     if n_sets == 0:
         r.problem("expected at least 1 lamp set (line 26), found 0", n_line,
                   _column(r.lines[n_line]), "read the intensities as candela per 1000 lm")
-        raw_sets, first_set_line = [], n_line
+        raw_sets: list = []
+        first_set_line = n_line
     else:
         raw_sets, first_set_line = _lamp_sets(p, n_sets)
 

@@ -35,7 +35,7 @@ import numpy as np
 
 from ..distribution import Distribution, LampSet
 from ..errors import InputError
-from ..photometry import luminous_flux, output_ratios
+from ..photometry import input_watts, luminous_flux, output_ratios
 from ..resample import detect_symmetry, planes, resample_to_c, symmetry_deviation
 from .ies_writer import (LDT_KEYWORDS, WarningReport, clean_number, encode_cp1252,
                          format_number)
@@ -241,8 +241,7 @@ def _lamp_sets(dist: Distribution, kw: dict, report) -> tuple[list[LampSet], flo
         cfli = meta.conversion_factor or 1.0
         return list(meta.lamps), dist.candela_factor / cfli * 1000.0, cfli  # 26c of set 1
     lamp = meta.lamps[0] if meta.lamps else None
-    watts = meta.input_watts if meta.input_watts is not None else \
-        (lamp.watts if lamp is not None else None)
+    watts = input_watts(dist)
     lamp_type = (kw.get("LAMP") or kw.get("LAMPCAT") or
                  (lamp.lamp_type if lamp is not None else "") or "")
     color = kw.get(LDT_KEYWORDS["color"]) or kw.get("COLORTEMP") or \
@@ -328,13 +327,13 @@ def _ratio_fields(dist: Distribution, kw: dict, sets: list[LampSet], set1_flux: 
 class _TextFields(NamedTuple):
     """EULUMDAT lines 1-2, 8-12 and the dimensions (lines 13-19, 25)."""
 
-    company: str
+    company: str | None
     ityp: int | None
-    report_no: str
-    name: str
-    number: str
+    report_no: str | None
+    name: str | None
+    number: str | None
     file_name: str | None
-    date: str
+    date: str | None
     dims_m: tuple[float, ...]
     area_m: tuple[float, float]
     heights_m: tuple[float, ...]

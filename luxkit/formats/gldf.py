@@ -311,7 +311,7 @@ def _number(doc: XmlDocument, elem) -> float | None:
 def _index(root, section: str, names: tuple[str, ...]) -> dict:
     """id -> element for the elements ``names`` of ``GeneralDefinitions/<section>``."""
     block = _kid(_kid(root, "GeneralDefinitions"), section)
-    out = {}
+    out: dict = {}
     for child in (block if block is not None else []):
         if local_name(child.tag) in names and child.get("id"):
             out.setdefault(child.get("id"), child)
@@ -348,7 +348,7 @@ def _variants(doc: XmlDocument, root, files: dict[str, GldfFile]) -> list[GldfVa
     equipments = _index(root, "Equipments", ("Equipment",))
     emitters = _index(root, "Emitters", ("Emitter",))
     products = _kid(root, "ProductDefinitions")
-    out = []
+    out: list[GldfVariant] = []
     for v in _kids(_kid(products, "Variants"), "Variant"):
         ids = tuple(e.get("emitterId") for e in v.iter() if e.get("emitterId"))
         resolved = None
@@ -582,7 +582,9 @@ def extract_photometry(path: str | os.PathLike, out_dir: str | os.PathLike, *,
     if out.exists() and not out.is_dir():
         raise InputError(f"{out}: expected an output folder, found a file")
     archive, product = _open(path)
-    written, urls, names = [], [], {}
+    written: list[Path] = []
+    urls: list[GldfFile] = []
+    names: dict = {}
     with archive:
         for f in product.files.values():
             if not f.content_type.lower().startswith("ldc/"):
@@ -639,8 +641,7 @@ def _descriptive(parent, dist, report) -> None:
     if r.dlor is not None:
         _sub(d, "DownwardLightOutputRatio", _fraction(r.dlor))
         _sub(d, "UpwardLightOutputRatio", _fraction(r.ulor))
-    planes = {"planes_deg": [0.0, 90.0]} if dist.photometric_type == "C" else {}
-    beams = beam_angles(dist, **planes)
+    beams = beam_angles(dist, planes_deg=[0.0, 90.0] if dist.photometric_type == "C" else None)
     for tag, values in (("TenthPeakDivergence", beams.field_deg),
                         ("HalfPeakDivergence", beams.beam_deg)):
         if len(values) >= 2 and np.all(np.isfinite(values[:2])):

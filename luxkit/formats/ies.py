@@ -259,10 +259,10 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
         if len(trailing) == 1 and trailing[0].upper() == "END":
             pass
         else:
-            line, col = r.stream_position()
+            end_line, end_col = r.stream_position()
             r.warn(f"expected the end of the file after {n_h * n_v} candela values, found "
                    f"{len(trailing)} more token(s) starting {trailing[0]!r}; ignored "
-                   "(luxkit reads the first luminaire data set only)", line, col)
+                   "(luxkit reads the first luminaire data set only)", end_line, end_col)
 
     v, h, values = _check_angles(r, ptype, v, h, values, v_line, h_line)
     values = _check_values(r, values, values_line)
@@ -342,16 +342,18 @@ def _check_angles(r: TextReader, ptype: str, v, h, values, v_line: int, h_line: 
                 values = values[idx]
                 h = a2
     if ptype == "C":
-        if angle_range_problem(ptype, "vertical", v):
-            raise r.error(angle_range_problem(ptype, "vertical", v), v_line)
+        problem = angle_range_problem(ptype, "vertical", v)
+        if problem:
+            raise r.error(problem, v_line)
         if not (_near(v[0], 0) or _near(v[0], 90)) or not (_near(v[-1], 90) or _near(v[-1], 180)):
             if not (len(v) == 1):
                 r.problem(f"expected type C vertical angles 0..90, 90..180 or 0..180, found "
                           f"{v[0]:g}..{v[-1]:g}", v_line,
                           repair="no light outside that range")
         first, last = h[0], h[-1]
-        if angle_range_problem(ptype, "horizontal", h):
-            raise r.error(angle_range_problem(ptype, "horizontal", h), h_line)
+        problem = angle_range_problem(ptype, "horizontal", h)
+        if problem:
+            raise r.error(problem, h_line)
         legal = (len(h) == 1 or _near(first, 0) and (_near(last, 90) or _near(last, 180)
                                                      or 180 < last <= 360 + 1e-9)
                  or _near(first, 90) and _near(last, 270)
@@ -367,9 +369,10 @@ def _check_angles(r: TextReader, ptype: str, v, h, values, v_line: int, h_line: 
             r.warn(f"a single horizontal angle should be 0, found {h[0]:g}; read as rotationally "
                    "symmetric", h_line)
     else:
-        for name, a, line in (("vertical", v, v_line), ("horizontal", h, h_line)):
-            if angle_range_problem(ptype, name, a):
-                raise r.error(angle_range_problem(ptype, name, a), line)
+        for name, a, a_line in (("vertical", v, v_line), ("horizontal", h, h_line)):
+            problem = angle_range_problem(ptype, name, a)
+            if problem:
+                raise r.error(problem, a_line)
         if h[0] > 1e-9 or (h[0] < -1e-9 and h[-1] < -1e-9):
             r.problem(f"expected type {ptype} horizontal angles -90..90 or 0..90, found "
                       f"{h[0]:g}..{h[-1]:g}", h_line, repair="no light outside that range")

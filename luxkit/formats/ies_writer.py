@@ -39,6 +39,7 @@ import numpy as np
 from ..distribution import Distribution, LuminousOpening
 from ..errors import InputError, LuxkitWarning
 from ..geometry import FOOT_M
+from ..photometry import input_watts
 from ..resample import detect_symmetry, planes
 
 __all__ = ["format_ies", "encode_ies", "ies_bytes", "format_number", "ies_version", "HEADERS",
@@ -347,8 +348,7 @@ def _lamp_fields(dist: Distribution, report) -> tuple[int, float, float, float, 
     if dist.scale != 1.0:
         report.note(f"scale {dist.scale:g} folded into the candela multiplier")
     bf = dist.operating_factor
-    watts = meta.input_watts if meta.input_watts is not None else \
-        (lamp.watts if lamp is not None and lamp.watts is not None else 0.0)
+    watts = input_watts(dist) or 0.0
     if meta.format == "ldt":
         if meta.conversion_factor not in (None, 1.0):
             report.note(f"CFLI {meta.conversion_factor:g} folded into the candela multiplier")
@@ -356,8 +356,8 @@ def _lamp_fields(dist: Distribution, report) -> tuple[int, float, float, float, 
             n = abs(lamp.count) if lamp is not None and lamp.count else 1
             return n, -1.0, multiplier, bf, watts
         n = lamp.count
-        per = lamp.flux_lm / n if n > 0 else lamp.flux_lm
-        return max(n, 0), clean_number(per), multiplier, bf, watts
+        per_set = lamp.flux_lm / n if n > 0 else lamp.flux_lm
+        return max(n, 0), clean_number(per_set), multiplier, bf, watts
     expected = meta.ballast_factor * meta.ballast_lamp_factor
     if meta.ballast_lamp_factor != 1.0:
         report.note(f"ballast-lamp factor {meta.ballast_lamp_factor:g} (LM-63-1986/1991) "
@@ -368,7 +368,7 @@ def _lamp_fields(dist: Distribution, report) -> tuple[int, float, float, float, 
     n = lamp.count if lamp is not None else 1
     per = meta.lumens_per_lamp
     if lamp is None or lamp.flux_lm is None or per is None or per <= 0:
-        per = -1.0
+        return n, -1.0, multiplier, bf, watts
     return n, per, multiplier, bf, watts
 
 

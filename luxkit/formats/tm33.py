@@ -68,6 +68,7 @@ from __future__ import annotations
 import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
+from typing import Any
 from pathlib import Path
 
 import numpy as np
@@ -406,6 +407,7 @@ _HEADER_KEYWORDS = (("ReportNumber", "TEST"), ("Laboratory", "TESTLAB"),
 
 def _header(r: _Reader, root, meta: Metadata) -> None:
     header = r.child(root, "Header", required=True)
+    assert header is not None  # required=True raises instead
     for name in ("Description", "Laboratory", "ReportNumber", "ReportDate"):
         if r.child(header, name) is None:
             r.problem(header, f"expected the required <{name}> in <Header>, found none",
@@ -441,12 +443,13 @@ def _luminaire(r: _Reader, root, meta: Metadata) -> None:
         values = []
         for name in ("Length", "Width", "Height"):
             x = r.number(dims, name, required=True)
+            assert x is not None  # required=True raises instead
             if x < 0:
                 r.problem(r.child(dims, name), f"expected <{name}> >= 0, found {x:g}",
                           f"used {-x:g}")
                 x = -x
             values.append(x)
-        meta.luminaire_dims_m = tuple(values)
+        meta.luminaire_dims_m = (values[0], values[1], values[2])
     shape = r.enum(lum, "Shape", ("Align_X", "Align_Y", "Align_Z"))
     if shape is not None:
         meta.extra["shape"] = shape
@@ -474,7 +477,9 @@ def _photometric_type(r: _Reader, root) -> tuple[str, str | None]:
         r.warn(r.child(gonio, "Type"), f"{kind} read as luxkit's type {kind[-1]} (the LM-63 "
                                        "axes, luxkit.geometry); the CIE A-alpha system may be "
                                        "turned 90 deg about the vertical")
-    return GONIO_TYPES[kind], kind
+    ptype = GONIO_TYPES[kind]
+    assert ptype is not None  # CUSTOM is refused above
+    return ptype, kind
 
 
 def _keep(r: _Reader, elem, meta: Metadata) -> None:
@@ -492,7 +497,7 @@ def _emitter(r: _Reader, e, index: int, ptype: str, meta: Metadata) -> Emitter:
     watts = r.number(e, "InputWattage")
     if watts is None:
         r.problem(e, "expected the required <InputWattage>, found none", "input power unknown")
-    kw = {}
+    kw: dict[str, Any] = {}
     kw["rated_lumens"] = r.number(e, "RatedLumens")
     kw["power_factor"] = r.number(e, "PowerFactor")
     bf = r.number(e, "BallastFactor")
@@ -523,7 +528,8 @@ def _emitter(r: _Reader, e, index: int, ptype: str, meta: Metadata) -> Emitter:
         if name in _KEPT_EMITTER:
             kept.append(name)
             _keep(r, c, meta)
-    grid, at = {}, e
+    grid: dict[str, Any] = {}
+    at = e
     data = r.child(e, "LuminousData")
     if data is not None:
         grid, at = _intensity(r, data, ptype)
@@ -542,9 +548,10 @@ def _child_enum_name(r: _Reader, elem, name: str):
     return None
 
 
-def _intensity(r: _Reader, data, ptype: str) -> dict:
+def _intensity(r: _Reader, data, ptype: str) -> tuple[dict[str, Any], ET.Element]:
     li = r.child(data, "LuminousIntensity", required=True, what=" in <LuminousData>")
-    out = {"absolute": r.boolean(li, "AbsolutePhotometry"),
+    assert li is not None  # required=True raises instead
+    out: dict[str, Any] = {"absolute": r.boolean(li, "AbsolutePhotometry"),
            "symm": r.enum(li, "Symm", tuple(SYMM))}
     mult = r.number(li, "Multiplier")
     if mult is not None and mult <= 0:
@@ -572,7 +579,7 @@ def _intensity(r: _Reader, data, ptype: str) -> dict:
                           f"{len(hs) * len(vs)} <IntData> values (every h with every v), found "
                           f"{n}; missing h={hs[miss // len(vs)]:g} v={vs[miss % len(vs)]:g}")
     _check_declared(r, li, len(hs), len(vs), n)
-    values = np.zeros(len(hs) * len(vs))
+    values: np.ndarray = np.zeros(len(hs) * len(vs))
     values[node] = val
     values = values.reshape(len(hs), len(vs))
     if values.min() < 0:
@@ -649,20 +656,21 @@ def _model(r: _Reader, root, emitters, emitter, ptype: str, meta: Metadata) -> d
     chosen = _chosen(r, root, emitters, emitter)
     first = chosen[0]
     at = r.elements[first.index]
+    # every chosen emitter holds intensity data (_chosen keeps those only)
+    h, v = np.asarray(first.h_deg), np.asarray(first.v_deg)
     if len(chosen) == 1:
-        h, v, values = first.h_deg, first.v_deg, first.values
+        values = np.asarray(first.values)
         candela_factor, operating = first.multiplier, first.ballast_factor or 1.0
     else:
         for e in chosen[1:]:
-            if e.h_deg.shape != first.h_deg.shape or e.v_deg.shape != first.v_deg.shape or \
-                    not (np.array_equal(e.h_deg, first.h_deg)
-                         and np.array_equal(e.v_deg, first.v_deg)):
+            eh, ev = np.asarray(e.h_deg), np.asarray(e.v_deg)
+            if eh.shape != h.shape or ev.shape != v.shape or \
+                    not (np.array_equal(eh, h) and np.array_equal(ev, v)):
                 raise r.error(r.elements[e.index], f"expected the emitters' angle grids to "
                                                    f"match to add them, found emitter "
                                                    f"{e.index} differs from emitter "
                                                    f"{first.index}; read one with emitter=k")
-        h, v = first.h_deg, first.v_deg
-        values = sum(e.candela for e in chosen)
+        values = np.sum([np.asarray(e.candela) for e in chosen], axis=0)
         candela_factor, operating = 1.0, 1.0
     symms = {e.symm for e in chosen}
     declared = first.symm if len(symms) == 1 else None
@@ -764,9 +772,10 @@ def _lamps(r: _Reader, at, chosen: list[Emitter], meta: Metadata) -> None:
     if len(chosen) > 1 and not relative and any(f is not None for f in fluxes):
         r.warn(at, "relative and absolute emitters added: the sum is read as absolute candela")
     watts = [e.input_watts for e in chosen]
-    total_watts = sum(watts) if all(w is not None for w in watts) else None
+    total_watts = sum(w for w in watts if w is not None) \
+        if all(w is not None for w in watts) else None
     count = sum(e.quantity for e in chosen)
-    flux = sum(fluxes) if relative else None
+    flux = sum(f for f in fluxes if f is not None) if relative else None
     first = chosen[0]
     lamp = LampSet(count=count, flux_lm=flux, watts=total_watts,
                    lamp_type=" + ".join(e.description for e in chosen if e.description),
@@ -774,14 +783,14 @@ def _lamps(r: _Reader, at, chosen: list[Emitter], meta: Metadata) -> None:
                    cri=_fmt_opt(first.cri_ra) if len(chosen) == 1 else "")
     meta.lamps = [lamp]
     meta.input_watts = total_watts if total_watts and total_watts > 0 else None
-    if relative:
+    if flux is not None:
         meta.lumens_per_lamp = (first.rated_lumens if len(chosen) == 1
                                 else flux / count if count > 0 else flux)
     else:
         meta.lumens_per_lamp = -1.0
         declared = [e.luminous_flux_lm for e in chosen]
         if all(f is not None for f in declared):
-            meta.luminaire_flux_lm = float(sum(declared))
+            meta.luminaire_flux_lm = float(sum(f for f in declared if f is not None))
 
 
 # ---------------------------------------------------------------------------

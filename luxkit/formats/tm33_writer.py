@@ -201,7 +201,7 @@ def _number_in(text: str | None) -> float | None:
     return float(m.group()) if m else None
 
 
-def _emitter(root, dist: Distribution, kw, symmetry: str, tol: float, report) -> None:
+def _emitter(root, dist: Distribution, kw, symmetry: str, tol: float, report) -> set[str]:
     meta = dist.meta
     lamp = meta.lamps[0] if meta.lamps else None
     e = _sub(root, "Emitter")
@@ -219,7 +219,7 @@ def _emitter(root, dist: Distribution, kw, symmetry: str, tol: float, report) ->
     if lamp_cat:
         _sub(e, "CatalogNumber", lamp_cat)
     relative = lamp is not None and lamp.flux_lm is not None and lamp.flux_lm > 0
-    if relative:
+    if lamp is not None and lamp.flux_lm is not None and lamp.flux_lm > 0:
         per = (meta.lumens_per_lamp if meta.format != "ldt" and meta.lumens_per_lamp
                and meta.lumens_per_lamp > 0 else lamp.flux_lm / count if count > 0
                else lamp.flux_lm)
