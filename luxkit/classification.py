@@ -12,17 +12,6 @@ from .photometry.codes import (BUG_LIMITS_LM, CUTOFF_LIMITS_CD_PER_KLM, BugRatin
 from .photometry.luminance import LuminanceTable, luminance_table, projected_area_m2
 from .photometry.spacing import SpacingCriterion, spacing_criterion
 
-__all__ = [
-    "CIEFluxCode",
-    "cie_flux_code",
-    "BUG_LIMITS_LM",
-    "BugRating",
-    "bug_rating",
-    "CUTOFF_LIMITS_CD_PER_KLM",
-    "cutoff_class",
-    "SpacingCriterion",
-    "spacing_criterion",
-    "LuminanceTable",
-    "luminance_table",
-    "projected_area_m2",
-]
+__all__ = ["CIEFluxCode", "cie_flux_code", "BUG_LIMITS_LM", "BugRating", "bug_rating",
+           "CUTOFF_LIMITS_CD_PER_KLM", "cutoff_class", "SpacingCriterion", "spacing_criterion",
+           "LuminanceTable", "luminance_table", "projected_area_m2"]
