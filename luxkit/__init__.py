@@ -19,7 +19,7 @@ from .photometry import (BEAM_DEFINITIONS, BUG_LIMITS_LM, FLUX_METHODS, BeamAngl
                          efficacy_lm_per_w, luminance_table, luminous_flux, output_ratios,
                          projected_area_m2, rescale, spacing_criterion, summary, tilted,
                          zonal_lumens)
-from . import units
+from . import classification, units  # noqa: F401  (luxkit.classification stays an attribute)
 from .units import list_units, parse_quantity
 from .spectrum import Spectrum
 from .illuminance import Luminaire, Occluder, illuminance

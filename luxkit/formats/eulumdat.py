@@ -35,6 +35,8 @@ EULUMDAT specification (A. Stockmar, 1990) as reproduced by helios32.com
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from ..distribution import Distribution, LampSet, LuminousOpening, Metadata, intensity_problem
@@ -232,8 +234,66 @@ def parse_ldt(text: str, *, source: str = "<string>", strict: bool = True,
         text = text[1:]
     r = TextReader(text, source, decimal_comma=True, strict=strict)
     p = _LdtReader(r)
+    head = _read_head(p, r)
+    lamps = _read_lamp_block(p, r)
+    candela_factor = lamps.flux1 / 1000.0 * head.cfli
+    # lines 27-29: direct ratios and angles
+    ratios = r.numbers(10, "direct ratios (line 27)")
+    c_at = r.stream_position()
+    c_all = r.numbers(head.mc, "C angles (line 28)")
+    g_at = r.stream_position()
+    gamma = r.numbers(head.ng, "gamma angles (line 29)")
+    c_stored = _stored_planes(r, head.isym, head.mc, c_all, c_at, head.mc_line)
+    _check_gamma(r, gamma, g_at)
+    values, i_at = _read_intensities(r, len(c_stored), head.ng)
+    too_bright = intensity_problem(values.max(), candela_factor)  # lamp flux x CFLI
+    if too_bright:
+        raise r.error(too_bright, lamps.flux_line)
+    symmetry = ISYM_SYMMETRY[head.isym]
+    if symmetry == "none" and len(c_stored) > 1 and abs(c_stored[-1] - 360.0) < _ANGLE_TOL:
+        if not np.allclose(values[0], values[-1]):
+            diff = float(np.abs(values[0] - values[-1]).max())
+            r.warn(f"expected equal C0 and C360 planes, found differences up to {_fmt(diff)}; "
+                   f"the model uses their mean", *i_at)
+    meta = Metadata(
+        format="ldt", version="EULUMDAT", source=source, encoding=encoding,
+        lamps=lamps.lamps, opening=head.opening, company=head.company, ityp=head.ityp,
+        isym=head.isym, measurement_report=head.report, luminaire_name=head.name,
+        luminaire_number=head.number, file_name=head.file_name, date_user=head.date_user,
+        luminaire_dims_m=head.dims, luminous_heights_m=head.heights, dff_pct=head.dff,
+        lorl_pct=head.lorl, conversion_factor=head.cfli,
+        luminaire_flux_lm=lamps.flux1 if lamps.absolute else None,
+        measurement_tilt_deg=head.tilt, direct_ratios=tuple(float(x) for x in ratios),
+    )
+    return Distribution("C", symmetry, c_stored, gamma, values, candela_factor=candela_factor,
+                        meta=meta, warnings=tuple(r.warnings))
 
-    # -- lines 1-25 ------------------------------------------------------------
+
+class _Head(NamedTuple):
+    """EULUMDAT lines 1-25."""
+
+    company: str
+    ityp: int
+    isym: int
+    mc: int
+    mc_line: int
+    ng: int
+    report: str
+    name: str
+    number: str
+    file_name: str
+    date_user: str
+    dims: tuple[float, float, float]
+    opening: LuminousOpening
+    heights: tuple[float, float, float, float]
+    dff: float
+    lorl: float
+    cfli: float
+    tilt: float
+
+
+def _read_head(p: "_LdtReader", r: TextReader) -> _Head:
+    """Lines 1-25: names, Ityp/Isym, the angle counts, dimensions, DFF, LORL, CFLI, tilt."""
     company = p.text("company identification (line 1)")
     ityp = p.integer("type indicator Ityp (line 2)", lo=0, hi=3, fatal_range=False)
     isym = p.integer("symmetry indicator Isym (line 3)", lo=0, hi=4)
@@ -268,13 +328,23 @@ def parse_ldt(text: str, *, source: str = "<string>", strict: bool = True,
     elif cfli != 1.0:
         r.warn(f"expected a conversion factor CFLI (line 24) of 1, found {_fmt(cfli)}; "
                f"applied it to every intensity", cfli_line)
+    shape = "circular" if area_width == 0.0 else "rectangular"
+    opening = LuminousOpening(shape, area_length, area_length if area_width == 0.0
+                              else area_width, max(heights))
+    return _Head(company, ityp, isym, mc, mc_line, ng, report, name, number, file_name,
+                 date_user, dims, opening, heights, dff, lorl, cfli, tilt)
 
-    if area_width == 0.0:
-        opening = LuminousOpening("circular", area_length, area_length, max(heights))
-    else:
-        opening = LuminousOpening("rectangular", area_length, area_width, max(heights))
 
-    # -- line 26: lamp sets ----------------------------------------------------------
+class _LampBlock(NamedTuple):
+    """Line 26: the lamp sets, and the flux of set 1 the intensities refer to."""
+
+    lamps: list[LampSet]
+    absolute: bool
+    flux1: float
+    flux_line: int  # the line of 26c of set 1 (for messages)
+
+
+def _read_lamp_block(p: "_LdtReader", r: TextReader) -> _LampBlock:
     n_line = r.pos
     n_sets = p.integer("number of lamp sets n (line 26)", lo=0)
     if n_sets == 0:
@@ -284,42 +354,37 @@ def parse_ldt(text: str, *, source: str = "<string>", strict: bool = True,
         first_set_line = n_line
     else:
         raw_sets, first_set_line = _lamp_sets(p, n_sets)
-
-    lamps = []
-    for count, lamp_type, flux, color, cri, watts in raw_sets:
-        lamps.append(LampSet(count=count, flux_lm=None if count < 0 else flux, watts=watts,
-                             lamp_type=lamp_type, color=color, cri=cri))
+    lamps = [LampSet(count=count, flux_lm=None if count < 0 else flux, watts=watts,
+                     lamp_type=lamp_type, color=color, cri=cri)
+             for count, lamp_type, flux, color, cri, watts in raw_sets]
     absolute = bool(raw_sets) and raw_sets[0][0] < 0
     flux1 = raw_sets[0][2] if raw_sets else 1000.0
+    flux_line = first_set_line + (2 if n_sets == 1 else 0)
     if flux1 <= 0:
         what = "luminaire flux" if absolute else "lamp flux"
-        index = first_set_line + (2 if n_sets == 1 else 0)
         r.problem(f"expected a {what} of lamp set 1 (line 26c) > 0, found {_fmt(flux1)}",
-                  index, 1, "read the intensities as candela per 1000 lm")
+                  flux_line, 1, "read the intensities as candela per 1000 lm")
         flux1 = 1000.0
-    candela_factor = flux1 / 1000.0 * cfli
+    return _LampBlock(lamps, absolute, flux1, flux_line)
 
-    # -- lines 27-29: direct ratios and angles ------------------------------------
-    ratios = r.numbers(10, "direct ratios (line 27)")
-    c_at = r.stream_position()
-    c_all = r.numbers(mc, "C angles (line 28)")
-    g_at = r.stream_position()
-    gamma = r.numbers(ng, "gamma angles (line 29)")
 
-    c_stored = _stored_planes(r, isym, mc, c_all, c_at, mc_line)
-
+def _check_gamma(r: TextReader, gamma: np.ndarray, g_at: tuple[int, int]) -> None:
+    """Gamma angles (line 29) within 0..180 and increasing."""
     if gamma.min() < 0.0 or gamma.max() > 180.0:
         bad = gamma[(gamma < 0.0) | (gamma > 180.0)][0]
         raise r.error(f"expected gamma angles (line 29) in 0..180, found {_fmt(bad)}", *g_at)
-    if ng > 1 and not np.all(np.diff(gamma) > 0):
+    if len(gamma) > 1 and not np.all(np.diff(gamma) > 0):
         k = int(np.argmax(np.diff(gamma) <= 0))
         raise r.error(f"expected increasing gamma angles (line 29), found {_fmt(gamma[k + 1])} "
                       f"after {_fmt(gamma[k])} (angles {k + 1} and {k + 2})", *g_at)
 
-    # -- intensities ----------------------------------------------------------------
-    n_values = len(c_stored) * ng
+
+def _read_intensities(r: TextReader, n_planes: int, ng: int
+                      ) -> tuple[np.ndarray, tuple[int, int]]:
+    """The (n_planes, ng) intensities in cd/klm (negatives and trailing values repaired)."""
+    n_values = n_planes * ng
     i_at = r.stream_position()
-    values = r.numbers(n_values, f"luminous intensities ({len(c_stored)} planes x {ng})")
+    values = r.numbers(n_values, f"luminous intensities ({n_planes} planes x {ng})")
     if values.size and values.min() < 0:
         bad = values[values < 0]
         r.problem(f"expected luminous intensities >= 0, found {_fmt(bad[0])} "
@@ -331,29 +396,7 @@ def parse_ldt(text: str, *, source: str = "<string>", strict: bool = True,
         more = f" and {len(rest) - 1} more values" if len(rest) > 1 else ""
         r.problem(f"expected end of file after {n_values} intensities, found {rest[0]!r}{more}",
                   line, col, f"ignored {len(rest)} trailing values")
-    values = values.reshape(len(c_stored), ng)
-    too_bright = intensity_problem(values.max(), candela_factor)  # lamp flux x CFLI
-    if too_bright:
-        raise r.error(too_bright, first_set_line + (2 if n_sets == 1 else 0))
-
-    symmetry = ISYM_SYMMETRY[isym]
-    if symmetry == "none" and len(c_stored) > 1 and abs(c_stored[-1] - 360.0) < _ANGLE_TOL:
-        if not np.allclose(values[0], values[-1]):
-            diff = float(np.abs(values[0] - values[-1]).max())
-            r.warn(f"expected equal C0 and C360 planes, found differences up to {_fmt(diff)}; "
-                   f"the model uses their mean", *i_at)
-
-    meta = Metadata(
-        format="ldt", version="EULUMDAT", source=source, encoding=encoding,
-        lamps=lamps, opening=opening, company=company, ityp=ityp, isym=isym,
-        measurement_report=report, luminaire_name=name, luminaire_number=number,
-        file_name=file_name, date_user=date_user, luminaire_dims_m=dims,
-        luminous_heights_m=heights, dff_pct=dff, lorl_pct=lorl, conversion_factor=cfli,
-        luminaire_flux_lm=flux1 if absolute else None,
-        measurement_tilt_deg=tilt, direct_ratios=tuple(float(x) for x in ratios),
-    )
-    return Distribution("C", symmetry, c_stored, gamma, values, candela_factor=candela_factor,
-                        meta=meta, warnings=tuple(r.warnings))
+    return values.reshape(n_planes, ng), i_at
 
 
 def _stored_planes(r: TextReader, isym: int, mc: int, c_all: np.ndarray,

@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -114,8 +115,36 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
     if r.at_end or not any(line.strip() for line in r.lines):
         raise r.error("expected an IES LM-63 file, found an empty file", 0)
     meta = Metadata("ies", "", source=source, encoding=encoding)
+    year = _read_version(r, meta)
+    tilt_index = _read_header(r, meta, year)
+    _read_tilt_spec(r, meta, year, tilt_index, base_dir, allow_paths)
+    lines = _read_lines_10_11(r, meta, year)
+    ptype = _TYPES[lines.ptype_code]
+    v_line = r.stream_position()[0]
+    v = r.numbers(lines.n_v, "vertical angles")
+    h_line = r.stream_position()[0]
+    h = r.numbers(lines.n_h, "horizontal angles")
+    values_line = r.stream_position()[0]
+    values = r.numbers(lines.n_h * lines.n_v, "candela values").reshape(lines.n_h, lines.n_v)
+    _check_end(r, lines.n_h * lines.n_v)
+    v, h, values = _check_angles(r, ptype, v, h, values, v_line, h_line)
+    values = _check_values(r, values, values_line)
+    # the factors must keep the largest intensity finite and physical (MAX_INTENSITY_CD)
+    too_bright = intensity_problem(values.max(), meta.candela_multiplier * meta.ballast_factor
+                                   * meta.ballast_lamp_factor)
+    if too_bright:
+        at = lines.multiplier_at if intensity_problem(values.max(), meta.candela_multiplier) \
+            else lines.ballast_at
+        raise r.error(too_bright, *at)
+    symmetry = infer_symmetry(ptype, h)
+    _warn_seam_and_half(r, ptype, symmetry, v, h, values, v_line)
+    return Distribution(ptype, symmetry, h, v, values, candela_factor=meta.candela_multiplier,
+                        operating_factor=meta.ballast_factor * meta.ballast_lamp_factor,
+                        meta=meta, warnings=tuple(r.warnings))
 
-    # -- version line ------------------------------------------------------
+
+def _read_version(r: TextReader, meta: Metadata) -> str:
+    """The LM-63 year of the version line (``"1986"`` without one); sets ``meta.version``."""
     first = r.lines[0]
     year, loose = _version(first)
     if year is None:
@@ -132,9 +161,13 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
                       f"{first.strip()!r}", 0, 1, "read as LM-63-2002")
             year = "2002"
     meta.version = VERSIONS[year]
+    return year
 
-    # -- keywords and labels up to TILT= -----------------------------------
+
+def _read_header(r: TextReader, meta: Metadata, year: str) -> int:
+    """Keywords and labels up to the TILT= line; sets ``meta.tilt_spec``, returns its index."""
     tilt_spec = None
+    tilt_index = 0
     keywords = _KeywordText()
     while not r.at_end:
         index = r.pos
@@ -149,22 +182,7 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
             continue
         km = _KEYWORD.match(line)
         if km:
-            key = km.group(1).strip().upper()
-            value = km.group(2).strip()
-            if key == "MORE":
-                if not keywords.lines:
-                    r.problem("expected [MORE] after a keyword line, found it first", index, 1,
-                              "kept as a label")
-                    meta.labels.append(value)
-                    continue
-                keywords.more(value)
-                continue
-            if not key:
-                r.problem("expected a keyword name inside [ ], found '[]'", index, 1,
-                          "kept as a label")
-                meta.labels.append(line.rstrip())
-                continue
-            keywords.add(key, value)
+            _header_keyword(r, meta, keywords, km, index, line)
         elif line.strip():
             meta.labels.append(line.rstrip())
             r.warn(f"expected a [KEYWORD] line in an {meta.version} header, found "
@@ -174,8 +192,34 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
         raise r.error("expected a TILT= line (TILT=NONE, TILT=INCLUDE or TILT=<file>), "
                       "found end of file", len(r.lines))
     meta.tilt_spec = tilt_spec
+    return tilt_index
 
-    # -- TILT ------------------------------------------------------------------
+
+def _header_keyword(r: TextReader, meta: Metadata, keywords: "_KeywordText", km, index: int,
+                    line: str) -> None:
+    """One ``[KEYWORD] value`` line (``[MORE]`` continues the previous one)."""
+    key = km.group(1).strip().upper()
+    value = km.group(2).strip()
+    if key == "MORE":
+        if not keywords.lines:
+            r.problem("expected [MORE] after a keyword line, found it first", index, 1,
+                      "kept as a label")
+            meta.labels.append(value)
+            return
+        keywords.more(value)
+        return
+    if not key:
+        r.problem("expected a keyword name inside [ ], found '[]'", index, 1,
+                  "kept as a label")
+        meta.labels.append(line.rstrip())
+        return
+    keywords.add(key, value)
+
+
+def _read_tilt_spec(r: TextReader, meta: Metadata, year: str, tilt_index: int,
+                    base_dir: str | Path | None, allow_paths) -> None:
+    """The tilt data of ``TILT=INCLUDE`` or ``TILT=<file>``; sets ``meta.tilt``."""
+    tilt_spec = meta.tilt_spec or ""
     spec = tilt_spec.upper()
     if spec == "INCLUDE":
         meta.tilt = _read_tilt(r, "INCLUDE")
@@ -190,7 +234,19 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
                       f"found TILT={tilt_spec}", tilt_index, 1, "read the tilt file anyway")
         meta.tilt = _read_tilt_file(r, tilt_spec, tilt_index, base_dir, allow_paths)
 
-    # -- the two number lines ---------------------------------------------
+
+class _Lines10And11(NamedTuple):
+    """What the angle and candela blocks need from lines 10 and 11 (the rest is in meta)."""
+
+    n_v: int
+    n_h: int
+    ptype_code: int
+    multiplier_at: tuple[int, int]
+    ballast_at: tuple[int, int]
+
+
+def _read_lines_10_11(r: TextReader, meta: Metadata, year: str) -> _Lines10And11:
+    """Lines 10 (lamps, multiplier, counts, type, units, opening) and 11 (ballast, watts)."""
     line10 = r.numbers(10, "values of the lamp line (lamps, lm/lamp, multiplier, nV, nH, "
                            "type, units, width, length, height)")
     n_lamps = _whole(r, line10[0], "the number of lamps", low=0, back=10)
@@ -224,6 +280,17 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
     meta.input_watts = watts if watts > 0 else None
     meta.units_type = units
     meta.lumens_per_lamp = lumens_per_lamp
+    _second_value(r, meta, year, second, second_at)
+    meta.lamps = [_lamp_set(r, meta, n_lamps, lumens_per_lamp)]
+    to_m = FOOT_M if units == 1 else 1.0
+    meta.opening = luminous_opening(width * to_m, length * to_m, height * to_m, year)
+    return _Lines10And11(n_v, n_h, ptype_code, multiplier_at, ballast_at)
+
+
+def _second_value(r: TextReader, meta: Metadata, year: str, second: float,
+                  second_at: tuple[int, int]) -> None:
+    """Line 11's second value: the ballast-lamp factor (1986/1991), the file-generation type
+    (2019), else 'future use' (1)."""
     if year in ("1986", "1991"):
         if second <= 0:
             r.problem(f"expected a ballast-lamp photometric factor > 0, found {second:g}",
@@ -234,45 +301,33 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
     elif abs(second - 1.0) > 1e-9:
         r.warn(f"the second value of the ballast line is 'future use' in {meta.version} and "
                f"must be 1, found {second:g}; not applied")
+
+
+def _lamp_set(r: TextReader, meta: Metadata, n_lamps: int, lumens_per_lamp: float) -> LampSet:
+    """The one lamp set of line 10 (absolute photometry: no flux)."""
     if lumens_per_lamp > 0:
         flux = n_lamps * lumens_per_lamp if n_lamps > 0 else lumens_per_lamp
-        lamp = LampSet(n_lamps, flux, meta.input_watts, meta.keywords.get("LAMP", ""))
-    else:
-        if lumens_per_lamp != -1:
-            r.warn(f"lumens per lamp is {lumens_per_lamp:g}; read as absolute photometry "
-                   "(LM-63 writes -1 for that)")
-        lamp = LampSet(n_lamps, None, meta.input_watts, meta.keywords.get("LAMP", ""))
-    meta.lamps = [lamp]
-    to_m = FOOT_M if units == 1 else 1.0
-    meta.opening = luminous_opening(width * to_m, length * to_m, height * to_m, year)
+        return LampSet(n_lamps, flux, meta.input_watts, meta.keywords.get("LAMP", ""))
+    if lumens_per_lamp != -1:
+        r.warn(f"lumens per lamp is {lumens_per_lamp:g}; read as absolute photometry "
+               "(LM-63 writes -1 for that)")
+    return LampSet(n_lamps, None, meta.input_watts, meta.keywords.get("LAMP", ""))
 
-    # -- angles and values ---------------------------------------------------
-    ptype = _TYPES[ptype_code]
-    v_line = r.stream_position()[0]
-    v = r.numbers(n_v, "vertical angles")
-    h_line = r.stream_position()[0]
-    h = r.numbers(n_h, "horizontal angles")
-    values_line = r.stream_position()[0]
-    values = r.numbers(n_h * n_v, "candela values").reshape(n_h, n_v)
+
+def _check_end(r: TextReader, n_values: int) -> None:
+    """Warn of tokens after the candela values (an ``END`` is allowed)."""
     trailing = r.trailing_tokens()
-    if trailing:
-        if len(trailing) == 1 and trailing[0].upper() == "END":
-            pass
-        else:
-            end_line, end_col = r.stream_position()
-            r.warn(f"expected the end of the file after {n_h * n_v} candela values, found "
-                   f"{len(trailing)} more token(s) starting {trailing[0]!r}; ignored "
-                   "(luxkit reads the first luminaire data set only)", end_line, end_col)
+    if trailing and not (len(trailing) == 1 and trailing[0].upper() == "END"):
+        end_line, end_col = r.stream_position()
+        r.warn(f"expected the end of the file after {n_values} candela values, found "
+               f"{len(trailing)} more token(s) starting {trailing[0]!r}; ignored "
+               "(luxkit reads the first luminaire data set only)", end_line, end_col)
 
-    v, h, values = _check_angles(r, ptype, v, h, values, v_line, h_line)
-    values = _check_values(r, values, values_line)
-    # the factors must keep the largest intensity finite and physical (MAX_INTENSITY_CD)
-    too_bright = intensity_problem(values.max(), multiplier * ballast_factor
-                                   * meta.ballast_lamp_factor)
-    if too_bright:
-        at = multiplier_at if intensity_problem(values.max(), multiplier) else ballast_at
-        raise r.error(too_bright, *at)
-    symmetry = infer_symmetry(ptype, h)
+
+def _warn_seam_and_half(r: TextReader, ptype: str, symmetry: str, v: np.ndarray,
+                        h: np.ndarray, values: np.ndarray, v_line: int) -> None:
+    """Warn where the model reads across what the file leaves open: differing C0/C360
+    planes, and a type A/B file with vertical angles 0..90 only."""
     if ptype == "C" and symmetry == "none" and len(h) > 1:
         if abs(h[0]) < 1e-9 and abs(h[-1] - 360.0) < 1e-9:
             diff = np.abs(values[0] - values[-1]).max()
@@ -282,10 +337,6 @@ def parse_ies(text: str, *, source: str = "<string>", strict: bool = True,
     if ptype in ("A", "B") and v[0] >= 0 and v[-1] > 0:
         r.warn(f"type {ptype} vertical angles cover only 0..{v[-1]:g}; LM-63 does not say what "
                "the other half holds: mirrored, I(-V) = I(V)", v_line, 1)
-
-    return Distribution(ptype, symmetry, h, v, values, candela_factor=multiplier,
-                        operating_factor=ballast_factor * meta.ballast_lamp_factor,
-                        meta=meta, warnings=tuple(r.warnings))
 
 
 # ---------------------------------------------------------------------------
