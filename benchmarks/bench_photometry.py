@@ -23,6 +23,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from luxkit import classification as cls  # noqa: E402
 from luxkit import photometry as ph  # noqa: E402
+from luxkit.photometry import _engine, codes, flux  # noqa: E402  (the engine, for timing)
 from luxkit.distribution import Distribution, LampSet, LuminousOpening, Metadata  # noqa: E402
 
 
@@ -67,18 +68,18 @@ def main() -> None:
         print(f"{name:66s} {best_us(fn):9.1f} us")
 
     def integrals_only():
-        t = ph._zone_table(d)
-        down, up = ph._exact_down_up(d)
-        r = ph._ratios(d, down, up)
-        ph._zonal_from_table(t)
-        cls._flux_code_from_table(t, r)
-        cls._bug_from_table(d, t)
+        t = _engine.zone_table(d)
+        down, up = _engine.exact_down_up(d)
+        r = flux.ratios_from_flux(d, down, up)
+        flux.zonal_from_table(t)
+        codes.flux_code_from_table(t, r)
+        codes.bug_from_table(d, t)
 
     print(f"{'flux + ratios + zonal lumens + flux code + BUG (one zone table)':66s} "
           f"{best_us(integrals_only):9.1f} us")
 
     def cold():
-        ph._clear_weight_caches()
+        _engine.clear_weight_caches()
         ph.summary(d.with_scale(d.scale))  # a new instance: no per-grid cache either
 
     def cold_instance():

@@ -442,6 +442,14 @@ def _bilinear(h_grid, v_grid, grid, h, v):
     return bilinear(grid, i, t, np.minimum(i + 1, grid.shape[0] - 1), j, u)
 
 
+def _angle_vector(x: npt.ArrayLike) -> np.ndarray:
+    """``x`` as a contiguous 1-d float array (a no-op for one already)."""
+    a = np.asarray(x, dtype=float)
+    if a.ndim != 1 or not a.flags.c_contiguous:
+        a = np.ascontiguousarray(a.reshape(-1))
+    return a
+
+
 def _wrapped(photometric_type: str, h: np.ndarray) -> np.ndarray:
     """Horizontal angles folded into the model's period, as :meth:`Distribution.intensity_native`."""
     if photometric_type == "C":
@@ -475,12 +483,13 @@ def _product_indices(dist: "Distribution", h: np.ndarray, v: np.ndarray):
             np.broadcast_to(at_hi, shape) if poles else None)
 
 
-def _plane_index(h_grid: np.ndarray, c: np.ndarray):
+def _plane_index(dist: "Distribution", c: np.ndarray):
     """``(rows, i, t, i1)`` of :meth:`Distribution.plane_rows` for planes C (k,).
 
     ``rows``: the count of planes for a one-plane grid, a slice or index array
     when every plane is a grid plane, else None (then ``lerp(cd[i], cd[i1], t)``).
     """
+    h_grid = dist.h_deg
     if len(h_grid) < 2:
         return len(c), None, None, None
     i, t = cell_search(h_grid, np.mod(c, 360.0))
@@ -749,12 +758,8 @@ class Distribution:
         >>> d.intensity_grid([45.0], [45.0]).tolist()
         [[10.0]]
         """
-        h = np.ascontiguousarray(np.atleast_1d(np.asarray(h_deg, dtype=float)).ravel())
-        v = np.ascontiguousarray(np.atleast_1d(np.asarray(v_deg, dtype=float)).ravel())
-        key = ("product", h.tobytes(), v.tobytes())
-        idx = self._index_cache.get(key)
-        if idx is None:
-            idx = self._index_cache[key] = _product_indices(self, h, v)
+        h, v = _angle_vector(h_deg), _angle_vector(v_deg)
+        idx = self._indices("product", (h, v), _product_indices)
         rows, i, t, i1, j, u, outside, at_lo, at_hi = idx
         cd = self.intensity_cd
         if rows is not None:
@@ -785,11 +790,7 @@ class Distribution:
         if self.photometric_type != "C":
             raise InputError("plane_rows needs a type C distribution, found type "
                              f"{self.photometric_type}")
-        c = np.ascontiguousarray(np.atleast_1d(np.asarray(c_deg, dtype=float)).ravel())
-        key = ("planes", c.tobytes())
-        index = self._index_cache.get(key)
-        if index is None:
-            index = self._index_cache[key] = _plane_index(self.h_deg, c)
+        index = self._indices("planes", (_angle_vector(c_deg),), _plane_index)
         cd = self.intensity_cd
         rows, i, t, i1 = index
         if rows is not None:
@@ -800,6 +801,25 @@ class Distribution:
     def _index_cache(self) -> dict:
         """Interpolation indices per set of query angles (they depend only on the grid)."""
         return {}
+
+    def _indices(self, kind: str, angles: tuple[np.ndarray, ...], build):
+        """``build(self, *angles)``, kept per angle values. The grid's own ``h_deg``
+        and one read-only angle array (the kind callers cache, e.g. a plane set) are
+        found again by identity, without hashing their bytes; the entry holds the array,
+        so its id is not reused."""
+        cache = self._index_cache
+        one = angles[0] if len(angles) == 1 and not angles[0].flags.writeable else None
+        if one is not None:
+            got = cache.get((kind, id(one)))
+            if got is not None and got[0] is one:
+                return got[1]
+        key = (kind,) + tuple("h_deg" if a is self.h_deg else a.tobytes() for a in angles)
+        index = cache.get(key)
+        if index is None:
+            index = cache[key] = build(self, *angles)
+        if one is not None:
+            cache[(kind, id(one))] = (one, index)
+        return index
 
     # -- scaling --------------------------------------------------------------
     @property

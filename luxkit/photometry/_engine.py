@@ -199,21 +199,24 @@ def linear_weights(x_deg: np.ndarray, los, his, measure: str) -> np.ndarray:
 # per-instance cache
 # ---------------------------------------------------------------------------
 
-_GRID_CACHES: "weakref.WeakKeyDictionary[Distribution, dict]" = weakref.WeakKeyDictionary()
+_GRID_CACHES: dict[int, dict] = {}
 
 
 def grid_cache(dist: Distribution) -> dict:
     """A dict for arrays that depend only on the expanded angles of ``dist``.
 
-    Held in a weak mapping keyed by the instance, so it is dropped with the
-    instance and nothing is written into the (frozen) Distribution. Only
-    factor-independent things go in (integration weights, angle axes), never
-    candela: ``with_scale``/``with_ballast`` build a new instance with an empty
-    cache, and whatever it recomputes comes from the module-level weight cache.
+    Held here, by the instance's id, and dropped when the instance is
+    collected (a :func:`weakref.finalize` runs before the id can be reused), so
+    nothing is written into the (frozen) Distribution. Only factor-independent
+    things go in (integration weights, angle axes), never candela:
+    ``with_scale``/``with_ballast`` build a new instance with an empty cache, and
+    whatever it recomputes comes from the module-level weight cache.
     """
-    cache = _GRID_CACHES.get(dist)
+    key = id(dist)
+    cache = _GRID_CACHES.get(key)
     if cache is None:
-        cache = _GRID_CACHES[dist] = {}
+        cache = _GRID_CACHES[key] = {}
+        weakref.finalize(dist, _GRID_CACHES.pop, key, None)
     return cache
 
 

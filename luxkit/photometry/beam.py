@@ -141,7 +141,10 @@ def _plane_setup(dist: Distribution, planes: np.ndarray | None
     theta = np.concatenate([-v[::-1], v])
     theta.setflags(write=False)
     names = _plane_names(tuple(planes.tolist()))
-    return names, theta, planes, planes + 180.0
+    opposite = planes + 180.0
+    for a in (planes, opposite):  # read-only: plane_rows finds its indices by identity
+        a.setflags(write=False)
+    return names, theta, planes, opposite
 
 
 @lru_cache(maxsize=32)
