@@ -56,7 +56,8 @@ import numpy as np
 from . import _patches
 from ._radiosity_kernels import _kernels
 from .errors import InputError
-from .illuminance import SHADOW_OFFSET_M, Luminaire, Occluder, _as_points, _unit_rows, illuminance
+from .geometry import unit_rows
+from .illuminance import SHADOW_OFFSET_M, Luminaire, Occluder, _as_points, illuminance
 
 __all__ = ["Reflector", "RadiositySolution", "solve", "GATHER_PAIRS_MAX", "GATHER_RAYS"]
 
@@ -229,11 +230,12 @@ class RadiositySolution:
         """
         pts = _as_points(points, "points")
         nrm = np.asarray(normals, dtype=float)
-        nrm = np.broadcast_to(nrm, pts.shape) if nrm.shape == (3,) else _as_points(nrm, "normals")
+        nrm = np.broadcast_to(nrm, pts.shape) if nrm.shape == (3,) else _as_points(
+            nrm, "normals", coordinates=False)
         if len(nrm) != len(pts):
             raise InputError(f"normals must have one row per point: {len(pts)} points, "
                              f"{len(nrm)} normals")
-        nrm = _unit_rows(np.ascontiguousarray(nrm), "normals")
+        nrm = unit_rows(np.ascontiguousarray(nrm), "normals")
         out = np.zeros(len(pts))
         bright = np.nonzero(self.exitance_lm_m2 > 0)[0]
         if len(pts) == 0 or len(bright) == 0:
