@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 
+from . import _jit
 from .errors import InputError
 
 
@@ -175,7 +176,7 @@ def _form_factors(pts, nrm, tri, pn, ff, target):
 
 
 def _kernels():
-    """Compile (once; cached on disk) the numba kernels."""
+    """Compile (once; cached on disk in :func:`luxkit._jit.cache_dir`) the numba kernels."""
     global _KERNELS, _rand, _cosine_dir, prange
     if _KERNELS is not None:
         return _KERNELS
@@ -184,11 +185,12 @@ def _kernels():
     except ImportError:  # pragma: no cover - numba is a dependency
         raise InputError("luxkit.radiosity needs numba: pip install numba") from None
     prange = numba.prange
-    jit = functools.partial(numba.njit, cache=True, error_model="numpy")
-    _rand = jit(inline="always")(_rand)
-    _cosine_dir = jit(inline="always")(_cosine_dir)
-    _KERNELS = (jit(parallel=True)(_link_rays), jit()(_shoot),
-                jit(parallel=True)(_form_factors), jit(parallel=True)(_gather_ray_dirs))
+    # the disk cache lives in the user's cache folder, never in the package (luxkit._jit)
+    jit = functools.partial(_jit.njit, error_model="numpy")
+    _rand = jit(_rand, inline="always")
+    _cosine_dir = jit(_cosine_dir, inline="always")
+    _KERNELS = (jit(_link_rays, parallel=True), jit(_shoot),
+                jit(_form_factors, parallel=True), jit(_gather_ray_dirs, parallel=True))
     return _KERNELS
 
 

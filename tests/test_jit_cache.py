@@ -76,3 +76,30 @@ def test_without_a_safe_folder_kernels_still_compile(tmp_path, monkeypatch):
 
     assert _jit.njit(twice)(2.5) == 5.0
     assert not any(shared.iterdir())
+
+
+_RUN_RADIOSITY = """
+import numpy as np, trimesh, luxkit
+from luxkit.radiosity import solve
+box = trimesh.creation.box(extents=(2, 2, 2))
+room = trimesh.Trimesh(box.vertices, box.faces[:, ::-1])
+iso = luxkit.Distribution.from_arrays([0.0], [0.0, 180.0], [[100.0, 100.0]])
+sol = solve([(room, 0.5)], [luxkit.Luminaire(iso, position=(0.2, 0.1, 0.3))], patch_size_m=1.0)
+print(float(sol.indirect_illuminance([[0, 0, -1.0]], [0, 0, 1])[0]) > 0)
+"""
+
+
+def test_radiosity_kernels_cache_in_the_user_cache_folder_not_the_package(tmp_path):
+    # numba's default (cache next to the source) left site-packages/luxkit/__pycache__
+    # behind after `pip install .` ran the sample office, which then shadowed the editable
+    # install as an empty namespace package
+    cache = tmp_path / "cache"
+    env = dict(os.environ, LUXKIT_CACHE_DIR=str(cache), PYTHONPATH=str(REPO))
+    start = time.time() - 1.0
+    out = subprocess.run([sys.executable, "-c", _RUN_RADIOSITY], env=env, cwd=tmp_path,
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split()[-1] == "True"
+    written = _numba_files(cache, start)
+    assert "_radiosity_kernels" in {p.name.split(".")[0] for p in written}
+    assert _numba_files(PACKAGE, start) == []
