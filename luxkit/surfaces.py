@@ -281,6 +281,11 @@ class MeshSurface:
     flip : bool
         Use the opposite normals (e.g. a room mesh whose normals point out).
     name : str
+
+    Attributes
+    ----------
+    source_face : (n_faces,) int
+        The face of the given mesh each face (after subdivision) lies in.
     """
 
     mesh: object
@@ -288,6 +293,7 @@ class MeshSurface:
     max_edge_m: float | None = None
     flip: bool = False
     name: str = ""
+    source_face: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self):
         import trimesh
@@ -299,13 +305,15 @@ class MeshSurface:
         if len(self.mesh.faces) == 0:
             raise InputError(f"mesh surface {self.name!r} has no faces")
         m = self.mesh
+        source = np.arange(len(m.faces))
         if self.max_edge_m is not None:
             e = float(self.max_edge_m)
             if not (e > 0 and math.isfinite(e)):
                 raise InputError(f"max_edge must be > 0 m, found {self.max_edge_m!r}")
-            v, f = trimesh.remesh.subdivide_to_size(m.vertices, m.faces, max_edge=e,
-                                                   max_iter=20)
+            v, f, source = trimesh.remesh.subdivide_to_size(m.vertices, m.faces, max_edge=e,
+                                                           max_iter=20, return_index=True)
             m = trimesh.Trimesh(v, f, process=False)
+        object.__setattr__(self, "source_face", np.asarray(source, dtype=np.int64))
         if self.flip:
             m = trimesh.Trimesh(m.vertices, m.faces[:, ::-1], process=False)
         object.__setattr__(self, "mesh", m)
@@ -341,6 +349,17 @@ class MeshSurface:
     def face_values(self, lux: np.ndarray) -> np.ndarray:
         lux = np.asarray(lux, dtype=float)
         return lux if self.at == "faces" else lux[self.mesh.faces].mean(axis=1)
+
+    def point_values(self, face_vals) -> np.ndarray:
+        """Per-face values of the mesh at the surface's points (vertices: area-weighted mean).
+
+        >>> import trimesh
+        >>> s = MeshSurface(trimesh.creation.box(), at="vertices")
+        >>> s.point_values(np.full(12, 0.5))[:2].tolist()
+        [0.5, 0.5]
+        """
+        fv = np.asarray(face_vals, dtype=float)
+        return fv if self.at == "faces" else _vertex_values(self.mesh, fv)
 
 
 @dataclass(frozen=True)
@@ -425,24 +444,29 @@ _CHUNK_ROWS = 100_000
 _NUMBER_BYTES = 17
 
 
-def csv_bytes(n_points: int, name: str = "") -> int:
+def csv_bytes(n_points: int, name: str = "", *, values: int = 1) -> int:
     """Upper bound of the bytes :func:`write_points_csv` writes for ``n_points`` rows.
+
+    ``values``: value columns per row (1, or 3 for total, direct and indirect).
 
     >>> csv_bytes(10, "desk")
     1270
     """
-    return int(n_points) * (7 * _NUMBER_BYTES + len(name) + 4)
+    return int(n_points) * ((6 + int(values)) * _NUMBER_BYTES + len(name) + 4)
 
 
-def mesh_output_bytes(n_vertices: int, n_faces: int) -> int:
+def mesh_output_bytes(n_vertices: int, n_faces: int, *, fields: int = 1) -> int:
     """Upper bound of the bytes :func:`write_surfaces` writes (VTK or PLY).
+
+    ``fields``: data arrays besides the surface id (1, or 1 + the ``extra`` ones).
 
     >>> mesh_output_bytes(4, 2)
     746
     """
     index = len(str(max(int(n_vertices), 1))) + 1
-    return (int(n_vertices) * 4 * _NUMBER_BYTES
-            + int(n_faces) * (2 + 3 * index + _NUMBER_BYTES + 12) + 400)
+    k = int(fields)
+    return (int(n_vertices) * (3 + k) * _NUMBER_BYTES
+            + int(n_faces) * (2 + 3 * index + k * _NUMBER_BYTES + 12) + 300 + 100 * k)
 
 
 def _write_stream(path, pieces) -> Path:
@@ -478,11 +502,12 @@ def write_points_csv(path, blocks, *, value_name: str = "lux", surface_column: b
     Parameters
     ----------
     path : str or Path
-    blocks : iterable of (name, points (n, 3), normals (n, 3) or (3,), values (n,))
+    blocks : iterable of (name, points (n, 3), normals (n, 3) or (3,), values)
         One block per surface; ``name`` fills the surface column (quoted, ``"``
-        replaced by ``'``).
-    value_name : str
-        Header of the value column (``lux`` or ``fc``).
+        replaced by ``'``). ``values`` is (n,), or (k, n) for k value columns.
+    value_name : str or sequence of str
+        Header of the value column(s) (``lux`` or ``fc``; e.g. ``("lux",
+        "direct_lux", "indirect_lux")``).
     surface_column : bool
         Write the surface name column (scene results) or not (points given by hand).
 
@@ -492,20 +517,24 @@ def write_points_csv(path, blocks, *, value_name: str = "lux", surface_column: b
     >>> out.read_text().splitlines()
     ['x,y,z,nx,ny,nz,lux,surface', '0,0,1,0,0,1,250,"desk"']
     """
+    names = [value_name] if isinstance(value_name, str) else list(value_name)
+
     def pieces():
-        yield f"x,y,z,nx,ny,nz,{value_name}" + (",surface" if surface_column else "") + "\n"
+        yield "x,y,z,nx,ny,nz," + ",".join(names) + (",surface" if surface_column else "") \
+            + "\n"
         for name, pts, nrm, vals in blocks:
             pts = np.asarray(pts, dtype=float).reshape(-1, 3)
             nrm = np.broadcast_to(np.asarray(nrm, dtype=float), pts.shape)
+            cols = np.asarray(vals, dtype=float).reshape(len(names), -1)
             tail = ',"' + str(name).replace('"', "'").replace("%", "%%") + '"' \
                 if surface_column else ""
-            fmt = ",".join(["%.9g"] * 7) + tail + "\n"
-            yield from _rows(fmt, [*pts.T, *nrm.T, np.asarray(vals, dtype=float)])
+            fmt = ",".join(["%.9g"] * (6 + len(names))) + tail + "\n"
+            yield from _rows(fmt, [*pts.T, *nrm.T, *cols])
 
     return _write_stream(path, pieces())
 
 
-def write_surfaces(path, surfaces, values, *, unit: str = "lx") -> Path:
+def write_surfaces(path, surfaces, values, *, unit: str = "lx", extra=None) -> Path:
     """Write surfaces' meshes with illuminance as point and cell data (.vtk or .ply).
 
     Parameters
@@ -517,13 +546,21 @@ def write_surfaces(path, surfaces, values, *, unit: str = "lx") -> Path:
         Illuminance per surface point (in ``unit``).
     unit : str
         Used in the array names (``illuminance_lx``).
+    extra : dict of str -> sequence of (n_points,) float, optional
+        More data arrays by name (e.g. ``direct_illuminance_lx``,
+        ``luminance_cd_m2``), one array per surface like ``values``; written
+        after ``illuminance_<unit>`` as point and cell data.
     """
     p = Path(path)
     ext = p.suffix.lower()
     if ext not in (".vtk", ".ply"):
         raise InputError(f"{p}: output must be .vtk or .ply, found {ext or 'no extension'!r}")
     v, f, pv, cv, sid = _combined(surfaces, values)
-    name = f"illuminance_{unit}"
+    arrays = [(f"illuminance_{unit}", pv, cv)]
+    for key, vals in (extra or {}).items():
+        arrays.append((key, *_combined(surfaces, vals)[2:4]))
+    point_cols = [a[1] for a in arrays]
+    cell_cols = [a[2] for a in arrays]
 
     def header(*lines: str) -> str:
         return "".join(line + "\n" for line in lines)
@@ -532,23 +569,27 @@ def write_surfaces(path, surfaces, values, *, unit: str = "lx") -> Path:
         yield header("# vtk DataFile Version 3.0", f"luxkit illuminance ({unit})", "ASCII",
                      "DATASET POLYDATA", f"POINTS {len(v)} double")
         yield from _rows("%.9g %.9g %.9g\n", v.T)
-        yield header(f"POLYGONS {len(f)} {4 * len(f)}")
-        yield from _rows("3 %d %d %d\n", f.T)
-        yield header(f"POINT_DATA {len(v)}", f"SCALARS {name} double 1", "LOOKUP_TABLE default")
-        yield from _rows("%.9g\n", [pv])
-        yield header(f"CELL_DATA {len(f)}", f"SCALARS {name} double 1", "LOOKUP_TABLE default")
-        yield from _rows("%.9g\n", [cv])
+        yield header(f"POLYGONS {len(f)} {4 * len(f)}", f"POINT_DATA {len(v)}")
+        for name, col, _ in arrays:
+            yield header(f"SCALARS {name} double 1", "LOOKUP_TABLE default")
+            yield from _rows("%.9g\n", [col])
+        yield header(f"CELL_DATA {len(f)}")
+        for name, _, col in arrays:
+            yield header(f"SCALARS {name} double 1", "LOOKUP_TABLE default")
+            yield from _rows("%.9g\n", [col])
         yield header("SCALARS surface int 1", "LOOKUP_TABLE default")
         yield from _rows("%d\n", [sid])
 
     def ply():
+        props = [f"property double {name}" for name, _, _ in arrays]
         yield header("ply", "format ascii 1.0", f"comment luxkit illuminance ({unit})",
                      f"element vertex {len(v)}", "property double x", "property double y",
-                     "property double z", f"property double {name}", f"element face {len(f)}",
-                     "property list uchar int vertex_indices", f"property double {name}",
+                     "property double z", *props, f"element face {len(f)}",
+                     "property list uchar int vertex_indices", *props,
                      "property int surface", "end_header")
-        yield from _rows("%.9g %.9g %.9g %.9g\n", [*v.T, pv])
-        yield from _rows("3 %d %d %d %.9g %d\n", [*f.T, cv, sid])
+        k = len(arrays)
+        yield from _rows("%.9g %.9g %.9g" + " %.9g" * k + "\n", [*v.T, *point_cols])
+        yield from _rows("3 %d %d %d" + " %.9g" * k + " %d\n", [*f.T, *cell_cols, sid])
 
     return _write_stream(p, vtk() if ext == ".vtk" else ply())
 
