@@ -1,9 +1,21 @@
-"""``luxkit illuminance``: direct illuminance on a scene's surfaces, or at given points.
+"""``luxkit illuminance``: illuminance on a scene's surfaces, or direct light at given points.
 
 Two forms:
 
 - ``luxkit illuminance SCENE.toml [--json] [--csv FILE] [--out FILE.vtk|.ply]
-  [--imperial] [--no-shadows]``: the luminaire schedule (file, count, flux,
+  [--imperial] [--no-shadows] [--direct-only]``: when a mesh has a
+  ``reflectance``, every figure is total light (direct + diffuse
+  interreflections, :meth:`luxkit.scene.Scene.compute`), the surface table adds
+  the direct and indirect Eavg beside it, and a table of the reflecting meshes
+  gives their mean reflectance, Eavg and luminance L = rho E / pi (cd/m², also
+  with ``--imperial``) with the solver's patches, sweeps, residual and time.
+  JSON adds ``interreflections``, ``direct`` and ``indirect`` (``{"surfaces":
+  [...]}`` with the statistics per surface), ``meshes`` and ``solver``; the CSV
+  adds ``direct_lux`` and ``indirect_lux`` columns; the VTK/PLY adds
+  ``direct_illuminance_lx``, ``indirect_illuminance_lx`` and ``luminance_cd_m2``
+  (0 on grids). ``--direct-only`` gives the report of the scene without
+  reflectances. A progress bar on stderr shows each stage once a run takes over
+  a second. The luminaire schedule (file, count, flux,
   watts, mounting height, aim per ``[[luminaire]]`` table, the total power),
   then per surface the area, points, Emin, Eavg, Emax, U0 = Emin/Eavg,
   Ud = Emin/Emax and the power density (W/m², and W/m² per 100 lx of Eavg;
@@ -86,32 +98,65 @@ def read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray]:
     return a[:, :3], a[:, 3:]
 
 
+#: Seconds a run must take before the progress bar appears (short runs print nothing).
+PROGRESS_DELAY_S = 1.0
+
+#: What the progress bar calls each stage of Scene.compute (and the quick form).
+STAGES = {"illuminance": "direct light", "direct": "light on patches",
+          "links": "link rays", "exchange": "exchange sweeps", "gather": "final gather"}
+
+
 class _Progress:
-    """A rich progress bar on stderr for runs of many point-luminaire pairs."""
+    """A rich progress bar on stderr, one line per stage, once a run is slow.
 
-    def __init__(self, total: int, enabled: bool):
+    Called as ``bar(stage, done, total)`` (:meth:`luxkit.Scene.compute`'s
+    progress); the bar starts when a call comes :data:`PROGRESS_DELAY_S` after
+    the bar was made, so a quick report stays clean. ``stages`` lists the stages
+    seen, in order.
+    """
+
+    def __init__(self, enabled: bool, *, delay_s: float | None = None):
+        import time
+
+        self.enabled = enabled
         self.bar = None
-        if enabled and total >= 5_000_000:
-            from rich.console import Console
-            from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
-
-            self.bar = Progress(TextColumn("illuminance"), BarColumn(),
-                                TextColumn("{task.percentage:>3.0f}%"), TimeRemainingColumn(),
-                                console=Console(stderr=True), transient=True)
-            self.task = self.bar.add_task("pairs", total=total)
+        self.tasks: dict = {}
+        self.stages: list[str] = []
+        self.start_s = time.perf_counter()
+        self.delay_s = PROGRESS_DELAY_S if delay_s is None else delay_s
 
     def __enter__(self):
-        if self.bar is not None:
-            self.bar.start()
         return self
 
     def __exit__(self, *exc):
         if self.bar is not None:
             self.bar.stop()
 
-    def __call__(self, done: int, total: int) -> None:
-        if self.bar is not None:
-            self.bar.update(self.task, completed=done)
+    def _start(self) -> None:
+        from rich.console import Console
+        from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                                   TimeRemainingColumn)
+
+        self.bar = Progress(TextColumn("{task.description:<18}"), BarColumn(),
+                            TextColumn("{task.percentage:>3.0f}%"), MofNCompleteColumn(),
+                            TimeRemainingColumn(), console=Console(stderr=True),
+                            transient=True)
+        self.bar.start()
+
+    def __call__(self, stage: str, done: int, total: int) -> None:
+        import time
+
+        if stage not in self.stages:
+            self.stages.append(stage)
+        if not self.enabled:
+            return
+        if self.bar is None:
+            if time.perf_counter() - self.start_s < self.delay_s:
+                return
+            self._start()
+        if stage not in self.tasks:
+            self.tasks[stage] = self.bar.add_task(STAGES.get(stage, stage), total=total)
+        self.bar.update(self.tasks[stage], completed=done, total=total)
 
 
 @command("illuminance")
@@ -128,7 +173,12 @@ def illuminance_command(
     imperial: Annotated[bool, typer.Option(
         "--imperial", help="Foot-candles and square feet instead of lux and m^2.")] = False,
     no_shadows: Annotated[bool, typer.Option(
-        "--no-shadows", help="Ignore the meshes' shadows.")] = False,
+        "--no-shadows", help="Ignore the meshes' shadows (direct light only: needs "
+                             "--direct-only when a mesh has a reflectance).")] = False,
+    direct_only: Annotated[bool, typer.Option(
+        "--direct-only", help="Direct light only, without the interreflections between "
+                              "meshes that have a reflectance (the report of a scene "
+                              "without reflectances).")] = False,
     luminaire: Annotated[Optional[Path], typer.Option(
         "--luminaire", help="Quick form: the luminaire file (IES or LDT).")] = None,
     position: Annotated[Optional[str], typer.Option(
@@ -147,7 +197,8 @@ def illuminance_command(
                         "(1e9). Repeatable.")] = None,
     allow_outside: AllowOutside = False,
 ) -> None:
-    """Direct illuminance (point-source model, with shadows) on a scene's surfaces or at points."""
+    """Illuminance on a scene's surfaces (total light: direct + interreflected when a mesh
+    has a reflectance; point-source luminaires, with shadows), or direct light at points."""
     factor = 1.0 / LUX_PER_FC if imperial else 1.0
     unit = "fc" if imperial else "lx"
     if scene is None:
@@ -157,56 +208,119 @@ def illuminance_command(
     if luminaire is not None or points is not None or position is not None:
         raise InputError("give a scene file or the quick form (--luminaire, --position, "
                          "--points), not both")
-    from luxkit.scene import ResourceLimits, load_scene, power_density
-    from luxkit.surfaces import write_points_csv, write_surfaces
+    from luxkit.scene import ResourceLimits, load_scene
 
     sc = load_scene(scene, allow_paths=allow_outside or None,
                     limits=ResourceLimits.from_strings(limit))
     # no output may be the scene, a mesh, a luminaire or TILT file, or the other output;
     # checked before the (possibly long) computation
     check_outputs([p for p in (csv_out, out) if p is not None], [scene, *sc.input_files])
-    total = sc.check_resources(csv=csv_out is not None, mesh=out is not None).pairs
-    with _Progress(total, enabled=True) as bar:
-        result = sc.compute(shadows=not no_shadows, progress=bar)
+    sc.check_resources(csv=csv_out is not None, mesh=out is not None)
+    with _Progress(enabled=True) as bar:
+        result = sc.compute(interreflections=False if direct_only else None,
+                            shadows=not no_shadows, progress=bar)
     if csv_out is not None:
-        write_points_csv(csv_out, ((s.name, s.surface.points, s.surface.normals, lux * factor)
-                                   for s, lux in zip(result.surfaces, result.lux)),
-                         value_name="fc" if imperial else "lux")
+        _write_csv(csv_out, result, factor, imperial)
     if out is not None:
-        write_surfaces(out, [s.surface for s in result.surfaces],
-                       [lux * factor for lux in result.lux], unit=unit)
+        _write_mesh(out, result, factor, unit)
     schedule = sc.schedule()
     total_w = sc.total_power_w
+    rows = _stat_rows(result.stats, imperial, factor, total_w)
+    if json:
+        doc = {"scene": str(scene), "unit": unit, "maintenance_factor":
+               sc.maintenance_factor, "luminaires": len(sc.luminaires),
+               "shadows": bool(sc.occluders) and not no_shadows,
+               "luminaire_schedule": [r.as_dict() for r in schedule],
+               "total_power_w": total_w, "surfaces": rows}
+        if result.interreflections:
+            doc.update(_interreflection_json(result, imperial, factor))
+        print_json(doc)
+        return
+    _print_tables(rows, imperial, sc, scene, schedule, total_w, result)
+
+
+def _stat_rows(stats, imperial: bool, factor: float, total_w=None, *,
+               power: bool = True) -> list[dict]:
+    """One report row per surface (SI or imperial), with the power density if ``power``."""
+    from luxkit.scene import power_density
+
     rows = []
-    for st in result.stats:
+    for st in stats:
         d = st.as_dict()
         if imperial:
             d = {"name": st.name, "area_ft2": st.area_m2 / M2_PER_FT2, "points": st.points,
                  "e_min_fc": st.e_min_lx * factor, "e_avg_fc": st.e_avg_lx * factor,
                  "e_max_fc": st.e_max_lx * factor, "u0": st.u0, "ud": st.ud}
-        density, per_100lx = power_density(total_w, st.area_m2, st.e_avg_lx)
-        d["power_density_w_m2"] = density
-        d["power_density_w_m2_per_100lx"] = per_100lx
+        if power:
+            density, per_100lx = power_density(total_w, st.area_m2, st.e_avg_lx)
+            d["power_density_w_m2"] = density
+            d["power_density_w_m2_per_100lx"] = per_100lx
         rows.append(d)
-    if json:
-        print_json({"scene": str(scene), "unit": unit, "maintenance_factor":
-                    sc.maintenance_factor, "luminaires": len(sc.luminaires),
-                    "shadows": bool(sc.occluders) and not no_shadows,
-                    "luminaire_schedule": [r.as_dict() for r in schedule],
-                    "total_power_w": total_w, "surfaces": rows})
-        return
-    _print_tables(rows, imperial, sc, scene, schedule, total_w)
+    return rows
+
+
+def _mesh_rows(result, imperial: bool, factor: float) -> list[dict]:
+    """Per solver mesh: area, mean reflectance, Eavg and mean luminance (always cd/m^2)."""
+    rows = []
+    for m in result.mesh_summary():
+        if imperial:
+            m = {"name": m["name"], "area_ft2": m["area_m2"] / M2_PER_FT2,
+                 "reflectance": m["reflectance"], "e_avg_fc": m["e_avg_lx"] * factor,
+                 "luminance_cd_m2": m["luminance_cd_m2"]}
+        rows.append(m)
+    return rows
+
+
+def _interreflection_json(result, imperial: bool, factor: float) -> dict:
+    sol = result.solution
+    return {"interreflections": True,
+            "direct": {"surfaces": _stat_rows(result.direct_stats, imperial, factor,
+                                              power=False)},
+            "indirect": {"surfaces": _stat_rows(result.indirect_stats, imperial, factor,
+                                                power=False)},
+            "meshes": _mesh_rows(result, imperial, factor),
+            "solver": {"patches": sol.n_patches, "iterations": sol.iterations,
+                       "residual": sol.residual, "seconds": sol.seconds,
+                       "rays_per_patch": sol.rays_per_patch, "emitted_lm": sol.emitted_lm,
+                       "absorbed_lm": sol.absorbed_lm, "escaped_lm": sol.escaped_lm}}
+
+
+def _write_csv(path, result, factor: float, imperial: bool) -> None:
+    from luxkit.surfaces import write_points_csv
+
+    v = "fc" if imperial else "lux"
+    if result.interreflections:
+        names = (v, f"direct_{v}", f"indirect_{v}")
+        parts = zip(result.lux, result.direct_lux, result.indirect_lux)
+    else:
+        names = v
+        parts = ((lux,) for lux in result.lux)
+    write_points_csv(path, ((s.name, s.surface.points, s.surface.normals,
+                             np.array(p) * factor) for s, p in zip(result.surfaces, parts)),
+                     value_name=names)
+
+
+def _write_mesh(path, result, factor: float, unit: str) -> None:
+    from luxkit.surfaces import write_surfaces
+
+    extra = None
+    if result.interreflections:
+        extra = {f"direct_illuminance_{unit}": [e * factor for e in result.direct_lux],
+                 f"indirect_illuminance_{unit}": [e * factor for e in result.indirect_lux],
+                 "luminance_cd_m2": result.luminance_cd_m2}
+    write_surfaces(path, [s.surface for s in result.surfaces],
+                   [lux * factor for lux in result.lux], unit=unit, extra=extra)
 
 
 def _num(value, fmt: str) -> str:
     return "-" if value is None or np.isnan(value) else format(value, fmt)
 
 
-def _print_tables(rows, imperial, sc, scene, schedule, total_w) -> None:
+def _print_tables(rows, imperial, sc, scene, schedule, total_w, result) -> None:
     from rich.console import Console
     from rich.table import Table
 
-    console = Console(width=max(100, Console().width or 100))
+    console = Console(width=max(132 if result.interreflections else 100, Console().width or 100))
     h = "ft" if imperial else "m"
     to_len = 1.0 / FOOT_M if imperial else 1.0
     power = "unknown (a file gives no watts)" if total_w is None else f"{total_w:g} W"
@@ -224,18 +338,46 @@ def _print_tables(rows, imperial, sc, scene, schedule, total_w) -> None:
 
     u = "fc" if imperial else "lx"
     a = "ft²" if imperial else "m²"
+    both = result.interreflections
+    light = ", total light (direct + interreflected)" if both else ""
     table = Table(title=f"{scene.name}: {len(sc.luminaires)} luminaires, maintenance factor "
-                        f"{sc.maintenance_factor:g}")
+                        f"{sc.maintenance_factor:g}{light}")
+    parts = (f"Eavg direct {u}", f"Eavg indirect {u}") if both else ()
     for col in ("surface", f"area {a}", "points", f"Emin {u}", f"Eavg {u}", f"Emax {u}", "U0",
-                "Ud", "W/m²", "W/m²/100lx"):
+                "Ud", *parts, "W/m²", "W/m²/100lx"):
         table.add_column(col, justify="left" if col == "surface" else "right")
-    for r in rows:
+    lux = "{:.1f}" if u == "lx" else "{:.2f}"
+    for k, r in enumerate(rows):
         vals = list(r.values())
+        extra = [] if not both else [
+            lux.format(st.e_avg_lx * (1 / LUX_PER_FC if imperial else 1.0))
+            for st in (result.direct_stats[k], result.indirect_stats[k])]
         table.add_row(str(vals[0]), f"{vals[1]:.2f}", str(vals[2]),
-                      *(f"{v:.1f}" if u == "lx" else f"{v:.2f}" for v in vals[3:6]),
-                      *("-" if v != v else f"{v:.2f}" for v in vals[6:8]),
+                      *(lux.format(v) for v in vals[3:6]),
+                      *("-" if v != v else f"{v:.2f}" for v in vals[6:8]), *extra,
                       _num(r["power_density_w_m2"], ".2f"),
                       _num(r["power_density_w_m2_per_100lx"], ".2f"))
+    console.print(table)
+    if both:
+        _print_meshes(console, result, imperial)
+
+
+def _print_meshes(console, result, imperial: bool) -> None:
+    """The reflecting meshes (mean reflectance, Eavg, luminance) and the solver's figures."""
+    from rich.table import Table
+
+    sol = result.solution
+    u, a = ("fc", "ft²") if imperial else ("lx", "m²")
+    table = Table(title="reflecting meshes (L = rho E / pi)",
+                  caption=f"interreflections: {sol.n_patches} patches, {sol.iterations} sweeps, "
+                          f"unshot flux {sol.residual:.1e} of the emitted, solved in "
+                          f"{sol.seconds:.2f} s")
+    for col in ("mesh", f"area {a}", "reflectance", f"Eavg {u}", "L cd/m²"):
+        table.add_column(col, justify="left" if col == "mesh" else "right")
+    for m in _mesh_rows(result, imperial, 1 / LUX_PER_FC if imperial else 1.0):
+        vals = list(m.values())
+        table.add_row(str(vals[0]), f"{vals[1]:.2f}", f"{vals[2]:.2f}",
+                      f"{vals[3]:.1f}" if u == "lx" else f"{vals[3]:.2f}", f"{vals[4]:.1f}")
     console.print(table)
 
 
@@ -259,8 +401,9 @@ def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out
     if csv_out is not None:
         check_outputs([csv_out], [points, luminaire, *tilt_files([dist])])
     pts, nrm = read_points_csv(points)
-    with _Progress(len(pts), enabled=True) as bar:
-        lux = illuminance(pts, nrm, [lum], progress=bar) * factor
+    with _Progress(enabled=True) as bar:
+        lux = illuminance(pts, nrm, [lum], progress=lambda d, t: bar("illuminance", d, t)) \
+            * factor
     if csv_out is not None:
         from luxkit.surfaces import write_points_csv
 

@@ -162,12 +162,16 @@ def render(
     ] = None,
     shadows: Annotated[bool, typer.Option("--shadows/--no-shadows",
                                           help="Let meshes cast shadows.")] = True,
+    direct_only: Annotated[bool, typer.Option(
+        "--direct-only", help="Direct light only, without the interreflections between "
+                              "meshes that have a reflectance.")] = False,
     title: Annotated[Optional[str], typer.Option("--title", help="Title of the picture.")] = None,
     show: Annotated[bool, typer.Option(
         "--show", help="Open an interactive window instead of writing a file.")] = False,
     allow_outside: AllowOutside = False,
 ) -> None:
-    """Render a scene's meshes in false colour by illuminance, with the luminaires."""
+    """Render a scene's meshes in false colour by illuminance (total light when meshes
+    reflect), with the luminaires."""
     from luxkit import viz
 
     _check_output(output, show, [scene], three_d=True)
@@ -176,7 +180,8 @@ def render(
     loaded = luxkit.load_scene(scene, allow_paths=allow_outside or None)
     picture = viz.scene_render(loaded, size_px=_size(size, "render"), off_screen=not show,
                                clim_lx=None if max_lx is None else (0.0, max_lx),
-                               max_edge_m=max_edge, shadows=shadows, title=title)
+                               max_edge_m=max_edge, shadows=shadows, title=title,
+                               interreflections=False if direct_only else None)
     if show:
         viz.show(picture)
     else:

@@ -4,6 +4,10 @@ Public API (see README.md for a tour):
 
 - ``read(path)``, ``parse(text)`` -> :class:`Distribution` (IES LM-63, EULUMDAT)
 - :class:`Distribution` -- intensity I(direction) in candela plus metadata
+- :func:`load_scene` -> :class:`Scene`; ``scene.compute()`` gives direct,
+  interreflected and total lux per point (diffuse interreflections through
+  :mod:`luxkit.radiosity`: ``radiosity.solve(...)`` -> :class:`RadiositySolution`
+  for :class:`Reflector` meshes; see docs/radiosity.md)
 - errors: :class:`LuxkitError`, :class:`ParseError`, :class:`UnitError`,
   :class:`InputError`
 """
@@ -24,6 +28,8 @@ from .spectrum import Spectrum
 from .illuminance import Luminaire, Occluder, illuminance
 from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
 from .scene import Scene, load_scene
+from . import radiosity
+from .radiosity import RadiositySolution, Reflector
 
 __version__ = "0.1.0"
 
@@ -71,6 +77,9 @@ __all__ = [
     "surface_stats",
     "Scene",
     "load_scene",
+    "radiosity",
+    "Reflector",
+    "RadiositySolution",
     "Distribution",
     "Metadata",
     "LampSet",

@@ -11,6 +11,8 @@ allows more, see :mod:`luxkit._input`)::
     file = "room.ply"                   # any format trimesh loads
     transform = [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]   # optional 4x4
     casts_shadows = true                # optional, default true
+    reflectance = 0.5                   # optional: diffuse photopic reflectance 0..1, or
+    # reflectance = { ceiling = 0.7, walls = 0.5, floor = 0.2 }   # by face orientation
 
     [[luminaire]]
     name = "downlights"                 # optional
@@ -46,12 +48,30 @@ allows more, see :mod:`luxkit._input`)::
     max_edge = 0.1                      # optional subdivision
     flip = false                        # optional: reverse the normals
 
+Reflectances and interreflections: a mesh without ``reflectance`` absorbs all
+light that reaches it (the direct-light report of a scene without reflectances
+is unchanged, bit for bit). When any mesh has one, :meth:`Scene.compute`
+reports total light, direct + the diffuse interreflections between the meshes
+(:mod:`luxkit.radiosity`; docs/radiosity.md), with both parts. A face reflects
+on the side its normal faces. ``reflectance`` is one number for the mesh, or a
+table by the direction the faces face (:func:`face_orientation`, z up):
+``ceiling`` = normal within 45 degrees of straight down, ``floor`` = within 45
+degrees of straight up, ``walls`` = the rest; every class the mesh has faces of
+must be given. That is how a designer states a room's reflectances (EN 12464-1
+and every lighting program ask for ceiling / walls / floor), and it works for
+one exported room mesh in any format: PLY and STL carry no face groups, and
+trimesh merges an OBJ's groups when it loads one mesh. Other materials go in
+their own ``[[mesh]]`` (the sample office's desk, floor and window wall).
+Calculation surfaces are virtual: they receive light, they neither reflect nor
+block it. A reflecting mesh must cast shadows.
+
 Every problem is an :class:`~luxkit.InputError` naming the file, the table and
 the key, e.g. ``scene.toml: [[luminaire]] #2: expected 'position' as 3
 numbers, found 'abc'``.
 
 Numbers are range-checked where they enter: lengths and positions finite (and
-within +-1e7 m), ``maintenance_factor`` in (0, 1], ``flux_lm`` > 0. The size of
+within +-1e7 m), ``maintenance_factor`` in (0, 1], ``flux_lm`` > 0,
+``reflectance`` in [0, 1]. The size of
 a scene is estimated before memory is taken for it and bounded by
 :class:`ResourceLimits` (points, mesh faces, luminaires, point-luminaire pairs,
 output bytes; ``--limit NAME=N`` on the command line).
@@ -84,9 +104,9 @@ from .surfaces import (Grid, MeshSurface, SurfaceStats, csv_bytes, mesh_output_b
 
 __all__ = ["Scene", "SceneSurface", "SceneResult", "LuminaireEntry", "ScheduleRow",
            "ResourceLimits", "ResourceEstimate", "load_scene", "parse_scene", "input_watts",
-           "power_density"]
+           "power_density", "face_orientation", "gather", "ORIENTATIONS"]
 
-_MESH_KEYS = {"name", "file", "transform", "casts_shadows"}
+_MESH_KEYS = {"name", "file", "transform", "casts_shadows", "reflectance"}
 _LUM_KEYS = {"name", "file", "position", "aim", "direction", "spin_deg", "flux_lm", "flux",
              "array", "maintenance_factor"}
 _SURF_KEYS = {"name", "grid", "mesh", "mode", "axis", "at", "max_edge", "flip", "normal",
@@ -189,6 +209,8 @@ class SceneSurface:
     surface: Grid | MeshSurface
     mode: str = "planar"
     axis: tuple = (0.0, 0.0, 1.0)
+    #: The ``[[mesh]]`` a mesh surface is made of ("" for a grid).
+    mesh: str = ""
 
 
 def _luminaire_flux_lm(lum: Luminaire) -> float:
@@ -306,11 +328,50 @@ def power_density(total_power_w: float | None, area_m2: float, e_avg_lx: float
 
 @dataclass(eq=False)
 class SceneResult:
-    """Illuminance per surface (lux at each surface point) and the statistics."""
+    """Illuminance per surface (lux at each surface point) and the statistics.
+
+    ``lux`` and ``stats`` are the total light: direct + interreflected when
+    :meth:`Scene.compute` solved the interreflections (``solution`` is then the
+    :class:`~luxkit.radiosity.RadiositySolution`), else the direct light alone
+    (``indirect_lux`` and ``indirect_stats`` None). ``luminance_cd_m2`` is
+    L = rho E / pi at each point of a mesh surface on a reflecting mesh (the
+    side its normals face, planar mode), 0 elsewhere (grids are virtual).
+    """
 
     surfaces: list[SceneSurface]
     lux: list[np.ndarray]
     stats: list[SurfaceStats]
+    direct_lux: list[np.ndarray] | None = None
+    direct_stats: list[SurfaceStats] | None = None
+    indirect_lux: list[np.ndarray] | None = None
+    indirect_stats: list[SurfaceStats] | None = None
+    luminance_cd_m2: list[np.ndarray] | None = None
+    solution: object = None
+
+    @property
+    def interreflections(self) -> bool:
+        return self.solution is not None
+
+    def mesh_summary(self) -> list[dict]:
+        """Per mesh in the solver: ``name``, ``area_m2``, area-weighted mean
+        ``reflectance``, ``e_avg_lx`` (total, over its patches) and
+        ``luminance_cd_m2`` (mean L = rho E / pi, the background luminance of
+        glare work). Empty without interreflections."""
+        sol = self.solution
+        if sol is None:
+            return []
+        k = len(sol.surface_names)
+        area = np.bincount(sol.surface_index, sol.areas_m2, minlength=k)
+
+        def mean(values):
+            s = np.bincount(sol.surface_index, sol.areas_m2 * values, minlength=k)
+            return np.where(area > 0, s / np.where(area > 0, area, 1.0), 0.0)
+
+        rho, e = mean(sol.reflectance), mean(sol.direct_lx + sol.indirect_lx)
+        lum = sol.surface_luminance_cd_m2()
+        return [{"name": name, "area_m2": float(area[j]), "reflectance": float(rho[j]),
+                 "e_avg_lx": float(e[j]), "luminance_cd_m2": float(lum[j])}
+                for j, name in enumerate(sol.surface_names)]
 
 
 def tilt_files(dists) -> list[Path]:
@@ -340,6 +401,14 @@ class Scene:
     files: list = field(default_factory=list)
     #: The limits the scene was loaded with; :meth:`compute` checks them again.
     limits: ResourceLimits = field(default_factory=ResourceLimits)
+    #: Diffuse reflectance per face (0..1) of each mesh that has a ``reflectance``, by
+    #: mesh name; a mesh not listed absorbs all light that reaches it.
+    reflectance: dict = field(default_factory=dict)
+
+    @property
+    def reflects(self) -> bool:
+        """True when a mesh has a reflectance (interreflections are then computed by default)."""
+        return bool(self.reflectance)
 
     @property
     def input_files(self) -> list:
@@ -355,16 +424,18 @@ class Scene:
         faces = sum(len(s.surface.mesh.faces) for s in self.surfaces
                     if isinstance(s.surface, MeshSurface))
         n_vertices = n_faces = 0
-        csv = len("x,y,z,nx,ny,nz,lux,surface\n")
+        values = 3 if self.reflects else 1        # total, direct, indirect
+        csv = len("x,y,z,nx,ny,nz,lux,direct_lux,indirect_lux,surface\n")
         for s in self.surfaces:
             nv, nf = _surface_mesh_size(s.surface)
             n_vertices += nv
             n_faces += nf
-            csv += csv_bytes(_surface_points(s.surface), s.name)
+            csv += csv_bytes(_surface_points(s.surface), s.name, values=values)
         points = self.n_points
         return ResourceEstimate(points, faces, len(self.luminaires),
                                 points * len(self.luminaires), csv,
-                                mesh_output_bytes(n_vertices, n_faces))
+                                mesh_output_bytes(n_vertices, n_faces, fields=values + 1
+                                                  if self.reflects else 1))
 
     def check_resources(self, *, limits: ResourceLimits | None = None, csv: bool = False,
                         mesh: bool = False) -> ResourceEstimate:
@@ -410,35 +481,204 @@ class Scene:
             total += w
         return total
 
-    def compute(self, *, shadows: bool = True, progress=None,
-                limits: ResourceLimits | None = None) -> SceneResult:
-        """Illuminance on every surface (lux), with shadows from ``casts_shadows`` meshes.
+    def reflectors(self) -> list:
+        """The meshes that block light as :class:`~luxkit.radiosity.Reflector` objects.
 
-        ``progress(done, total)`` is called with point-luminaire pairs done over
-        the whole scene. The scene is first checked against ``limits`` (default:
-        those it was loaded with; see :class:`ResourceLimits`).
+        Each shadow-casting mesh with its :attr:`reflectance` (0 when it has none:
+        it still blocks light); an occluder outside :attr:`meshes` is named
+        ``occluder K``. A mesh that reflects but casts no shadows is an InputError.
         """
-        from .illuminance import Occluder
+        from .radiosity import Reflector
 
+        named = {id(m): name for name, m in self.meshes.items()}
+        blocking = {id(m) for m in self.occluders}
+        for name in self.reflectance:
+            if name not in self.meshes or id(self.meshes[name]) not in blocking:
+                raise InputError(f"{self.source}: mesh {name!r} has a reflectance but casts "
+                                 "no shadows; a reflecting mesh must block light")
+        return [Reflector(m, self.reflectance.get(named.get(id(m)), 0.0),
+                          name=named.get(id(m), f"occluder {k}"))
+                for k, m in enumerate(self.occluders, 1)]
+
+    def solve_interreflections(self, *, progress=None, limits: ResourceLimits | None = None,
+                               patch_size_m: float | None = None, tolerance: float = 1e-3):
+        """The :func:`luxkit.radiosity.solve` of :meth:`reflectors` lit by :attr:`luminaires`.
+
+        ``progress(stage, done, total)`` gets the solver's stages. The reflectors'
+        faces count against the ``faces`` limit (each becomes at least one patch).
+        """
+        from .radiosity import solve
+
+        refl = self.reflectors()
+        if not refl:
+            raise InputError(f"{self.source}: interreflections need meshes that block and "
+                             "reflect light; the scene has none")
+        lim = self.limits if limits is None else limits
+        lim.check("faces", sum(len(r.mesh.faces) for r in refl),
+                  "mesh faces the interreflection solver cuts into patches", f"{self.source}: ")
+        return solve(refl, self.luminaires, patch_size_m=patch_size_m, tolerance=tolerance,
+                     progress=progress)
+
+    def compute(self, *, interreflections: bool | None = None, shadows: bool = True,
+                progress=None, limits: ResourceLimits | None = None,
+                patch_size_m: float | None = None, tolerance: float = 1e-3) -> SceneResult:
+        """Illuminance on every surface (lux): direct light, and interreflections if asked.
+
+        Parameters
+        ----------
+        interreflections : bool or None
+            True: total light, direct + the diffuse interreflections between the
+            meshes (:meth:`solve_interreflections`, then a final gather at every
+            point); False: direct light only; None (default): True when any mesh
+            has a ``reflectance`` (:attr:`reflects`).
+        shadows : bool
+            Let the ``casts_shadows`` meshes block light. Interreflections need
+            them: ``shadows=False`` with interreflections is an InputError.
+        progress : callable(stage, done, total), optional
+            ``stage`` ``"illuminance"`` (point-luminaire pairs of the direct
+            light over the whole scene), the solver's ``"direct"``, ``"links"``
+            and ``"exchange"`` (:func:`luxkit.radiosity.solve`), and
+            ``"gather"`` (calculation points, over the whole scene).
+        limits : ResourceLimits, optional
+            Checked first (default: those the scene was loaded with).
+        patch_size_m, tolerance : float
+            Passed to :func:`luxkit.radiosity.solve`.
+
+        Returns
+        -------
+        SceneResult
+            ``lux`` / ``stats`` the total light; ``direct_*`` and ``indirect_*``
+            the parts; ``solution`` the solver state (None for direct light only).
+        """
+        if interreflections is not None and not isinstance(interreflections, bool):
+            raise InputError(f"interreflections must be True, False or None, found "
+                             f"{interreflections!r}")
         self.check_resources(limits=limits)
+        on = self.reflects if interreflections is None else interreflections
+        if on and not shadows:
+            raise InputError(f"{self.source}: interreflections need the meshes to block light; "
+                             "without shadows compute the direct light only "
+                             "(interreflections=False, --direct-only)")
+        direct = self._direct_lux(shadows, progress)
+        if not on:
+            stats = self._stats(direct)
+            return SceneResult(list(self.surfaces), direct, stats, direct_lux=direct,
+                               direct_stats=stats)
+        sol = self.solve_interreflections(progress=progress, limits=limits,
+                                          patch_size_m=patch_size_m, tolerance=tolerance)
+        indirect = gather(sol, self.surfaces, progress=progress)
+        total = [d + i for d, i in zip(direct, indirect)]
+        lum = [_luminance(s, e, self.reflectance) for s, e in zip(self.surfaces, total)]
+        return SceneResult(list(self.surfaces), total, self._stats(total), direct_lux=direct,
+                           direct_stats=self._stats(direct), indirect_lux=indirect,
+                           indirect_stats=self._stats(indirect), luminance_cd_m2=lum,
+                           solution=sol)
+
+    def _direct_lux(self, shadows: bool, progress) -> list[np.ndarray]:
+        """Direct lux per surface, with shadows from the occluders if ``shadows``."""
+        from .illuminance import Occluder
 
         occ = Occluder(self.occluders) if (shadows and self.occluders) else None
         total = self.n_points * len(self.luminaires)
         base = 0
-        lux, stats = [], []
+        lux = []
         for s in self.surfaces:
             pts = s.surface.points
             cb = None
             if progress is not None:
                 def cb(done, _total, _base=base):
-                    progress(_base + done, total)
-            e = illuminance(pts, None if s.mode == "cylindrical" else s.surface.normals,
-                            self.luminaires, occ, mode=s.mode, axis=s.axis, progress=cb)
+                    progress("illuminance", _base + done, total)
+            lux.append(illuminance(pts, None if s.mode == "cylindrical" else s.surface.normals,
+                                   self.luminaires, occ, mode=s.mode, axis=s.axis,
+                                   progress=cb))
             base += len(pts) * len(self.luminaires)
-            lux.append(e)
-            stats.append(surface_stats(e, s.surface.weights, name=s.name,
-                                       area_m2=s.surface.area_m2))
-        return SceneResult(list(self.surfaces), lux, stats)
+        return lux
+
+    def _stats(self, lux) -> list[SurfaceStats]:
+        return [surface_stats(e, s.surface.weights, name=s.name, area_m2=s.surface.area_m2)
+                for s, e in zip(self.surfaces, lux)]
+
+
+#: Vertical directions averaged for the interreflected cylindrical and
+#: semi-cylindrical illuminance (midpoints around the axis / over the half turn).
+AROUND_DIRECTIONS = 16
+
+#: Above this many (point, bright patch) pairs on one surface the final gather casts
+#: :data:`luxkit.radiosity.GATHER_RAYS` rays per point instead of one visibility ray per
+#: pair (about 1 s either way; the ray gather's Eavg agrees within 0.1 %, single points
+#: within about 1.5 % of the indirect part).
+EXACT_GATHER_PAIRS = 2_000_000
+
+
+def _gather_rays(sol, n_points: int):
+    """None (exact form-factor gather) for small surfaces, else the ray count."""
+    from .radiosity import GATHER_RAYS
+
+    bright = int(np.count_nonzero(sol.exitance_lm_m2 > 0))
+    return None if n_points * bright <= EXACT_GATHER_PAIRS else GATHER_RAYS
+
+
+def gather(sol, surfaces, *, progress=None) -> list[np.ndarray]:
+    """Interreflected lux at the points of each :class:`SceneSurface`, in its mode.
+
+    The final gather of ``sol`` (:meth:`~luxkit.radiosity.RadiositySolution.indirect_illuminance`):
+    exact form factors with visibility, or :data:`luxkit.radiosity.GATHER_RAYS`
+    rays per point on surfaces above :data:`EXACT_GATHER_PAIRS`. Cylindrical
+    modes average :data:`AROUND_DIRECTIONS` vertical directions.
+    ``progress("gather", done, total)`` counts points over all surfaces.
+    """
+    total = sum(len(s.surface.points) for s in surfaces)
+    base = 0
+    out = []
+    for s in surfaces:
+        n = len(s.surface.points)
+        cb = None
+        if progress is not None:
+            def cb(done, _total, _base=base, _n=n):
+                progress("gather", _base + round(done * _n / max(_total, 1)), total)
+        out.append(_indirect_lux(sol, s, cb))
+        base += n
+    return out
+
+
+def _indirect_lux(sol, s: SceneSurface, progress) -> np.ndarray:
+    """Interreflected lux at the points of ``s`` in its mode.
+
+    Cylindrical: the mean of the vertical illuminances facing
+    :data:`AROUND_DIRECTIONS` directions around the axis, (1/2pi) int E_v(phi)
+    dphi = (1/pi) int L sin(theta) dw, as the direct part's definition.
+    Semi-cylindrical: the mean over the half turn about the facing direction.
+    """
+    pts = s.surface.points
+    if s.mode == "planar":
+        return sol.indirect_illuminance(pts, s.surface.normals, progress=progress,
+                                        rays=_gather_rays(sol, len(pts)))
+    axis = np.asarray(s.axis, dtype=float)
+    k = AROUND_DIRECTIONS
+    if s.mode == "cylindrical":
+        seed = np.eye(3)[int(np.argmin(np.abs(axis)))]
+        e1 = np.broadcast_to(unit_vector(seed - (seed @ axis) * axis, "axis"), pts.shape)
+        phi = 2.0 * math.pi * (np.arange(k) + 0.5) / k
+    else:
+        nrm = np.asarray(s.surface.normals, dtype=float)
+        across = nrm - np.multiply.outer(nrm @ axis, axis)
+        e1 = across / np.linalg.norm(across, axis=1)[:, None]
+        phi = math.pi * (np.arange(k) + 0.5) / k - math.pi / 2
+    e2 = np.cross(axis, e1)
+    dirs = np.cos(phi)[:, None, None] * e1 + np.sin(phi)[:, None, None] * e2
+    e = sol.indirect_illuminance(np.tile(pts, (k, 1)), dirs.reshape(-1, 3), progress=progress,
+                                 rays=_gather_rays(sol, k * len(pts)))
+    return e.reshape(k, len(pts)).mean(axis=0)
+
+
+def _luminance(s: SceneSurface, lux, reflectance: dict) -> np.ndarray:
+    """L = rho E / pi (cd/m^2) at the points of a planar mesh surface on a reflecting mesh."""
+    surf = s.surface
+    if not (s.mesh in reflectance and isinstance(surf, MeshSurface) and s.mode == "planar"
+            and not surf.flip):
+        return np.zeros(len(lux))
+    rho = surf.point_values(np.asarray(reflectance[s.mesh])[surf.source_face])
+    return rho * np.asarray(lux) / math.pi
 
 
 def _surface_points(surface) -> int:
@@ -620,6 +860,9 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
         if not isinstance(shadows, bool):
             raise ctx.error(where, f"expected 'casts_shadows' as true or false, found "
                                    f"{_fmt(shadows)}")
+        if "reflectance" in m:
+            scene.reflectance[name] = _mesh_reflectance(ctx, where, m["reflectance"], mesh,
+                                                        shadows)
         scene.meshes[name] = mesh
         scene.files.append(mesh_path)
         if shadows:
@@ -767,11 +1010,55 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
                         "its mesh has faces whose normal is parallel to the axis")
                 raise ctx.error(where, f"mode 'semicylindrical' needs facing directions "
                                        f"across the axis {axis.tolist()}; {what}")
-        scene.surfaces.append(SceneSurface(name, surf, mode, tuple(axis)))
+        scene.surfaces.append(SceneSurface(name, surf, mode, tuple(axis), s.get("mesh", "")))
         limits.check("points", scene.n_points, "calculation points up to this surface",
                      f"{source}: {where}: ")
     scene.check_resources()
     return scene
+
+
+#: The face classes of a ``reflectance`` table, in :func:`face_orientation`'s order.
+ORIENTATIONS = ("ceiling", "walls", "floor")
+
+#: A face is ceiling (floor) when its normal is within this angle of -z (+z).
+FACING_DEG = 45.0
+
+
+def face_orientation(normals) -> np.ndarray:
+    """0 (ceiling), 1 (walls) or 2 (floor) per face, from its normal (z up).
+
+    Ceiling: the normal within :data:`FACING_DEG` of straight down (a room's
+    surfaces face into the room, so the ceiling's normals point down); floor:
+    within it of straight up; walls: the rest (and zero normals).
+
+    >>> face_orientation([[0, 0, -1], [1, 0, 0], [0, 0.6, 0.8], [0, 0.8, -0.6]]).tolist()
+    [0, 1, 2, 1]
+    """
+    z = np.asarray(normals, dtype=float).reshape(-1, 3)[:, 2]
+    cos = math.cos(math.radians(FACING_DEG))
+    return np.where(z <= -cos, 0, np.where(z >= cos, 2, 1))
+
+
+def _mesh_reflectance(ctx, where: str, value, mesh, shadows: bool) -> np.ndarray:
+    """Per-face reflectance of ``reflectance = R`` or ``{ ceiling = R, walls = R, floor = R }``."""
+    if not shadows:
+        raise ctx.error(where, "a mesh with a 'reflectance' must block light: remove "
+                               "'casts_shadows = false' or the reflectance")
+    if not isinstance(value, dict):
+        rho = _number(ctx, where, "reflectance", value, low=0.0, high=1.0)
+        return np.full(len(mesh.faces), rho)
+    _check_keys(ctx, f"{where} reflectance", value, set(ORIENTATIONS))
+    kind = face_orientation(mesh.face_normals)
+    rho = np.empty(len(mesh.faces))
+    for k, key in enumerate(ORIENTATIONS):
+        faces = int(np.count_nonzero(kind == k))
+        if key in value:
+            rho[kind == k] = _number(ctx, where, f"reflectance.{key}", value[key], low=0.0,
+                                     high=1.0)
+        elif faces:
+            raise ctx.error(where, f"'reflectance' gives no {key!r}, but {faces} faces of the "
+                                   f"mesh are {key} (see luxkit.scene.face_orientation)")
+    return rho
 
 
 def _check_mesh_size(ctx, where: str, scene: Scene, mesh, at: str, max_edge) -> None:

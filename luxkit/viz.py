@@ -901,16 +901,33 @@ def _scene_faces(scene, max_edge_m):
             for name, mesh in meshes]
 
 
+def _with_interreflections(sc, pieces, direct, interreflections, shadows):
+    """Total lux on the render's faces (``direct`` itself when interreflections are off)."""
+    from .scene import SceneSurface, gather
+
+    on = sc.reflects if interreflections is None else bool(interreflections)
+    if not on:
+        return direct
+    if not shadows:
+        raise InputError(f"{sc.source}: interreflections need the meshes to block light; "
+                         "render without shadows shows the direct light only "
+                         "(interreflections=False, --direct-only)")
+    sol = sc.solve_interreflections()
+    indirect = gather(sol, [SceneSurface(name, s) for name, s in pieces])
+    return [d + i for d, i in zip(direct, indirect)]
+
+
 def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
                  cmap: str = "inferno", clim_lx=None, max_edge_m: float | None = None,
                  shadows: bool = True, title: str | None = None,
-                 view=(0.45, -1.0, 0.95)):
+                 view=(0.45, -1.0, 0.95), interreflections: bool | None = None):
     """A scene's meshes in false colour by illuminance, with luminaire glyphs.
 
     Each mesh is subdivided (faces no longer than ``max_edge_m``) and every
-    face is coloured by the direct illuminance at its centre on its own side
-    (the side its normal faces), with shadows from the scene's shadow-casting
-    meshes. Faces turned away from the camera are not drawn, so a room whose
+    face is coloured by the illuminance at its centre on its own side (the
+    side its normal faces), with shadows from the scene's shadow-casting
+    meshes: the total light, direct + interreflected, when the scene's meshes
+    reflect (:meth:`luxkit.scene.Scene.compute`), else the direct light. Faces turned away from the camera are not drawn, so a room whose
     surfaces face inwards opens like a doll's house towards the viewer. Each
     luminaire is a sphere with an arrow along its photometric axis; the colour
     bar is in lx.
@@ -930,16 +947,20 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
     max_edge_m : float, optional
         Longest face edge after subdivision (default: the scene's diagonal / 60).
     shadows : bool
-        Let the scene's shadow-casting meshes block light.
+        Let the scene's shadow-casting meshes block light (interreflections need it).
     title : str, optional
     view : (3,) float
         Direction from the scene towards the camera (default: from the -y side,
         a little from +x, above).
+    interreflections : bool or None
+        As in :meth:`luxkit.scene.Scene.compute`: None (default) adds them
+        when a mesh has a reflectance.
 
     Returns
     -------
     pyvista.Plotter
-        ``plotter.luxkit_info["lux"]`` holds the face illuminances per mesh.
+        ``plotter.luxkit_info["lux"]`` holds the face illuminances per mesh
+        (total), ``["direct_lux"]`` their direct part.
 
     Examples
     --------
@@ -963,7 +984,9 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
                              f"{clim_lx!r}")
     pieces = _scene_faces(sc, max_edge_m)
     occ = Occluder(sc.occluders) if (shadows and sc.occluders) else None
-    lux = [illuminance(s.points, s.normals, sc.luminaires, occ) for _, s in pieces]
+    direct = [illuminance(s.points, s.normals, sc.luminaires, occ) for _, s in pieces]
+    lux = _with_interreflections(sc, pieces, direct, interreflections, shadows)
+    both = lux is not direct
     emax = max(float(np.max(e)) for e in lux)
     if clim is None:
         top = float(_nice_ticks(emax, nbins=8)[-1]) if emax > 0 else 1.0
@@ -1007,8 +1030,10 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
                          lighting=False)
         all_points.append(np.array([p, p + 0.1 * d * diag]))
     text = title if title is not None else (
-        f"{Path(sc.source).name}\ndirect illuminance{' with shadows' if occ is not None else ''}"
-        f", max {_tick_label(_round_sig(emax, 3))} lx")
+        f"{Path(sc.source).name}\n"
+        + ("total illuminance (direct + interreflected)" if both else
+           f"direct illuminance{' with shadows' if occ is not None else ''}")
+        + f", max {_tick_label(_round_sig(emax, 3))} lx")
     plotter.add_text(text, position="upper_left", font_size=12, color="black")
     # the legend, under the title: what the glyphs are (VTK's legend box clips its text)
     lines = text.count("\n") + 1
@@ -1023,6 +1048,8 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
                 window=(0.03, 0.15, 0.97, max(top, 0.5)))
     _attach(plotter, {"kind": "render", "clim": clim, "cmap": cmap, "max_lx": emax,
                       "lux": {name: e for (name, _), e in zip(pieces, lux)},
+                      "direct_lux": {name: e for (name, _), e in zip(pieces, direct)},
+                      "interreflections": both,
                       "surfaces": {name: s for name, s in pieces}})
     return plotter
 

@@ -277,10 +277,8 @@ def test_box_room_against_rtrace(downlight, tmp_path):
 
 def _office():
     scene = luxkit.load_scene(SCENES / "office.toml")
-    room = scene.meshes["room"]                   # ceiling (normal -z) and three walls
-    surfaces = [(room, np.where(room.face_normals[:, 2] < -0.99, 0.7, 0.5)),
-                (scene.meshes["window_wall"], 0.5), (scene.meshes["floor"], 0.2),
-                (scene.meshes["desk"], 0.4)]
+    # the scene file's reflectances: ceiling 0.7, walls 0.5, floor 0.2, desk 0.4
+    surfaces = [(r.mesh, r.reflectance) for r in scene.reflectors()]
     grids = {s.name: s.surface for s in scene.surfaces}
     return scene, surfaces, grids["work plane"], grids["desk top"]
 

@@ -256,7 +256,7 @@ def test_sample_scene_loads_with_a_stub_reader():
     for name in ("room", "window_wall", "floor"):
         m = sc.meshes[name]
         assert np.all(np.einsum("ij,ij->i", m.face_normals, centre - m.triangles_center) > 0)
-    res = sc.compute()
+    res = sc.compute(interreflections=False)   # the direct light: nothing under the desk
     floor = names.index("floor")
     assert res.stats[floor].e_min_lx == 0.0          # under the desk
     assert res.stats[names.index("work plane")].e_min_lx > 0
@@ -285,9 +285,12 @@ def test_cli_sample_scene_table_json_csv_out(tmp_path):
     assert wp["u0"] == pytest.approx(wp["e_min_lx"] / wp["e_avg_lx"])
     rows = (tmp_path / "p.csv").read_text().splitlines()
     assert len(rows) == 1 + sum(r["points"] for r in doc["surfaces"])
-    assert rows[0] == "x,y,z,nx,ny,nz,lux,surface"
-    wp_lux = [float(r.split(",")[6]) for r in rows[1:] if r.endswith('"work plane"')]
-    assert min(wp_lux) == pytest.approx(wp["e_min_lx"], rel=1e-8)
+    # the sample's meshes reflect: total light, with the direct and indirect parts
+    assert rows[0] == "x,y,z,nx,ny,nz,lux,direct_lux,indirect_lux,surface"
+    wp_rows = [[float(x) for x in r.split(",")[6:9]] for r in rows[1:]
+               if r.endswith('"work plane"')]
+    assert min(r[0] for r in wp_rows) == pytest.approx(wp["e_min_lx"], rel=1e-8)
+    assert all(r[0] == pytest.approx(r[1] + r[2], rel=1e-8) for r in wp_rows)
     assert "POINT_DATA" in (tmp_path / "o.vtk").read_text()
     imp = json.loads(_run(["illuminance", str(SCENES / "office.toml"), "--json",
                            "--imperial"]).output)
