@@ -2,7 +2,8 @@
 
 Run from the repository root::
 
-    PYTHONPATH=$PWD python3 benchmarks/bench_radiosity.py            # all three parts
+    PYTHONPATH=$PWD python3 benchmarks/bench_radiosity.py            # all four parts
+    PYTHONPATH=$PWD python3 benchmarks/bench_radiosity.py --only-scene
     PYTHONPATH=$PWD python3 benchmarks/bench_radiosity.py --large 1000000 --skip-radiance
 
 1. The 5 x 5 x 3 m box room (rho 0.8, one sample downlight), 100 work-plane
@@ -13,7 +14,11 @@ Run from the repository root::
    -ad; every run is compared with it (Eavg difference, and the largest point
    difference where E > 10 % of the maximum), and the time ratio is printed for
    each rung. The rungs' errors include the reference's own noise.
-3. A large mesh: a 20 x 20 x 4 m hall whose surfaces are cut into about
+3. The scene path: ``luxkit illuminance data/scenes/office.toml`` (total light, the
+   reflectances of the scene file) and ``--direct-only``, each timed as a whole
+   command in a fresh process (best of ``--repeat``; the numba cache warm), and
+   Scene.compute's parts in one process (direct light, solve, final gather).
+4. A large mesh: a 20 x 20 x 4 m hall whose surfaces are cut into about
    ``--large`` triangles (default 1,000,000), lit by a 4 x 4 array of
    downlights; prints patches, rays, iterations, times and the peak RSS
    (resource.getrusage) of the solve and of a final gather at 10,000 points.
@@ -92,15 +97,57 @@ def box(args):
 
 def office(args):
     scene = luxkit.load_scene(ROOT / "data/scenes/office.toml")
-    room = scene.meshes["room"]
-    surfaces = [(room, np.where(room.face_normals[:, 2] < -0.99, 0.7, 0.5)),
-                (scene.meshes["window_wall"], 0.5), (scene.meshes["floor"], 0.2),
-                (scene.meshes["desk"], 0.4)]
+    surfaces = [(r.mesh, r.reflectance) for r in scene.reflectors()]   # the file's rho
     grids = [s.surface for s in scene.surfaces if s.name in ("work plane", "desk top")]
     pts = np.vstack([g.points for g in grids])
     nrm = np.vstack([g.normals for g in grids])
     compare("sample office, work plane + desk top", surfaces, scene.luminaires, pts, nrm,
             ab=16, ladder=args.ladder, ref_ad=args.ref_ad)
+
+
+def scene_path(args):
+    import subprocess
+
+    office = ROOT / "data/scenes/office.toml"
+    print(f"\n== scene path: luxkit illuminance {office.relative_to(ROOT)} ==")
+    env = {**__import__("os").environ, "PYTHONPATH": str(ROOT)}
+    for extra in ([], ["--direct-only"]):
+        cmd = [sys.executable, "-m", "cli.main", "illuminance", str(office), "--json", *extra]
+        subprocess.run(cmd, env=env, capture_output=True, check=True)   # warm the caches
+        times = []
+        for _ in range(args.repeat):
+            t0 = time.perf_counter()
+            out = subprocess.run(cmd, env=env, capture_output=True, check=True, text=True)
+            times.append(time.perf_counter() - t0)
+        import json
+
+        doc = json.loads(out.stdout)
+        wp = {r["name"]: r for r in doc["surfaces"]}["work plane"]
+        parts = ""
+        if "direct" in doc:
+            d = {r["name"]: r for r in doc["direct"]["surfaces"]}["work plane"]
+            parts = (f" = {d['e_avg_lx']:.1f} direct + {wp['e_avg_lx'] - d['e_avg_lx']:.1f} "
+                     f"indirect; solver {doc['solver']['patches']} patches, "
+                     f"{doc['solver']['iterations']} sweeps, {doc['solver']['seconds']:.2f} s")
+        print(f"luxkit illuminance office.toml {' '.join(extra) or '(total light)':15s}: "
+              f"{min(times):.2f} s whole command; work plane Eavg {wp['e_avg_lx']:.1f} lx"
+              f"{parts}")
+    scene = luxkit.load_scene(office)
+    scene.compute()                                        # warm
+    t0 = time.perf_counter()
+    direct = scene.compute(interreflections=False)
+    t_direct = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    sol = scene.solve_interreflections()
+    t_solve = time.perf_counter() - t0
+    from luxkit.scene import gather
+
+    t0 = time.perf_counter()
+    gather(sol, scene.surfaces)
+    t_gather = time.perf_counter() - t0
+    pts = sum(len(e) for e in direct.lux)
+    print(f"Scene.compute parts ({pts} points): direct {t_direct:.2f} s, solve {t_solve:.2f} s, "
+          f"final gather {t_gather:.2f} s")
 
 
 def hall(n_target: int, rho: float = 0.6):
@@ -170,7 +217,12 @@ def main():
     ap.add_argument("--skip-radiance", action="store_true")
     ap.add_argument("--ladder", type=int, nargs="+", default=[128, 512])
     ap.add_argument("--ref-ad", type=int, default=2048)
+    ap.add_argument("--repeat", type=int, default=3, help="runs of the scene-path command")
+    ap.add_argument("--only-scene", action="store_true", help="only the scene path (part 3)")
     args = ap.parse_args()
+    scene_path(args)
+    if args.only_scene:
+        return
     if not args.skip_radiance:
         if pyradiance is None:
             print("pyradiance not installed: skipping the rtrace comparisons")
