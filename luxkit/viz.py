@@ -927,8 +927,9 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
     face is coloured by the illuminance at its centre on its own side (the
     side its normal faces), with shadows from the scene's shadow-casting
     meshes: the total light, direct + interreflected, when the scene's meshes
-    reflect (:meth:`luxkit.scene.Scene.compute`), else the direct light. Faces turned away from the camera are not drawn, so a room whose
-    surfaces face inwards opens like a doll's house towards the viewer. Each
+    reflect (:meth:`luxkit.scene.Scene.compute`), else the direct light. Faces
+    turned away from the camera are not drawn, so a room whose surfaces face
+    inwards opens like a doll's house towards the viewer. Each
     luminaire is a sphere with an arrow along its photometric axis; the colour
     bar is in lx.
 
