@@ -37,7 +37,8 @@ from .errors import InputError, ParseWarning
 
 __all__ = ["Distribution", "Metadata", "LampSet", "Tilt", "LuminousOpening", "SYMMETRIES",
            "expand", "MAX_INTENSITY_CD", "ANGLE_RANGES", "increasing_problem",
-           "angle_range_problem", "intensity_problem"]
+           "angle_range_problem", "intensity_problem", "gamma_coverage_problem",
+           "gamma_coverage_note"]
 
 #: Symmetry names, per photometric type.
 #:
@@ -105,6 +106,55 @@ def angle_range_problem(photometric_type: str, name: str, angles, lo: float | No
         return (f"expected type {photometric_type} {name} angles within {lo:g}..{hi:g}, found "
                 f"{a[0]:g}..{a[-1]:g}")
     return None
+
+
+def gamma_coverage_problem(gamma_deg) -> str | None:
+    """Why a type C gamma (vertical) list has no clear meaning, or None.
+
+    A list of more than one angle must reach gamma 90 from one side: start
+    within 0..90 and end within 90..180 (1e-6 degree tolerance). It then covers
+    at least one whole hemisphere up to the horizon, and the model is 0 outside
+    the stored range (see :func:`gamma_coverage_note`). A list such as 0..60 or
+    100..180 stops short of the horizon; what lies between it and the horizon
+    is not said. A one-angle list is not judged here.
+
+    >>> gamma_coverage_problem(np.array([0.0, 30.0, 60.0]))
+    'expected type C vertical angles that start within 0..90 and end within 90..180, found 0..60'
+    >>> gamma_coverage_problem(np.array([0.0, 70.0, 140.0])) is None
+    True
+    """
+    g = np.asarray(gamma_deg, dtype=float)
+    if len(g) < 2 or (g[0] <= 90.0 + _GAMMA_TOL and g[-1] >= 90.0 - _GAMMA_TOL):
+        return None
+    return ("expected type C vertical angles that start within 0..90 and end within 90..180, "
+            f"found {g[0]:g}..{g[-1]:g}")
+
+
+def gamma_coverage_note(gamma_deg) -> str | None:
+    """What the model assumes outside a partial gamma range, or None.
+
+    None for the ranges LM-63 names (0..90, 90..180, 0..180: a missing
+    hemisphere is dark) and for a one-angle list; otherwise a note that the
+    model emits nothing below the first and/or above the last stored angle.
+
+    >>> gamma_coverage_note(np.array([0.0, 70.0, 140.0]))
+    'type C vertical angles 0..140: the model emits nothing above gamma 140'
+    >>> gamma_coverage_note(np.array([0.0, 45.0, 90.0])) is None
+    True
+    """
+    g = np.asarray(gamma_deg, dtype=float)
+    if len(g) < 2:
+        return None
+    low = not any(abs(g[0] - a) <= _GAMMA_TOL for a in (0.0, 90.0))
+    high = not any(abs(g[-1] - a) <= _GAMMA_TOL for a in (90.0, 180.0))
+    if not (low or high):
+        return None
+    where = " and ".join(([f"below gamma {g[0]:g}"] if low else [])
+                         + ([f"above gamma {g[-1]:g}"] if high else []))
+    return f"type C vertical angles {g[0]:g}..{g[-1]:g}: the model emits nothing {where}"
+
+
+_GAMMA_TOL = 1e-6  # degrees: how near 0, 90 or 180 a first or last gamma counts as there
 
 
 def intensity_problem(max_stored: float, factor: float) -> str | None:

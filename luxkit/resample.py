@@ -26,7 +26,8 @@ from .distribution import Distribution
 from .photometry import luminous_flux
 from .errors import InputError
 
-__all__ = ["resample_to_c", "Resampled", "DEFAULT_GRIDS"]
+__all__ = ["resample_to_c", "Resampled", "DEFAULT_GRIDS", "closed_gamma", "ClosedGamma",
+           "EDGE_STEPS_DEG"]
 
 #: (C step, gamma step) in degrees tried in turn when no grid is given.
 DEFAULT_GRIDS = ((5.0, 2.5), (2.5, 1.25), (1.0, 0.5))
@@ -346,3 +347,128 @@ def planes(dist: Distribution, symmetry: str, *, close_360: bool, tol: float = 1
         h_out = np.concatenate([h_out, [360.0]])
         values = np.concatenate([values, values[:1]], axis=0)
     return Planes(symmetry, h_out, v, values, dev if dev > tol else 0.0)
+
+
+# ---------------------------------------------------------------------------
+# closing a gamma list with zeros
+# ---------------------------------------------------------------------------
+
+#: Widths (degrees) tried, widest first, for the sliver between a data edge and the zero
+#: that :func:`closed_gamma` adds beside it.
+EDGE_STEPS_DEG = tuple(10.0 ** -k for k in range(3, 10))
+
+
+@dataclass(frozen=True)
+class ClosedGamma:
+    """The result of :func:`closed_gamma`.
+
+    Attributes
+    ----------
+    gamma_deg : (n,) float
+        The stored gamma list with the added angles.
+    values : (n_h, n) float
+        The values with zeros at the added angles.
+    added_deg : tuple of float
+        The added angles, increasing (empty when nothing was added).
+    flux_change_bound : float
+        Upper bound of the relative flux change of the model (0 if nothing added).
+    """
+
+    gamma_deg: np.ndarray
+    values: np.ndarray
+    added_deg: tuple[float, ...]
+    flux_change_bound: float
+
+
+def _edge_flux_bound(peak: float, a_deg: float, b_deg: float) -> float:
+    """Upper bound of the flux (in stored units x sr) of a linear ramp between 0 and at
+    most ``peak`` over gamma a..b on every C plane: 2 pi x peak x (b - a) / 2 x max sin."""
+    sin_max = 1.0 if a_deg <= 90.0 <= b_deg else max(np.sin(np.radians([a_deg, b_deg])))
+    return float(np.pi * peak * np.radians(b_deg - a_deg) * sin_max)
+
+
+def _edge_angle(edge: float, target: float, peak: float, budget: float) -> float | None:
+    """The zero beside a data edge: the widest step of EDGE_STEPS_DEG towards ``target``
+    whose ramp stays within ``budget`` (None when the edge values are all 0)."""
+    if peak <= 0.0:
+        return None
+    side = 1.0 if target > edge else -1.0
+    gap = abs(target - edge)
+    for step in EDGE_STEPS_DEG:
+        if step >= gap / 2:
+            continue
+        a, b = sorted((edge, edge + side * step))
+        if _edge_flux_bound(peak, a, b) <= budget:
+            break
+    else:
+        step = min(EDGE_STEPS_DEG[-1], gap / 2)
+    angle = float(f"{edge + side * step:.12g}")  # clean decimals: 89.9999999, not 89.99999990000001
+    return angle if angle != edge and (angle - target) * side < 0 else edge + side * step
+
+
+def closed_gamma(dist: Distribution, gamma_deg, values, *, start_deg: float | None = None,
+                 end_deg: float | None = None, tol: float = 1e-9) -> ClosedGamma:
+    """A type C gamma list extended with zeros to ``start_deg`` and/or ``end_deg``.
+
+    luxkit's model is 0 outside the stored gamma range and steps there (see
+    :mod:`luxkit.distribution`). A format that needs the list to start at 0
+    (EULUMDAT) or to reach 90 (IES) gets a zero at the target angle and, when
+    the data are not 0 at their edge, a zero just beside the edge. The model
+    then changes only in that sliver, where it ramps instead of stepping; the
+    sliver is the widest of :data:`EDGE_STEPS_DEG` that keeps the flux change
+    within ``tol`` (bounded by pi x edge peak x sliver width, in radians).
+
+    Parameters
+    ----------
+    dist : Distribution
+        The distribution the values come from (for its flux).
+    gamma_deg : (n,) float
+        Stored gamma angles, increasing.
+    values : (n_h, n) float
+        Stored values (the source's units, as :func:`planes` gives them).
+    start_deg, end_deg : float, optional
+        Where the list must start / end; nothing is added on a side that already
+        reaches it.
+    tol : float
+        Largest relative flux change allowed.
+
+    Returns
+    -------
+    ClosedGamma
+
+    Examples
+    --------
+    An isotropic 100 cd upper hemisphere, gamma 90..180, to start at 0:
+
+    >>> d = Distribution.from_arrays([0.0], [90.0, 180.0], [[100.0, 100.0]])
+    >>> z = closed_gamma(d, d.v_stored_deg, d.values_stored, start_deg=0.0)
+    >>> z.gamma_deg.tolist(), z.values.tolist()
+    ([0.0, 89.9999999, 90.0, 180.0], [[0.0, 0.0, 100.0, 100.0]])
+    >>> z.flux_change_bound < 1e-9
+    True
+    """
+    g = np.asarray(gamma_deg, dtype=float)
+    vals = np.asarray(values, dtype=float).reshape(-1, len(g))
+    base = dist.candela_factor * dist.operating_factor
+    flux = luminous_flux(dist.with_scale(1.0)) / base  # in the stored units x sr
+    sides = [(0, start_deg) if start_deg is not None and g[0] > start_deg + 1e-9 else None,
+             (-1, end_deg) if end_deg is not None and g[-1] < end_deg - 1e-9 else None]
+    sides = [x for x in sides if x is not None]
+    if not sides:
+        return ClosedGamma(g, vals, (), 0.0)
+    budget = tol * flux / len(sides) if flux > 0 else 0.0
+    added, bound = [], 0.0
+    for index, target in sides:
+        edge = float(g[index])
+        peak = float(np.max(vals[:, index])) if vals.size else 0.0
+        beside = _edge_angle(edge, target, peak, budget)
+        added += [target] + ([beside] if beside is not None else [])
+        if beside is not None:
+            bound += _edge_flux_bound(peak, *sorted((edge, beside)))
+    added = sorted(added)
+    order = np.argsort(np.concatenate([g, added]), kind="stable")
+    g_out = np.concatenate([g, added])[order]
+    v_out = np.concatenate([vals, np.zeros((len(vals), len(added)))], axis=1)[:, order]
+    change = bound / flux if flux > 0 else (0.0 if bound == 0 else float("inf"))
+    return ClosedGamma(g_out, v_out, tuple(added), change)
+

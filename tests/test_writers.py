@@ -352,12 +352,14 @@ def test_tilt_and_ballast_going_to_ldt_are_warned():
     assert float(f[-2]) == pytest.approx(100 * 0.9 * 1000 / 2000)  # BF folded in
 
 
-def test_ies_upper_only_data_get_leading_zero_gammas_with_a_warning():
+def test_ies_upper_only_data_get_a_leading_zero_gamma_with_a_note():
     d = Distribution.from_arrays([0.0], [90.0, 135.0, 180.0], [[0.0, 10.0, 20.0]])
     rep = Report()
     back = parse(format_ldt(d, report=rep), format="ldt")
-    assert back.v_stored_deg.tolist() == [0, 45, 90, 135, 180]
-    assert any("gamma angles start at 0" in w for w in rep.warnings)
+    # the data are 0 at their first angle: one zero at gamma 0 keeps the model
+    assert back.v_stored_deg.tolist() == [0, 90, 135, 180]
+    assert any("gamma angles start at 0" in w for w in rep.notes)
+    assert not rep.warnings
     # the value at 90 is 0 here, so the model is unchanged
     np.testing.assert_allclose(luminous_flux(back), luminous_flux(d), rtol=1e-12)
 

@@ -23,6 +23,10 @@ luminaire flux integrated from the model (:func:`luxkit.photometry.luminous_flux
 LORL 100 %. LORL and DFF of an IES source are integrated from the model too
 (or taken from ``[_LORL]``/``[_DFF]`` written by luxkit's IES writer).
 
+Gamma angles start at 0 (line 29): a list that starts above 0 gets a zero at
+gamma 0 and one just below its first angle (:func:`luxkit.resample.closed_gamma`),
+so every stored node is kept and the flux changes by less than 1e-9.
+
 Type A/B data are resampled to C-gamma (:func:`luxkit.resample.resample_to_c`)
 and TILT data are dropped, each with a warning through ``report``.
 """
@@ -186,16 +190,7 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
             report.warn(f"the C0 and C360 planes differ (by up to {diff:g} in stored units); "
                         "EULUMDAT has one plane there: C0 written as their mean (as luxkit's "
                         "model uses)")
-    gamma = np.asarray(p.v_deg, dtype=float)
-    values = np.asarray(p.values, dtype=float)
-    if gamma[0] > 1e-9:
-        step = _step(gamma - gamma[0]) or 5.0
-        pre = np.arange(0.0, gamma[0] - 1e-9, step)
-        report.warn(f"EULUMDAT gamma angles start at 0; zeros added at gamma "
-                    f"{pre[0]:g}..{pre[-1]:g} (the model now ramps to the first value over "
-                    f"{gamma[0] - pre[-1]:g} deg instead of stepping at {gamma[0]:g})")
-        gamma = np.concatenate([pre, gamma])
-        values = np.concatenate([np.zeros((len(values), len(pre))), values], axis=1)
+    gamma, values = _gamma_from_zero(dist, p.v_deg, p.values, report)
 
     # -- lamp sets and the cd/klm scale -----------------------------------------------
     lamps = list(meta.lamps)
@@ -353,6 +348,24 @@ def format_ldt(dist: Distribution, *, symmetry: str = "keep", symmetry_tol: floa
     out += [format_number(g) for g in gamma]
     out += [format_number(x) for x in cd_klm.ravel()]
     return "\r\n".join(out) + "\r\n"
+
+
+def _gamma_from_zero(dist: Distribution, gamma, values, report):
+    """(gamma, values) with the gamma list starting at 0, as EULUMDAT line 29 specifies.
+
+    A list that starts above 0 (e.g. 90..180) gets a zero at gamma 0 and one just
+    below its first angle (:func:`luxkit.resample.closed_gamma`): every stored node
+    is kept and the flux changes by less than 1e-9.
+    """
+    from ..resample import closed_gamma
+
+    z = closed_gamma(dist, gamma, values, start_deg=0.0)
+    if z.added_deg:
+        report.note(f"EULUMDAT gamma angles start at 0: zeros added at gamma "
+                    f"{', '.join(format_number(a) for a in z.added_deg)} below the first stored "
+                    f"angle {format_number(float(np.asarray(gamma)[0]))} (the model is unchanged "
+                    f"outside that sliver; flux change at most {z.flux_change_bound:.1e})")
+    return z.gamma_deg, z.values
 
 
 def _kw_number(kw: dict, name: str) -> float | None:

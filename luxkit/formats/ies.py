@@ -16,6 +16,11 @@ whitespace and/or commas and may wrap anywhere. The second value of the
 with the ballast factor), "future use" in 1995/2002 (ignored, must be 1) and
 the file-generation type in 2019 (never a factor).
 
+Type C vertical angles must reach gamma 90 from one side: a list that starts
+within 0..90 and ends within 90..180 reads (0..140 or 30..180 with a note on
+``Distribution.warnings`` that the model emits nothing outside it); one that
+stops short of the horizon (0..60, 100..180) is a problem.
+
 Example
 -------
 >>> text = '''IESNA:LM-63-2002
@@ -40,8 +45,8 @@ from pathlib import Path
 import numpy as np
 
 from ..distribution import (Distribution, LampSet, LuminousOpening, Metadata, Tilt,
-                            angle_range_problem, increasing_problem, infer_symmetry,
-                            intensity_problem)
+                            angle_range_problem, gamma_coverage_note, gamma_coverage_problem,
+                            increasing_problem, infer_symmetry, intensity_problem)
 from ..units import FOOT_M
 from .._input import confined_path, read_input_bytes
 from ..errors import EXCERPT_CHARS, InputError, quote
@@ -344,11 +349,7 @@ def _check_angles(r: TextReader, ptype: str, v, h, values, v_line: int, h_line: 
     if ptype == "C":
         if angle_range_problem(ptype, "vertical", v):
             raise r.error(angle_range_problem(ptype, "vertical", v), v_line)
-        if not (_near(v[0], 0) or _near(v[0], 90)) or not (_near(v[-1], 90) or _near(v[-1], 180)):
-            if not (len(v) == 1):
-                r.problem(f"expected type C vertical angles 0..90, 90..180 or 0..180, found "
-                          f"{v[0]:g}..{v[-1]:g}", v_line,
-                          repair="no light outside that range")
+        _check_gamma_coverage(r, v, v_line)
         first, last = h[0], h[-1]
         if angle_range_problem(ptype, "horizontal", h):
             raise r.error(angle_range_problem(ptype, "horizontal", h), h_line)
@@ -374,6 +375,16 @@ def _check_angles(r: TextReader, ptype: str, v, h, values, v_line: int, h_line: 
             r.problem(f"expected type {ptype} horizontal angles -90..90 or 0..90, found "
                       f"{h[0]:g}..{h[-1]:g}", h_line, repair="no light outside that range")
     return v, h, values
+
+
+def _check_gamma_coverage(r: TextReader, v: np.ndarray, line: int) -> None:
+    """A type C vertical list that reaches gamma 90 (e.g. 0..140, 30..180) reads with a
+    note that nothing is emitted outside it; one that stops short of 90 is a problem."""
+    problem = gamma_coverage_problem(v)
+    if problem:
+        r.problem(problem, line, repair="no light outside that range")
+    elif gamma_coverage_note(v):
+        r.warn(gamma_coverage_note(v), line)
 
 
 def _check_values(r: TextReader, values: np.ndarray, line: int) -> np.ndarray:

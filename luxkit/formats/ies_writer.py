@@ -19,7 +19,11 @@ What is written (standards.md section 1):
   -1 for absolute photometry;
 - angle sets that close properly: the last horizontal angle is 0, 90, 180 or
   360 (a full set always ends with a 360 plane equal to C0; a 90..270 or
-  EULUMDAT Isym 3 set is written in full);
+  EULUMDAT Isym 3 set is written in full); a type C vertical list that stops
+  short of gamma 90 (0..60, 100..180), which luxkit's reader refuses, gets zeros
+  at 90 and just beside the data (:func:`luxkit.resample.closed_gamma`, flux
+  change below 1e-9); every list that reaches 90 (0..140, 30..180) is written
+  as stored;
 - numbers in the shortest form that reads back to the same float, lines of
   at most 256 characters including CR LF (except LM-63-2019 keyword values,
   which that version lets run on one line), CR LF line ends.
@@ -36,7 +40,7 @@ import warnings
 
 import numpy as np
 
-from ..distribution import Distribution, LuminousOpening
+from ..distribution import Distribution, LuminousOpening, gamma_coverage_problem
 from ..errors import InputError, LuxkitWarning
 from ..units import FOOT_M
 
@@ -376,6 +380,22 @@ def _filegen_text(x: float) -> str:
     return t if float(t) == x else format_number(x)
 
 
+def _gamma_to_horizon(dist: Distribution, v, values, report):
+    """(v, values) with a type C vertical list that stops short of gamma 90 (0..60,
+    100..180: luxkit's reader refuses those) closed with zeros at 90 and just beside
+    the data (:func:`luxkit.resample.closed_gamma`; flux change below 1e-9)."""
+    if not gamma_coverage_problem(v):
+        return v, values
+    from ..resample import closed_gamma
+
+    z = closed_gamma(dist, v, values, start_deg=90.0, end_deg=90.0)
+    report.note(f"vertical angles {v[0]:g}..{v[-1]:g} stop short of gamma 90: zeros added at "
+                f"gamma {', '.join(format_number(a) for a in z.added_deg)} (the model is "
+                f"unchanged outside that sliver; flux change at most "
+                f"{z.flux_change_bound:.1e})")
+    return z.gamma_deg, z.values
+
+
 def format_ies(dist: Distribution, *, version: str | int | None = None,
                symmetry: str = "keep", symmetry_tol: float = 1e-6, report=None) -> str:
     """The text of an IES LM-63-2002/2019 file for a distribution.
@@ -494,6 +514,7 @@ def format_ies(dist: Distribution, *, version: str | int | None = None,
                 report.note(f"horizontal angles closed with a C360 plane equal to C0 (the "
                             f"source ended at {h_st[-1]:g})")
             h, v, values = p.h_deg, p.v_deg, p.values
+        v, values = _gamma_to_horizon(dist, v, values, report)
     else:
         target = dist.symmetry if symmetry in ("keep",) else symmetry
         if symmetry == "auto":
