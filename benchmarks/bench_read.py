@@ -49,9 +49,11 @@ def main() -> None:
     ap.add_argument("--seconds", type=float, default=3.0)
     ap.add_argument("--corpus", type=Path, default=DEFAULT_CORPUS)
     args = ap.parse_args()
-    paths = files_in(args.corpus)
+    paths = files_in(args.corpus) if args.corpus.is_dir() else []
     if not paths:
-        raise SystemExit(f"no .ies/.ldt files under {args.corpus}")
+        print(f"no corpus: no .ies/.ldt files under {args.corpus}; nothing to measure "
+              "(give --corpus PATH)")
+        return
     size = sum(p.stat().st_size for p in paths)
     print(f"corpus: {len(paths)} files, {size / 1e6:.2f} MB")
 
@@ -61,6 +63,9 @@ def main() -> None:
     ours, n, fails = rate(lux, paths, args.seconds)
     print(f"luxkit  : {ours:9.1f} files/s ({n} reads; {len(fails)} refused: {', '.join(fails)})")
     for name, peer, subset in peers(paths):
+        if not subset:
+            print(f"{name:9s}: no files of its format in the corpus")
+            continue
         ours_sub, _, _ = rate(lux, subset, args.seconds)
         theirs, n, fails = rate(peer, subset, args.seconds)
         print(f"{name:9s}: {theirs:9.1f} files/s on its {len(subset)} files ({n} reads; "
