@@ -355,7 +355,7 @@ def planes(dist: Distribution, symmetry: str, *, close_360: bool, tol: float = 1
 
 #: Widths (degrees) tried, widest first, for the sliver between a data edge and the zero
 #: that :func:`closed_gamma` adds beside it.
-EDGE_STEPS_DEG = tuple(10.0 ** -k for k in range(3, 10))
+EDGE_STEPS_DEG = tuple(10.0 ** -k for k in range(3, 13))
 
 
 @dataclass(frozen=True)
@@ -402,7 +402,7 @@ def _edge_angle(edge: float, target: float, peak: float, budget: float) -> float
             break
     else:
         step = min(EDGE_STEPS_DEG[-1], gap / 2)
-    angle = float(f"{edge + side * step:.12g}")  # clean decimals: 89.9999999, not 89.99999990000001
+    angle = float(f"{edge + side * step:.15g}")  # clean decimals where the edge is clean
     return angle if angle != edge and (angle - target) * side < 0 else edge + side * step
 
 
@@ -416,7 +416,8 @@ def closed_gamma(dist: Distribution, gamma_deg, values, *, start_deg: float | No
     the data are not 0 at their edge, a zero just beside the edge. The model
     then changes only in that sliver, where it ramps instead of stepping; the
     sliver is the widest of :data:`EDGE_STEPS_DEG` that keeps the flux change
-    within ``tol`` (bounded by pi x edge peak x sliver width, in radians).
+    within ``tol`` (bounded by pi x edge peak x sliver width, in radians), else
+    the narrowest (1e-12 deg; ``flux_change_bound`` then says by how much).
 
     Parameters
     ----------
@@ -443,8 +444,8 @@ def closed_gamma(dist: Distribution, gamma_deg, values, *, start_deg: float | No
     >>> d = Distribution.from_arrays([0.0], [90.0, 180.0], [[100.0, 100.0]])
     >>> z = closed_gamma(d, d.v_stored_deg, d.values_stored, start_deg=0.0)
     >>> z.gamma_deg.tolist(), z.values.tolist()
-    ([0.0, 89.9999999, 90.0, 180.0], [[0.0, 0.0, 100.0, 100.0]])
-    >>> z.flux_change_bound < 1e-9
+    ([0.0, 89.99999999, 90.0, 180.0], [[0.0, 0.0, 100.0, 100.0]])
+    >>> z.flux_change_bound < 0.5e-9
     True
     """
     g = np.asarray(gamma_deg, dtype=float)
@@ -456,7 +457,8 @@ def closed_gamma(dist: Distribution, gamma_deg, values, *, start_deg: float | No
     sides = [x for x in sides if x is not None]
     if not sides:
         return ClosedGamma(g, vals, (), 0.0)
-    budget = tol * flux / len(sides) if flux > 0 else 0.0
+    # half of tol: headroom for the rounding of the written numbers and of the flux sums
+    budget = 0.5 * tol * flux / len(sides) if flux > 0 else 0.0
     added, bound = [], 0.0
     for index, target in sides:
         edge = float(g[index])

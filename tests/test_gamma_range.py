@@ -167,9 +167,9 @@ def test_ldt_writer_notes_the_added_zero_and_keeps_the_step(tmp_path):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         rep = luxkit.write(d, out, lossy="error")  # a note is not a loss: written
-    assert any("zeros added at gamma 0, 89.9999999" in n for n in rep.notes)
+    assert any("zeros added at gamma 0, 89.99999999 " in n for n in rep.notes)
     back = luxkit.read(out)
-    assert back.v_stored_deg.tolist() == [0.0, 89.9999999, 90.0, 180.0]
+    assert back.v_stored_deg.tolist() == [0.0, 89.99999999, 90.0, 180.0]
     assert abs(rep.flux_change) < 1e-9
     assert luminous_flux(back) == pytest.approx(isotropic_flux(90, 180), rel=1e-9)
 
@@ -210,12 +210,54 @@ def test_closed_gamma_bound_holds_for_random_tables():
         change = abs(luminous_flux(e) / luminous_flux(d) - 1)
         assert change <= z.flux_change_bound * (1 + 1e-6) + 1e-15
         assert z.flux_change_bound <= 1e-9
-        # each sliver is one of the published widths (or half a smaller gap)
+        # each sliver is one of the published widths (up to the rounding of the angle)
         for edge, beside in ((gamma[0], z.gamma_deg[1]), (gamma[-1], z.gamma_deg[-2])):
-            assert min(abs(abs(edge - beside) - s) for s in EDGE_STEPS_DEG) < 1e-9
+            assert min(abs(abs(edge - beside) / s - 1) for s in EDGE_STEPS_DEG) < 0.2
 
 
 def test_closed_gamma_adds_only_the_target_when_the_edge_is_dark():
     d = Distribution.from_arrays([0.0], [30.0, 90.0], [[0.0, 5.0]])
     z = closed_gamma(d, d.v_stored_deg, d.values_stored, start_deg=0.0)
     assert z.added_deg == (0.0,) and z.flux_change_bound == 0.0
+
+
+# -- corpus data cut to partial ranges --------------------------------------------------
+
+def _full_gamma_ldt():
+    from conftest import corpus_params, read_quietly
+
+    params = [p for p in corpus_params(fmt="ldt")]
+    if params and params[0].values[0] is None:
+        return params
+    out = []
+    for p in params:
+        d = read_quietly(p.values[0])
+        if d.v_stored_deg[0] == 0.0 and d.v_stored_deg[-1] == 180.0 and len(d.v_stored_deg) > 4:
+            out.append(p)
+    return out
+
+
+@pytest.mark.parametrize("path", _full_gamma_ldt())
+@pytest.mark.parametrize("lo, hi", [(90.0, 180.0), (0.0, 140.0), (25.0, 180.0)],
+                         ids=["90..180", "0..140", "25..180"])
+def test_corpus_ldt_cut_to_a_partial_range_round_trips_through_ies(path, lo, hi, tmp_path):
+    """Real planes and symmetries, gamma cut to lo..hi: LDT -> IES -> LDT keeps every
+    stored node and the flux within 1e-9."""
+    from dataclasses import replace
+
+    from conftest import read_quietly
+
+    full = read_quietly(path)
+    keep = (full.v_stored_deg >= lo) & (full.v_stored_deg <= hi)
+    src = replace(full, v_stored_deg=full.v_stored_deg[keep],
+                  values_stored=full.values_stored[:, keep], warnings=())
+    if luminous_flux(src) == 0:
+        pytest.skip("nothing emitted in that range")
+    ies = roundtrip(src, tmp_path, ".ies")
+    assert ies.v_stored_deg.tolist() == src.v_stored_deg.tolist()
+    back = roundtrip(ies, tmp_path, ".ldt")
+    kept = np.isin(back.v_stored_deg, src.v_stored_deg)
+    assert back.v_stored_deg[kept].tolist() == src.v_stored_deg.tolist()
+    assert np.all(back.values_stored[:, ~kept] == 0.0)
+    np.testing.assert_allclose(back.values_stored[:, kept], src.values_stored, rtol=1e-12)
+    assert abs(luminous_flux(back) / luminous_flux(src) - 1) < 1e-9
