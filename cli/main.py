@@ -9,6 +9,7 @@ from cli import units  # noqa: F401  (registers `luxkit units`)
 from cli import convert  # noqa: F401  (registers `luxkit convert`)
 from cli import illuminance  # noqa: F401  (registers `luxkit illuminance`)
 from cli import ugr, cu  # noqa: F401  (registers `luxkit ugr` and `luxkit cu`)
+from cli import report  # noqa: F401  (registers `luxkit report`)
 
 
 def main() -> None:

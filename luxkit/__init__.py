@@ -4,6 +4,7 @@ Public API (see README.md for a tour):
 
 - ``read(path)``, ``parse(text)`` -> :class:`Distribution` (IES LM-63, EULUMDAT)
 - :class:`Distribution` -- intensity I(direction) in candela plus metadata
+- ``report(dist, path)`` -- a photometric datasheet (PDF or HTML)
 - errors: :class:`LuxkitError`, :class:`ParseError`, :class:`UnitError`,
   :class:`InputError`
 """
@@ -24,6 +25,7 @@ from .spectrum import Spectrum
 from .illuminance import Luminaire, Occluder, illuminance
 from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
 from .scene import Scene, load_scene
+from .report import report
 
 __version__ = "0.1.0"
 
@@ -71,6 +73,7 @@ __all__ = [
     "surface_stats",
     "Scene",
     "load_scene",
+    "report",
     "Distribution",
     "Metadata",
     "LampSet",

@@ -204,7 +204,10 @@ def _check_size(size_px, dpi) -> tuple[int, int, float]:
     return w, h, dpi
 
 
-def _figure(size_px, dpi):
+def _figure(size_px, dpi, into=None):
+    """A new constrained-layout figure, or ``into`` (a Figure or SubFigure to draw in)."""
+    if into is not None:
+        return into
     from matplotlib.figure import Figure
 
     w, h, dpi = _check_size(size_px, dpi)
@@ -267,7 +270,8 @@ def _ring_label_angle(curves, rmax: float) -> float:
 
 
 def polar_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050, 1200),
-                dpi: float = _DEFAULT_DPI, title: str | None = None, step_deg: float = 0.5):
+                dpi: float = _DEFAULT_DPI, title: str | None = None, step_deg: float = 0.5,
+                into=None):
     """Polar intensity curves of plane pairs, as on a datasheet.
 
     Nadir (gamma 0) is at the bottom; for each pair ``c`` the C = c half plane
@@ -289,6 +293,10 @@ def polar_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050
         Defaults to the luminaire's name and the quantity.
     step_deg : float
         Angular sampling of the curves.
+    into : matplotlib.figure.Figure or SubFigure, optional
+        Draw into this (e.g. a panel of a datasheet page, see
+        :mod:`luxkit.report`) instead of a new figure; ``size_px`` and ``dpi``
+        are then ignored and the result is ``into``.
 
     Returns
     -------
@@ -306,7 +314,7 @@ def polar_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050
     """
     pairs = _plane_pairs(planes_deg)
     factor = intensity_unit_factor(dist, unit)
-    fig = _figure(size_px, dpi)
+    fig = _figure(size_px, dpi, into)
     ax = fig.add_subplot(projection="polar")
     ax.set_theta_zero_location("S")
     ax.set_theta_direction(1)  # counterclockwise from the bottom: right half first
@@ -360,14 +368,14 @@ def polar_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050
 
 def cartesian_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1350, 900),
                     dpi: float = _DEFAULT_DPI, title: str | None = None,
-                    step_deg: float = 0.5):
+                    step_deg: float = 0.5, into=None):
     """Cartesian intensity curves I(gamma) of plane pairs.
 
     The horizontal axis is gamma from nadir: positive on the C = c half
     plane, negative on the C = c + 180 half plane (as the right and left halves
     of :func:`polar_curve`). The range shrinks to where the planes emit.
 
-    Parameters and returns are as for :func:`polar_curve`.
+    Parameters (``into`` too) and returns are as for :func:`polar_curve`.
 
     Examples
     --------
@@ -380,7 +388,7 @@ def cartesian_curve(dist, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(
     """
     pairs = _plane_pairs(planes_deg)
     factor = intensity_unit_factor(dist, unit)
-    fig = _figure(size_px, dpi)
+    fig = _figure(size_px, dpi, into)
     ax = fig.add_subplot()
     vmax = 0.0
     reach = 0.0
@@ -562,7 +570,7 @@ def _outline(dist):
 
 def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
                    levels_lx=None, size_px=(1200, 1050), dpi: float = _DEFAULT_DPI,
-                   title: str | None = None, n: int = 241):
+                   title: str | None = None, n: int = 241, into=None):
     """Isolux diagram: labelled lux contours on the plane ``height_m`` below the luminaire.
 
     Filled bands between the levels, contour lines labelled in lx, a colour bar
@@ -584,6 +592,8 @@ def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
         As for :func:`polar_curve`.
     n : int
         Grid points per side.
+    into : matplotlib.figure.Figure or SubFigure, optional
+        As for :func:`polar_curve`.
 
     Returns
     -------
@@ -620,7 +630,7 @@ def isolux_diagram(dist, *, height_m: float, extent_m: float | None = None,
         if levels.size == 0 or not np.all(np.isfinite(levels)) or levels[0] <= 0:
             raise InputError(f"levels must be finite illuminances > 0 lx, found "
                              f"{[float(x) for x in np.atleast_1d(levels)]}")
-    fig = _figure(size_px, dpi)
+    fig = _figure(size_px, dpi, into)
     ax = fig.add_subplot()
     top = max(emax, float(levels[-1])) * 1.0001
     bounds = np.concatenate([[0.0], levels, [top]])

@@ -1,0 +1,112 @@
+"""``luxkit report FILE -o sheet.pdf|sheet.html``: a photometric datasheet; a folder gives
+one sheet per file."""
+
+from __future__ import annotations
+
+from enum import Enum
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+import luxkit
+from cli._app import AllowOutside, command, fail
+from luxkit.report import REPORT_FORMATS, report_many
+
+
+class Units(str, Enum):
+    si = "si"
+    imperial = "imperial"
+
+
+class Paper(str, Enum):
+    a4 = "a4"
+    letter = "letter"
+
+
+class Format(str, Enum):
+    pdf = "pdf"
+    html = "html"
+
+
+def _is_batch(source: str) -> bool:
+    return Path(source).is_dir() or any(ch in source for ch in "*?[")
+
+
+@command("report")
+def report_command(
+    source: Annotated[str, typer.Argument(
+        help="A photometric file, or a folder (walked recursively) or quoted glob pattern.")],
+    output: Annotated[Path, typer.Option(
+        "-o", "--output", help="sheet.pdf or sheet.html; a folder for a batch.")],
+    lumens: Annotated[Optional[float], typer.Option(
+        "--lumens", help="Rescale to this luminaire flux (lm) first.")] = None,
+    units: Annotated[Units, typer.Option(
+        "--units", help="si (m, lx) or imperial (ft, in, fc).")] = Units.si,
+    paper: Annotated[Paper, typer.Option("--paper", help="PDF page size.")] = Paper.a4,
+    format: Annotated[Optional[Format], typer.Option(
+        "--format", help="Sheet format of a batch, or when -o is a folder (default pdf).")]
+    = None,
+    lenient: Annotated[bool, typer.Option(
+        "--lenient", help="Read irregular files, listing each repair on the sheet.")] = False,
+    force: Annotated[bool, typer.Option(
+        "--force", help="Allow replacing a read-only output.")] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print errors only.")] = False,
+    allow_outside: AllowOutside = False,
+) -> None:
+    """Write a photometric datasheet: identity, key figures, curves, cone and isolux
+    diagrams, zonal lumens, UGR, CU and luminance tables, the intensity table, warnings.
+
+    PDF (vector, A4 or Letter) or one self-contained HTML file, from the suffix of -o.
+    With a folder or glob, -o is a folder and every file gets a sheet (the tree is kept);
+    a file that fails is reported and the others go on (exit code 1 if any failed).
+    """
+    options = dict(units=units.value, paper=paper.value, lumens=lumens)
+    allow = allow_outside or None
+    if _is_batch(source):
+        _batch(source, output, (format or Format.pdf).value, options, strict=not lenient,
+               allow=allow, force=force, quiet=quiet)
+        return
+    src = Path(source)
+    if not src.is_file():
+        raise fail(f"{src}: no such file")
+    if output.is_dir():
+        output = output / (src.stem + "." + (format or Format.pdf).value)
+    elif output.suffix.lower() not in REPORT_FORMATS:
+        raise typer.BadParameter(f"{output.name}: give a .pdf or .html file (or a folder)",
+                                 param_hint="-o")
+    dist = luxkit.read(src, strict=not lenient, allow_paths=allow)
+    luxkit.report(dist, output, force=force, **options)
+    if not quiet:
+        typer.echo(f"wrote {output}")
+
+
+def _batch(source: str, out_dir: Path, fmt: str, options: dict, *, strict: bool, allow,
+           force: bool, quiet: bool) -> None:
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+    from luxkit.convert import expand_inputs
+
+    files = expand_inputs(source)
+    if not files:
+        raise fail(f"{source}: no photometric files (.ies, .ldt, .eul, .xml, .gldf) found")
+    with Progress(TextColumn("writing sheets"), BarColumn(), MofNCompleteColumn(),
+                  TextColumn("{task.description}"), console=Console(stderr=True),
+                  transient=True, disable=quiet) as bar:
+        task = bar.add_task("", total=len(files))
+
+        def step(path):
+            bar.update(task, advance=1, description=Path(path).name)
+
+        result = report_many(source, out_dir, format=fmt, strict=strict, allow_paths=allow,
+                             force=force, progress=step, **options)
+    if not quiet:
+        for _, dst in result.written:
+            typer.echo(f"wrote {dst}")
+    for src, why in result.failed:
+        typer.echo(f"luxkit: error: {src}: {why}", err=True)
+    if not quiet:
+        typer.echo(f"luxkit report: {len(result.written)} written, {len(result.failed)} failed")
+    if result.failed:
+        raise typer.Exit(1)

@@ -1,0 +1,576 @@
+"""PDF backend of :mod:`luxkit.report`: a :class:`~luxkit.report.Sheet` flowed onto pages.
+
+Every page is one matplotlib figure of the paper's size, written with
+``PdfPages`` (vector; DejaVu Sans embedded as TrueType subsets). Text is placed
+in points from the page's top-left corner and measured with matplotlib's own
+text-to-path metrics before it is placed, so nothing is drawn past the margins:
+long values wrap, wide tables shrink (to 6 pt) and then split into column
+groups, long tables and notes continue on the next page with their header.
+Pictures are drawn by their own functions into subfigures at the places the
+flow gives them, laid out until constrained layout settles (:func:`settle_layout`). Each page ends with the footer (file name, sha256, luxkit
+version, page number).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+from ._io import atomic_output
+from .report import PAPER_SIZES, Facts, Notes, Picture, Sheet, Table
+
+MARGIN_X_PT = 42.0
+MARGIN_TOP_PT = 40.0
+MARGIN_BOTTOM_PT = 46.0
+FOOTER_BASELINE_PT = 24.0  # from the bottom edge
+GAP_PT = 14.0  # between blocks side by side
+BLOCK_GAP_PT = 12.0  # between rows of blocks
+TITLE_PT, SUBTITLE_PT, SECTION_PT, BLOCK_TITLE_PT = 16.0, 9.0, 12.0, 8.5
+BODY_PT, TABLE_PT, MIN_TABLE_PT, NOTE_PT, FOOTER_PT = 7.5, 7.0, 6.0, 6.5, 6.0
+LINE = 1.45  # line pitch / font size
+CELL_PAD_PT = 3.0
+
+_INK, _GREY, _RULE, _SHADE, _HEAD = "#1a1a1a", "#555555", "#9a9a9a", "#f1f3f6", "#dde3ec"
+
+
+@lru_cache(maxsize=1 << 16)
+def text_width_pt(text: str, size: float, bold: bool = False) -> float:
+    """Width of ``text`` in points at ``size`` (DejaVu Sans, as drawn)."""
+    from matplotlib.font_manager import FontProperties
+    from matplotlib.textpath import text_to_path
+
+    if not text:
+        return 0.0
+    prop = FontProperties(size=size, weight="bold" if bold else "normal")
+    return float(text_to_path.get_text_width_height_descent(text, prop, ismath=False)[0])
+
+
+def wrap(text: str, width_pt: float, size: float, bold: bool = False) -> list[str]:
+    """``text`` broken into lines no wider than ``width_pt`` (words, then characters)."""
+    lines: list[str] = []
+    for para in text.split("\n"):
+        line = ""
+        for word in para.split(" "):
+            trial = f"{line} {word}" if line else word
+            if text_width_pt(trial, size, bold) <= width_pt:
+                line = trial
+                continue
+            if line:
+                lines.append(line)
+            while text_width_pt(word, size, bold) > width_pt and len(word) > 1:
+                k = len(word)
+                while k > 1 and text_width_pt(word[:k], size, bold) > width_pt:
+                    k -= 1
+                lines.append(word[:k])
+                word = word[k:]
+            line = word
+        lines.append(line)
+    return lines
+
+
+# ---------------------------------------------------------------------------
+# pages
+# ---------------------------------------------------------------------------
+
+class _Page:
+    """One page: a figure, and text placed in points from the top-left corner."""
+
+    def __init__(self, size_pt):
+        from matplotlib.figure import Figure
+        from matplotlib.transforms import Affine2D
+
+        self.w, self.h = size_pt
+        self.fig = Figure(figsize=(self.w / 72.0, self.h / 72.0))
+        self.pt = Affine2D().scale(1.0 / 72.0) + self.fig.dpi_scale_trans
+        self.top = MARGIN_TOP_PT
+        self.pictures: list[tuple[Picture, tuple[float, float, float, float]]] = []
+
+    @property
+    def left(self) -> float:
+        return MARGIN_X_PT
+
+    @property
+    def width(self) -> float:
+        return self.w - 2 * MARGIN_X_PT
+
+    @property
+    def room(self) -> float:
+        return self.h - MARGIN_BOTTOM_PT - self.top
+
+    @property
+    def empty(self) -> bool:
+        return self.top <= MARGIN_TOP_PT + 1e-6
+
+    def text(self, x, baseline, s, size, *, bold=False, ha="left", color=_INK, italic=False):
+        self.fig.text(x, self.h - baseline, s, fontsize=size, ha=ha, va="baseline",
+                      fontweight="bold" if bold else "normal", color=color,
+                      fontstyle="italic" if italic else "normal", transform=self.pt)
+
+    def rect(self, x, top, w, h, colour):
+        from matplotlib.patches import Rectangle
+
+        self.fig.add_artist(Rectangle((x, self.h - top - h), w, h, transform=self.pt,
+                                      facecolor=colour, edgecolor="none", zorder=0))
+
+    def rule(self, x0, x1, y, colour=_RULE, lw=0.6):
+        from matplotlib.lines import Line2D
+
+        self.fig.add_artist(Line2D([x0, x1], [self.h - y, self.h - y], transform=self.pt,
+                                   color=colour, linewidth=lw))
+
+    def draw_pictures(self) -> None:
+        """Each picture into a subfigure at its place (one grid over the whole page)."""
+        import numpy as np
+
+        if not self.pictures:
+            return
+        self.fig.set_layout_engine("constrained", w_pad=1 / 72, h_pad=1 / 72, wspace=0.0,
+                                   hspace=0.0)
+        xs = sorted({0.0, self.w} | {v for _, (x, _t, w, _h) in self.pictures
+                                     for v in (x, x + w)})
+        ys = sorted({0.0, self.h} | {v for _, (_x, t, _w, h) in self.pictures
+                                     for v in (t, t + h)})
+        gs = self.fig.add_gridspec(len(ys) - 1, len(xs) - 1, width_ratios=np.diff(xs),
+                                   height_ratios=np.diff(ys), wspace=0, hspace=0,
+                                   left=0, right=1, top=1, bottom=0)
+        for pic, (x, t, w, h) in self.pictures:
+            sub = self.fig.add_subfigure(gs[ys.index(t):ys.index(t + h),
+                                            xs.index(x):xs.index(x + w)])
+            pic.draw(sub)
+        settle_layout(self.fig)
+
+
+def settle_layout(fig, passes: int = 6) -> None:
+    """Run constrained layout until the axes stop moving (it needs a few passes when tick
+    labels, colour bars and fixed aspects depend on each other; one pass can leave an
+    axis label outside its panel)."""
+    import numpy as np
+
+    before = None
+    for _ in range(passes):
+        fig.draw_without_rendering()
+        now = np.array([ax.get_position().bounds for ax in fig.get_axes()])
+        if before is not None and now.shape == before.shape and \
+                np.abs(now - before).max() < 1e-4:
+            return
+        before = now
+
+
+# ---------------------------------------------------------------------------
+# blocks: measure and draw
+# ---------------------------------------------------------------------------
+
+def _title_height(title: str) -> float:
+    return BLOCK_TITLE_PT * LINE + 2.0 if title else 0.0
+
+
+def _draw_title(page: _Page, x: float, title: str) -> None:
+    if title:
+        page.text(x, page.top + BLOCK_TITLE_PT, title, BLOCK_TITLE_PT, bold=True)
+
+
+@dataclass
+class _FactsLayout:
+    label_w: float
+    lines: list[tuple[list[str], list[str]]]
+
+    @property
+    def height(self) -> float:
+        return sum(max(len(a), len(b)) for a, b in self.lines) * BODY_PT * LINE
+
+
+def _facts_layout(block: Facts, width: float) -> _FactsLayout:
+    label_w = min(max(text_width_pt(k, BODY_PT, True) for k, _ in block.rows) + 8.0,
+                  0.45 * width)
+    lines = [(wrap(k, label_w - 8.0, BODY_PT, True), wrap(v, width - label_w, BODY_PT))
+             for k, v in block.rows]
+    return _FactsLayout(label_w, lines)
+
+
+def _facts_height(block: Facts, width: float) -> float:
+    return _title_height(block.title) + _facts_layout(block, width).height
+
+
+def _draw_facts(page: _Page, block: Facts, x: float, width: float) -> None:
+    lay = _facts_layout(block, width)
+    _draw_title(page, x, block.title)
+    y = page.top + _title_height(block.title)
+    pitch = BODY_PT * LINE
+    for k, (label, value) in enumerate(lay.lines):
+        n = max(len(label), len(value))
+        if k % 2 == 0:
+            page.rect(x, y, width, n * pitch, _SHADE)
+        for i, s in enumerate(label):
+            page.text(x + 2.0, y + (i + 0.75) * pitch, s, BODY_PT, bold=True)
+        for i, s in enumerate(value):
+            page.text(x + lay.label_w, y + (i + 0.75) * pitch, s, BODY_PT)
+        y += n * pitch
+
+
+def _header_cells(row) -> list[tuple[str, int]]:
+    return [(c, 1) if isinstance(c, str) else (str(c[0]), int(c[1])) for c in row]
+
+
+@dataclass
+class _TableLayout:
+    """A table (or one column group of it) at a font size with its column widths."""
+
+    table: Table
+    size: float
+    col_w: list[float]
+    note: list[str]
+
+    @property
+    def pitch(self) -> float:
+        return self.size * LINE
+
+    def height(self, n_rows: int, *, note: bool = True) -> float:
+        """Height in points with ``n_rows`` body rows (and the note)."""
+        below = len(self.note) * NOTE_PT * LINE + 2.0 if note and self.note else 0.0
+        return _title_height(self.table.title) + (len(self.table.header) + n_rows) * \
+            self.pitch + below
+
+
+def _natural_widths(t: Table, size: float) -> list[float]:
+    n = len(t.header[0]) if t.header else len(t.rows[0])
+    n = max([n] + [len(r) for r in t.rows])
+    w = [0.0] * n
+    for r in t.rows:
+        for i, c in enumerate(r):
+            w[i] = max(w[i], text_width_pt(c, size))
+    spans = []
+    for row in t.header:
+        i = 0
+        for text, span in _header_cells(row):
+            tw = text_width_pt(text, size, True)
+            if span == 1:
+                w[i] = max(w[i], tw)
+            else:
+                spans.append((i, span, tw))
+            i += span
+    w = [x + 2 * CELL_PAD_PT for x in w]
+    for i, span, tw in spans:  # widen the columns under a wide spanning cell
+        short = tw + 2 * CELL_PAD_PT - sum(w[i:i + span])
+        if short > 0:
+            for j in range(i, i + span):
+                w[j] += short / span
+    return w
+
+
+def _column_groups(t: Table, size: float, width: float) -> list[Table]:
+    """``t`` split into tables of whole columns that fit ``width``, the first repeated."""
+    w = _natural_widths(t, size)
+    groups, current, used = [], [], w[0]
+    for j in range(1, len(w)):
+        if current and used + w[j] > width:
+            groups.append(current)
+            current, used = [], w[0]
+        current.append(j)
+        used += w[j]
+    groups.append(current)
+    out = []
+    for cols in groups:
+        keep = [0] + cols
+        header = tuple(tuple(row[k] for k in keep) for row in t.header)
+        first, last = _header_cells(t.header[0])[cols[0]][0], \
+            _header_cells(t.header[0])[cols[-1]][0]
+        out.append(Table(f"{t.title}, {first} to {last}", header,
+                         tuple(tuple(r[k] for k in keep) for r in t.rows), t.note, t.width))
+    return out
+
+
+def _has_spans(t: Table) -> bool:
+    return any(span > 1 for row in t.header for _, span in _header_cells(row))
+
+
+def table_layouts(t: Table, width: float) -> list[_TableLayout]:
+    """The layouts of a table at ``width``: one, or one per column group."""
+    size = TABLE_PT
+    while size > MIN_TABLE_PT and sum(_natural_widths(t, size)) > width:
+        size = round(size - 0.5, 2)
+    parts = [t]
+    if sum(_natural_widths(t, size)) > width and not _has_spans(t):
+        parts = _column_groups(t, size, width)
+    out = []
+    for part in parts:
+        w = _natural_widths(part, size)
+        extra = max(0.0, width - sum(w)) / len(w)
+        note = wrap(part.note, width, NOTE_PT) if part.note else []
+        out.append(_TableLayout(part, size, [x + extra for x in w], note))
+    return out
+
+
+def _draw_table(page: _Page, lay: _TableLayout, rows: range, x: float, *,
+                continued: bool, last: bool) -> None:
+    t = lay.table
+    title = t.title + (" (continued)" if continued else "")
+    _draw_title(page, x, title)
+    y = page.top + _title_height(title)
+    pitch, size = lay.pitch, lay.size
+    edges = [x]
+    for w in lay.col_w:
+        edges.append(edges[-1] + w)
+    page.rect(x, y, edges[-1] - x, len(t.header) * pitch, _HEAD)
+    for row in t.header:
+        i = 0
+        for text, span in _header_cells(row):
+            lo, hi = edges[i], edges[i + span]
+            if i == 0:
+                page.text(lo + CELL_PAD_PT, y + 0.72 * pitch, text, size, bold=True)
+            else:
+                page.text((lo + hi) / 2, y + 0.72 * pitch, text, size, bold=True, ha="center")
+                if span > 1:
+                    page.rule(lo + 2, hi - 2, y + pitch - 0.5, lw=0.4)
+            i += span
+        y += pitch
+    for k in rows:
+        if k % 2 == 1:
+            page.rect(x, y, edges[-1] - x, pitch, _SHADE)
+        for i, cell in enumerate(t.rows[k]):
+            if i == 0:
+                page.text(edges[0] + CELL_PAD_PT, y + 0.72 * pitch, cell, size, bold=True)
+            else:
+                page.text(edges[i + 1] - CELL_PAD_PT, y + 0.72 * pitch, cell, size, ha="right")
+        y += pitch
+    page.rule(x, edges[-1], y)
+    if last and lay.note:
+        y += 2.0
+        for line in lay.note:
+            page.text(x, y + NOTE_PT * 1.1, line, NOTE_PT, color=_GREY, italic=True)
+            y += NOTE_PT * LINE
+
+
+def _notes_lines(block: Notes, width: float) -> list[str]:
+    out = []
+    for line in block.lines:
+        parts = wrap(line, width - 10.0, BODY_PT)
+        out += ["\u2022 " + parts[0]] + ["  " + p for p in parts[1:]]
+    return out
+
+
+def _draw_notes(page: _Page, title: str, lines: list[str], x: float) -> None:
+    _draw_title(page, x, title)
+    y = page.top + _title_height(title)
+    for line in lines:
+        page.text(x, y + BODY_PT * 1.1, line, BODY_PT)
+        y += BODY_PT * LINE
+
+
+# ---------------------------------------------------------------------------
+# the flow
+# ---------------------------------------------------------------------------
+
+def _rows_of(blocks) -> list[list]:
+    """Consecutive blocks packed side by side while their widths add up to at most 1."""
+    rows, current, used = [], [], 0.0
+    for b in blocks:
+        if current and used + b.width > 1.0 + 1e-9:
+            rows.append(current)
+            current, used = [], 0.0
+        current.append(b)
+        used += b.width
+    if current:
+        rows.append(current)
+    return rows
+
+
+class _Flow:
+    def __init__(self, doc: Sheet, size_pt):
+        self.doc = doc
+        self.size = size_pt
+        self.pages = [_Page(size_pt)]
+
+    @property
+    def page(self) -> _Page:
+        return self.pages[-1]
+
+    def new_page(self) -> None:
+        self.pages.append(_Page(self.size))
+
+    def ensure(self, need: float) -> None:
+        if need > self.page.room and not self.page.empty:
+            self.new_page()
+
+    def title_block(self) -> None:
+        p = self.page
+        x, width = p.left, p.width
+        lines = wrap(self.doc.title, width, TITLE_PT, True)
+        for line in lines:
+            p.text(x, p.top + TITLE_PT, line, TITLE_PT, bold=True)
+            p.top += TITLE_PT * 1.25
+        for line in wrap(self.doc.subtitle, width, SUBTITLE_PT):
+            p.text(x, p.top + SUBTITLE_PT, line, SUBTITLE_PT, color=_GREY)
+            p.top += SUBTITLE_PT * LINE
+        p.top += 4.0
+        p.rule(x, x + width, p.top, colour="#1f4e9c", lw=1.2)
+        p.top += 8.0
+
+    def section(self, sec) -> None:
+        if sec.new_page and not self.page.empty:
+            self.new_page()
+        heading = SECTION_PT * LINE + 2.0
+        rows = _rows_of(sec.blocks)
+        first = True
+        for row in rows:
+            if len(row) > 1 and self._row_height(row) > self._full_room():
+                rows_one = [[b] for b in row]
+            else:
+                rows_one = [row]
+            for r in rows_one:
+                self.ensure((heading if first else 0.0) + self._min_height(r))
+                if first:
+                    self.page.text(self.page.left, self.page.top + SECTION_PT, sec.title,
+                                   SECTION_PT, bold=True, color="#1f4e9c")
+                    self.page.top += heading
+                    first = False
+                self._place(r)
+
+    def _full_room(self) -> float:
+        return self.size[1] - MARGIN_BOTTOM_PT - MARGIN_TOP_PT
+
+    def _widths(self, row) -> list[float]:
+        n = len(row)
+        width = self.page.width
+        return [b.width * width - GAP_PT * (n - 1) / n if n > 1 else b.width * width
+                for b in row]
+
+    def _block_height(self, b, w: float) -> float:
+        if isinstance(b, Facts):
+            return _facts_height(b, w)
+        if isinstance(b, Picture):
+            return _title_height(b.title) + w * b.aspect
+        if isinstance(b, Notes):
+            return _title_height(b.title) + len(_notes_lines(b, w)) * BODY_PT * LINE
+        return sum(lay.height(len(lay.table.rows)) for lay in table_layouts(b, w)) + \
+            BLOCK_GAP_PT * (len(table_layouts(b, w)) - 1)
+
+    def _row_height(self, row) -> float:
+        return max(self._block_height(b, w) for b, w in zip(row, self._widths(row)))
+
+    def _splittable(self, row) -> bool:
+        return len(row) == 1 and isinstance(row[0], (Table, Notes))
+
+    def _min_height(self, row) -> float:
+        if not self._splittable(row):
+            return min(self._row_height(row), self._full_room())
+        b, w = row[0], self._widths(row)[0]
+        if isinstance(b, Notes):
+            return _title_height(b.title) + min(3, len(b.lines)) * BODY_PT * LINE
+        lay = table_layouts(b, w)[0]
+        return lay.height(min(len(b.rows), 4))
+
+    def _place(self, row) -> None:
+        if self._splittable(row):
+            b, w = row[0], self._widths(row)[0]
+            if isinstance(b, Notes):
+                self._place_notes(b, w)
+            else:
+                for k, lay in enumerate(table_layouts(b, w)):
+                    if k:
+                        self.ensure(lay.height(min(len(b.rows), 4)))
+                    self._place_table(lay)
+            return
+        widths = self._widths(row)
+        height = self._row_height(row)
+        if height > self.page.room:  # a single picture taller than a page: shrink it
+            scale = self.page.room / height
+            widths = [w * scale for w in widths]
+            height = self.page.room
+        x = self.page.left
+        for b, w in zip(row, widths):
+            self._place_block(b, x, w)
+            x += w + GAP_PT
+        self.page.top += height + BLOCK_GAP_PT
+
+    def _place_block(self, b, x: float, w: float) -> None:
+        p = self.page
+        if isinstance(b, Facts):
+            _draw_facts(p, b, x, w)
+        elif isinstance(b, Picture):
+            _draw_title(p, x, b.title)
+            p.pictures.append((b, (x, p.top + _title_height(b.title), w, w * b.aspect)))
+        elif isinstance(b, Notes):
+            _draw_notes(p, b.title, _notes_lines(b, w), x)
+        else:
+            lay = table_layouts(b, w)[0]
+            _draw_table(p, lay, range(len(b.rows)), x, continued=False, last=True)
+
+    def _place_table(self, lay: _TableLayout) -> None:
+        """Rows page by page, the header repeated; the note under the last part."""
+        n = len(lay.table.rows)
+        start = 0
+        while start < n:
+            last = lay.height(n - start) <= self.page.room
+            if last:
+                end = n
+            else:
+                fit = int((self.page.room - lay.height(0, note=False)) // lay.pitch)
+                end = min(start + fit, n - 1)
+                if end - start < min(4, n - start) and not self.page.empty:
+                    self.new_page()
+                    continue
+                end = max(end, start + 1)
+            _draw_table(self.page, lay, range(start, end), self.page.left,
+                        continued=start > 0, last=last)
+            self.page.top += lay.height(end - start, note=last) + BLOCK_GAP_PT
+            start = end
+            if start < n:
+                self.new_page()
+
+    def _place_notes(self, b: Notes, w: float) -> None:
+        lines = _notes_lines(b, w)
+        title, pitch = b.title, BODY_PT * LINE
+        while lines:
+            fit = int((self.page.room - _title_height(title)) // pitch)
+            if fit < 1:
+                self.new_page()
+                continue
+            _draw_notes(self.page, title, lines[:fit], self.page.left)
+            self.page.top += _title_height(title) + min(fit, len(lines)) * pitch + BLOCK_GAP_PT
+            lines = lines[fit:]
+            title = f"{b.title} (continued)"
+            if lines:
+                self.new_page()
+
+    def footers(self) -> None:
+        n = len(self.pages)
+        for k, p in enumerate(self.pages, 1):
+            number = f"page {k} / {n}"
+            room = p.width - text_width_pt(number, FOOTER_PT) - 12.0
+            text = self.doc.footer
+            lines = [text] if text_width_pt(text, FOOTER_PT) <= room else \
+                wrap(text.replace("  \u00b7  ", "\n", 1), room, FOOTER_PT)
+            y = p.h - FOOTER_BASELINE_PT - (len(lines) - 1) * FOOTER_PT * 1.3
+            p.rule(p.left, p.left + p.width, y - FOOTER_PT * 1.6, colour="#c8c8c8", lw=0.5)
+            for i, line in enumerate(lines):
+                p.text(p.left, y + i * FOOTER_PT * 1.3, line, FOOTER_PT, color=_GREY)
+            p.text(p.left + p.width, y, number, FOOTER_PT, color=_GREY, ha="right")
+
+
+def pages(doc: Sheet, paper: str = "a4") -> list:
+    """The pages of ``doc`` as matplotlib figures (pictures drawn, footers on)."""
+    flow = _Flow(doc, PAPER_SIZES[paper])
+    flow.title_block()
+    for sec in doc.sections:
+        flow.section(sec)
+    flow.footers()
+    for p in flow.pages:
+        p.draw_pictures()
+    return [p.fig for p in flow.pages]
+
+
+def write_pdf(doc: Sheet, path: Path, *, paper: str = "a4", force: bool = False) -> Path:
+    """Write ``doc`` as a PDF (atomically)."""
+    import matplotlib
+    from matplotlib.backends.backend_pdf import PdfPages
+
+    meta = {"Title": doc.title, "Subject": "Photometric datasheet",
+            "Creator": f"luxkit {doc.version}", "CreationDate": None}
+    with matplotlib.rc_context({"pdf.fonttype": 42, "font.family": "DejaVu Sans"}):
+        figures = pages(doc, paper)
+        with atomic_output(path, force=force) as tmp:
+            with PdfPages(tmp, metadata=meta) as pdf:
+                for fig in figures:
+                    pdf.savefig(fig)
+    return path
