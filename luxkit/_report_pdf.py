@@ -142,9 +142,14 @@ class _Page:
 
 
 def settle_layout(fig, passes: int = 6) -> None:
-    """Run constrained layout until the axes stop moving (it needs a few passes when tick
-    labels, colour bars and fixed aspects depend on each other; one pass can leave an
-    axis label outside its panel)."""
+    """Lay out ``fig``'s panels for good: constrained layout until the axes stop moving,
+    then frozen, and each panel's axes pulled in where its drawing still overflows.
+
+    Constrained layout needs a few passes when tick labels, colour bars and fixed
+    aspects depend on each other, and even then an axis label of an equal-aspect
+    axes can stick out of its panel by a few points; :func:`_pull_in` fixes that.
+    """
+    import matplotlib
     import numpy as np
 
     before = None
@@ -153,8 +158,64 @@ def settle_layout(fig, passes: int = 6) -> None:
         now = np.array([ax.get_position().bounds for ax in fig.get_axes()])
         if before is not None and now.shape == before.shape and \
                 np.abs(now - before).max() < 1e-4:
-            return
+            break
         before = now
+    fig.set_layout_engine("none")
+    with matplotlib.rc_context({"text.hinting": "none"}):  # measure text as the PDF has it
+        for panel in fig.subfigs or [fig]:
+            _pull_in(fig, panel)
+
+
+def _drawn_extent(panel, renderer):
+    """Display-space box around the axes (with their labels), legends and texts of a panel."""
+    from matplotlib.text import Text
+    from matplotlib.transforms import Bbox
+
+    boxes = []
+    for ax in panel.axes:
+        try:
+            boxes.append(ax.get_tightbbox(renderer))
+        except ValueError:  # an empty spine path (polar axes): the frame and the texts
+            boxes.append(ax.get_window_extent(renderer))
+            boxes += [t.get_window_extent(renderer) for t in ax.findobj(Text)
+                      if t.get_visible() and t.get_text().strip()]
+    boxes += [a.get_window_extent(renderer) for a in panel.legends]
+    boxes += [t.get_window_extent(renderer) for t in panel.texts if t.get_text().strip()]
+    boxes = [b for b in boxes if b is not None and b.width > 0 and b.height > 0]
+    return Bbox.union(boxes) if boxes else None
+
+
+def _pull_in(fig, panel, rounds: int = 8) -> None:
+    """Shrink the axes of ``panel`` towards its inside until all it draws lies within it.
+
+    Scaled alike in x and y (an equal-aspect axes anchored to one side only moves
+    its far side when both change), a little more each round than the overflow.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    box = panel.bbox
+    pad = 1.0 * fig.dpi / 72.0
+    for _ in range(rounds):
+        got = _drawn_extent(panel, renderer)
+        if got is None:
+            return
+        left = max(0.0, box.x0 + pad - got.x0)
+        right = max(0.0, got.x1 - (box.x1 - pad))
+        bottom = max(0.0, box.y0 + pad - got.y0)
+        top = max(0.0, got.y1 - (box.y1 - pad))
+        if not (left or right or bottom or top):
+            return
+        k = min(1.0 - 1.5 * (left + right) / box.width, 1.0 - 1.5 * (bottom + top) / box.height)
+        cx = box.x0 + (box.width + left - right) / 2
+        cy = box.y0 + (box.height + bottom - top) / 2
+        to_fig = fig.transFigure.inverted()
+        for ax in panel.axes:
+            p = ax.get_position(original=True).transformed(fig.transFigure)
+            corners = [(cx + (x - cx) * k, cy + (y - cy) * k) for x, y in ((p.x0, p.y0),
+                                                                          (p.x1, p.y1))]
+            (fx0, fy0), (fx1, fy1) = to_fig.transform(corners)
+            ax.set_position([fx0, fy0, fx1 - fx0, fy1 - fy0])
 
 
 # ---------------------------------------------------------------------------
