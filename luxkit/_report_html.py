@@ -89,7 +89,7 @@ def _facts(b: Facts) -> str:
 
 def _header_row(row) -> str:
     cells = []
-    for k, c in enumerate(row):
+    for c in row:
         text, span = (c, 1) if isinstance(c, str) else (str(c[0]), int(c[1]))
         attr = f" colspan=\"{span}\"" if span > 1 else ""
         cells.append(f"<th scope=\"col\"{attr}>{_e(text)}</th>")

@@ -7,12 +7,15 @@ text-to-path metrics before it is placed, so nothing is drawn past the margins:
 long values wrap, wide tables shrink (to 6 pt) and then split into column
 groups, long tables and notes continue on the next page with their header.
 Pictures are drawn by their own functions into subfigures at the places the
-flow gives them, laid out until constrained layout settles (:func:`settle_layout`). Each page ends with the footer (file name, sha256, luxkit
-version, page number).
+flow gives them, laid out until constrained layout settles and pulled inside
+their box (:func:`settle_layout`). Each page ends with the footer (file name,
+sha256, luxkit version, page number).
 """
 
 from __future__ import annotations
 
+import math
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -281,6 +284,8 @@ class _TableLayout:
     size: float
     col_w: list[float]
     note: list[str]
+    #: numeric tables: (digits, points, figure-space gap) per column after the first
+    figures: list[tuple[int, int, int]] | None = None
 
     @property
     def pitch(self) -> float:
@@ -293,13 +298,58 @@ class _TableLayout:
             self.pitch + below
 
 
+_NUMERIC = re.compile(r"[0-9.]*")
+FIGURE_SPACE, PUNCTUATION_SPACE = "\u2007", "\u2008"
+
+
+def _is_numeric(t: Table) -> bool:
+    """True when every body cell but the first of each row is digits and points only."""
+    return all(_NUMERIC.fullmatch(c) for r in t.rows for c in r[1:])
+
+
+def _figure_widths(size: float) -> tuple[float, float]:
+    """Widths of a digit (= figure space) and of a point (= punctuation space), points.
+
+    DejaVu Sans has tabular figures and no kerning between digits, points and these
+    spaces, so a string of them is exactly as wide as the sum of its characters.
+    """
+    return text_width_pt("0", size), text_width_pt(".", size)
+
+
+def _column_figures(t: Table) -> list[tuple[int, int]]:
+    """(most digits, most points) of each column after the first."""
+    n = len(t.rows[0]) if t.rows else 1
+    out = []
+    for j in range(1, n):
+        cells = [r[j] for r in t.rows]
+        out.append((max(len(c) - c.count(".") for c in cells), max(c.count(".") for c in cells)))
+    return out
+
+
 def _natural_widths(t: Table, size: float) -> list[float]:
+    """Column widths in points; numeric columns are whole figure spaces wide past their
+    widest number (see :func:`_figure_row`)."""
+    w = _text_widths(t, size)
+    if _is_numeric(t) and t.rows:
+        digit, point = _figure_widths(size)
+        for j, (d, p) in enumerate(_column_figures(t), 1):
+            base = d * digit + p * point
+            w[j] = base + math.ceil((w[j] - base) / digit - 1e-9) * digit
+    return w
+
+
+def _text_widths(t: Table, size: float) -> list[float]:
     n = len(t.header[0]) if t.header else len(t.rows[0])
     n = max([n] + [len(r) for r in t.rows])
     w = [0.0] * n
+    numeric = _is_numeric(t)
+    digit, point = _figure_widths(size)
     for r in t.rows:
-        for i, c in enumerate(r):
-            w[i] = max(w[i], text_width_pt(c, size))
+        w[0] = max(w[0], text_width_pt(r[0], size))
+        for i, c in enumerate(r[1:], 1):  # numbers: exact sums of figure widths
+            cw = (len(c) - c.count(".")) * digit + c.count(".") * point if numeric \
+                else text_width_pt(c, size)
+            w[i] = max(w[i], cw)
     spans = []
     for row in t.header:
         i = 0
@@ -345,6 +395,7 @@ def _has_spans(t: Table) -> bool:
     return any(span > 1 for row in t.header for _, span in _header_cells(row))
 
 
+@lru_cache(maxsize=64)
 def table_layouts(t: Table, width: float) -> list[_TableLayout]:
     """The layouts of a table at ``width``: one, or one per column group."""
     size = TABLE_PT
@@ -358,8 +409,27 @@ def table_layouts(t: Table, width: float) -> list[_TableLayout]:
         w = _natural_widths(part, size)
         extra = max(0.0, width - sum(w)) / len(w)
         note = wrap(part.note, width, NOTE_PT) if part.note else []
-        out.append(_TableLayout(part, size, [x + extra for x in w], note))
+        if not (_is_numeric(part) and part.rows):
+            out.append(_TableLayout(part, size, [x + extra for x in w], note))
+            continue
+        digit, point = _figure_widths(size)
+        more = math.floor(extra / digit)  # stretch by whole figure spaces
+        figures = [(d, p, round((w[j] - d * digit - p * point) / digit) + more)
+                   for j, (d, p) in enumerate(_column_figures(part), 1)]
+        col_w = [w[0] + extra] + [(d + g) * digit + p * point for d, p, g in figures]
+        out.append(_TableLayout(part, size, col_w, note, figures))
     return out
+
+
+def _figure_row(cells, figures) -> str:
+    """Numeric cells as one string, each right-aligned in its column by figure and
+    punctuation spaces (one text per row instead of one per cell: a 1-degree table
+    has 65 000 cells)."""
+    parts = []
+    for cell, (d, p, g) in zip(cells, figures):
+        digits, points = len(cell) - cell.count("."), cell.count(".")
+        parts.append(FIGURE_SPACE * (d - digits + g) + PUNCTUATION_SPACE * (p - points) + cell)
+    return "".join(parts)
 
 
 def _draw_table(page: _Page, lay: _TableLayout, rows: range, x: float, *,
@@ -388,10 +458,13 @@ def _draw_table(page: _Page, lay: _TableLayout, rows: range, x: float, *,
     for k in rows:
         if k % 2 == 1:
             page.rect(x, y, edges[-1] - x, pitch, _SHADE)
-        for i, cell in enumerate(t.rows[k]):
-            if i == 0:
-                page.text(edges[0] + CELL_PAD_PT, y + 0.72 * pitch, cell, size, bold=True)
-            else:
+        row = t.rows[k]
+        page.text(edges[0] + CELL_PAD_PT, y + 0.72 * pitch, row[0], size, bold=True)
+        if lay.figures is not None:
+            page.text(edges[1] - CELL_PAD_PT, y + 0.72 * pitch, _figure_row(row[1:], lay.figures),
+                      size)
+        else:
+            for i, cell in enumerate(row[1:], 1):
                 page.text(edges[i + 1] - CELL_PAD_PT, y + 0.72 * pitch, cell, size, ha="right")
         y += pitch
     page.rule(x, edges[-1], y)

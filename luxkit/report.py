@@ -55,7 +55,7 @@ from ._input import read_input_bytes
 from .errors import InputError
 from .units import FOOT_M
 
-__all__ = ["report", "report_many", "sheet", "Sheet", "Section", "Facts", "Table", "Picture",
+__all__ = ["report", "report_many", "sheet", "render", "Sheet", "Section", "Facts", "Table", "Picture",
            "Notes", "ConeRow", "cone_rows", "typical_height_m", "PAPER_SIZES", "UNIT_SYSTEMS",
            "REPORT_FORMATS", "ReportBatch"]
 
