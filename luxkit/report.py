@@ -687,7 +687,10 @@ def sheet(dist, *, units: str = "si", lumens: float | None = None) -> Sheet:
     def isolux():
         from . import viz
 
-        viz.isolux_grid(dist, height_m=height, n=3)  # validates the height
+        grid = viz.isolux_grid(dist, height_m=height, n=41)
+        if not grid.lux.max() > 1e-9 * max(dist.max_intensity_cd, 1e-300) / height ** 2:
+            raise InputError(f"no light reaches the plane {abs(height):g} m {where} the "
+                             "luminaire")
         return Picture(f"Isolux diagram, plane {round(abs(u.from_m(height)), 3):g} {u.length} "
                        f"{where} the luminaire ({u.illuminance})",
                        partial(_draw_isolux, dist, height, u), 0.8, width=0.8)

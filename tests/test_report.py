@@ -394,6 +394,23 @@ def test_a_file_without_luminous_area_says_what_is_not_shown():
     assert doc.sha256 is None and "not read from a file" in doc.footer
 
 
+def test_isolux_of_uplights_is_above_and_of_dark_files_left_out():
+    g = np.arange(0.0, 181.0, 5.0)
+    up = Distribution.from_arrays([0.0], g, [np.where(g > 90, 500 * np.abs(np.cos(np.radians(g))),
+                                                      0.0)])
+    dark = Distribution.from_arrays([0.0], g, [np.zeros_like(g)])
+
+    def isolux_titles(doc):
+        return [b.title for s in doc.sections for b in s.blocks
+                if isinstance(b, REPORT.Picture) and "Isolux" in b.title]
+
+    assert isolux_titles(REPORT.sheet(up)) == ["Isolux diagram, plane 3 m above the luminaire (lx)"]
+    doc = REPORT.sheet(dark)
+    assert isolux_titles(doc) == []
+    notes = next(b for b in doc.sections[-1].blocks if b.title == "Not shown").lines
+    assert "isolux diagram: not shown (no light reaches the plane 3 m below the luminaire)" in notes
+
+
 def test_outdoor_sheet_names_the_missing_ies_classification():
     street = REPORT.sheet(luxkit.read(SAMPLES / "streetlight.ies"))
     down = REPORT.sheet(luxkit.read(SAMPLES / "downlight.ies"))
