@@ -8,6 +8,7 @@ Public API (see README.md for a tour):
   interreflected and total lux per point (diffuse interreflections through
   :mod:`luxkit.radiosity`: ``radiosity.solve(...)`` -> :class:`RadiositySolution`
   for :class:`Reflector` meshes; see docs/radiosity.md)
+- ``report(dist, path)`` -- a photometric datasheet (PDF or HTML)
 - errors: :class:`LuxkitError`, :class:`ParseError`, :class:`UnitError`,
   :class:`InputError`
 """
@@ -30,6 +31,7 @@ from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
 from .scene import Scene, load_scene
 from . import radiosity
 from .radiosity import RadiositySolution, Reflector
+from .report import report
 
 __version__ = "0.1.0"
 
@@ -80,6 +82,7 @@ __all__ = [
     "radiosity",
     "Reflector",
     "RadiositySolution",
+    "report",
     "Distribution",
     "Metadata",
     "LampSet",
