@@ -4,6 +4,11 @@ Public API (see README.md for a tour):
 
 - ``read(path)``, ``parse(text)`` -> :class:`Distribution` (IES LM-63, EULUMDAT)
 - :class:`Distribution` -- intensity I(direction) in candela plus metadata
+- :func:`load_scene` -> :class:`Scene`; ``scene.compute()`` gives direct,
+  interreflected and total lux per point (diffuse interreflections through
+  :mod:`luxkit.radiosity`: ``radiosity.solve(...)`` -> :class:`RadiositySolution`
+  for :class:`Reflector` meshes; see docs/radiosity.md)
+- ``report(dist, path)`` -- a photometric datasheet (PDF or HTML)
 - errors: :class:`LuxkitError`, :class:`ParseError`, :class:`UnitError`,
   :class:`InputError`
 """
@@ -25,6 +30,9 @@ from .spectrum import Spectrum
 from .illuminance import Luminaire, Occluder, illuminance
 from .surfaces import Grid, MeshSurface, SurfaceStats, surface_stats
 from .scene import Scene, load_scene
+from . import radiosity
+from .radiosity import RadiositySolution, Reflector
+from .report import report
 
 
 __all__ = [
@@ -73,6 +81,10 @@ __all__ = [
     "surface_stats",
     "Scene",
     "load_scene",
+    "radiosity",
+    "Reflector",
+    "RadiositySolution",
+    "report",
     "Distribution",
     "Metadata",
     "LampSet",

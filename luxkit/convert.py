@@ -491,7 +491,7 @@ def convert_many(sources, out_dir: str | os.PathLike, *, to: str, strict: bool =
             dst.parent.mkdir(parents=True, exist_ok=True)
             result.converted.append(convert(f, dst, strict=strict, **options))
         except Exception as exc:  # noqa: BLE001 - one file's error never stops the batch
-            result.failed.append((str(f), _one_line(exc)))
+            result.failed.append((str(f), one_line(exc)))
         if progress is not None:
             progress(f)
     return result
@@ -514,7 +514,8 @@ def _refusals(files: list[Path], targets: list[Path]) -> dict[int, str]:
     return why
 
 
-def _one_line(exc: BaseException) -> str:
+def one_line(exc: BaseException) -> str:
+    """The one-line message of an error in a batch report (a ParseError with its position)."""
     if isinstance(exc, ParseError):
         return exc.one_line()
     if isinstance(exc, OSError):

@@ -53,7 +53,7 @@ from .errors import InputError
 from .geometry import MAX_COORDINATE_M
 from .illuminance import Luminaire, Occluder, illuminance
 from .photometry import luminous_flux, operating_lamp_flux_lm
-from .scene import Scene, load_scene
+from .scene import Scene, SceneSurface, gather, load_scene
 from .surfaces import MeshSurface
 
 __all__ = [
@@ -208,7 +208,10 @@ def _check_size(size_px, dpi) -> tuple[int, int, float]:
     return w, h, dpi
 
 
-def _figure(size_px, dpi):
+def _figure(size_px, dpi, into=None):
+    """A new constrained-layout figure, or ``into`` (a Figure or SubFigure to draw in)."""
+    if into is not None:
+        return into
     from matplotlib.figure import Figure
 
     w, h, dpi = _check_size(size_px, dpi)
@@ -271,8 +274,9 @@ def _ring_label_angle(curves, rmax: float) -> float:
     return best
 
 
-def polar_curve(dist: Distribution, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1050, 1200),
-                dpi: float = _DEFAULT_DPI, title: str | None = None, step_deg: float = 0.5):
+def polar_curve(dist: Distribution, *, planes_deg=(0.0, 90.0), unit: str = "cd",
+                size_px=(1050, 1200), dpi: float = _DEFAULT_DPI, title: str | None = None,
+                step_deg: float = 0.5, into=None):
     """Polar intensity curves of plane pairs, as on a datasheet.
 
     Nadir (gamma 0) is at the bottom; for each pair ``c`` the C = c half plane
@@ -294,6 +298,10 @@ def polar_curve(dist: Distribution, *, planes_deg=(0.0, 90.0), unit: str = "cd",
         Defaults to the luminaire's name and the quantity.
     step_deg : float
         Angular sampling of the curves.
+    into : matplotlib.figure.Figure or SubFigure, optional
+        Draw into this (e.g. a panel of a datasheet page, see
+        :mod:`luxkit.report`) instead of a new figure; ``size_px`` and ``dpi``
+        are then ignored and the result is ``into``.
 
     Returns
     -------
@@ -311,7 +319,7 @@ def polar_curve(dist: Distribution, *, planes_deg=(0.0, 90.0), unit: str = "cd",
     """
     pairs = _plane_pairs(planes_deg)
     factor = intensity_unit_factor(dist, unit)
-    fig = _figure(size_px, dpi)
+    fig = _figure(size_px, dpi, into)
     ax = fig.add_subplot(projection="polar")
     ax.set_theta_zero_location("S")
     ax.set_theta_direction(1)  # counterclockwise from the bottom: right half first
@@ -365,14 +373,14 @@ def polar_curve(dist: Distribution, *, planes_deg=(0.0, 90.0), unit: str = "cd",
 
 def cartesian_curve(dist: Distribution, *, planes_deg=(0.0, 90.0), unit: str = "cd", size_px=(1350, 900),
                     dpi: float = _DEFAULT_DPI, title: str | None = None,
-                    step_deg: float = 0.5):
+                    step_deg: float = 0.5, into=None):
     """Cartesian intensity curves I(gamma) of plane pairs.
 
     The horizontal axis is gamma from nadir: positive on the C = c half
     plane, negative on the C = c + 180 half plane (as the right and left halves
     of :func:`polar_curve`). The range shrinks to where the planes emit.
 
-    Parameters and returns are as for :func:`polar_curve`.
+    Parameters (``into`` too) and returns are as for :func:`polar_curve`.
 
     Examples
     --------
@@ -385,7 +393,7 @@ def cartesian_curve(dist: Distribution, *, planes_deg=(0.0, 90.0), unit: str = "
     """
     pairs = _plane_pairs(planes_deg)
     factor = intensity_unit_factor(dist, unit)
-    fig = _figure(size_px, dpi)
+    fig = _figure(size_px, dpi, into)
     ax = fig.add_subplot()
     vmax = 0.0
     reach = 0.0
@@ -566,7 +574,7 @@ def _outline(dist: Distribution):
 
 def isolux_diagram(dist: Distribution, *, height_m: float, extent_m: float | None = None,
                    levels_lx=None, size_px=(1200, 1050), dpi: float = _DEFAULT_DPI,
-                   title: str | None = None, n: int = 241):
+                   title: str | None = None, n: int = 241, into=None):
     """Isolux diagram: labelled lux contours on the plane ``height_m`` below the luminaire.
 
     Filled bands between the levels, contour lines labelled in lx, a colour bar
@@ -588,6 +596,8 @@ def isolux_diagram(dist: Distribution, *, height_m: float, extent_m: float | Non
         As for :func:`polar_curve`.
     n : int
         Grid points per side.
+    into : matplotlib.figure.Figure or SubFigure, optional
+        As for :func:`polar_curve`.
 
     Returns
     -------
@@ -624,7 +634,7 @@ def isolux_diagram(dist: Distribution, *, height_m: float, extent_m: float | Non
         if levels.size == 0 or not np.all(np.isfinite(levels)) or levels[0] <= 0:
             raise InputError(f"levels must be finite illuminances > 0 lx, found "
                              f"{[float(x) for x in np.atleast_1d(levels)]}")
-    fig = _figure(size_px, dpi)
+    fig = _figure(size_px, dpi, into)
     ax = fig.add_subplot()
     top = max(emax, float(levels[-1])) * 1.0001
     bounds = np.concatenate([[0.0], levels, [top]])
@@ -900,17 +910,34 @@ def _scene_faces(scene, max_edge_m):
             for name, mesh in meshes]
 
 
+def _with_interreflections(sc, pieces, direct, interreflections, shadows):
+    """Total lux on the render's faces (``direct`` itself when interreflections are off)."""
+
+    on = sc.reflects if interreflections is None else bool(interreflections)
+    if not on:
+        return direct
+    if not shadows:
+        raise InputError(f"{sc.source}: interreflections need the meshes to block light; "
+                         "render without shadows shows the direct light only "
+                         "(interreflections=False, --direct-only)")
+    sol = sc.solve_interreflections()
+    indirect = gather(sol, [SceneSurface(name, s) for name, s in pieces])
+    return [d + i for d, i in zip(direct, indirect)]
+
+
 def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
                  cmap: str = "inferno", clim_lx=None, max_edge_m: float | None = None,
                  shadows: bool = True, title: str | None = None,
-                 view=(0.45, -1.0, 0.95)):
+                 view=(0.45, -1.0, 0.95), interreflections: bool | None = None):
     """A scene's meshes in false colour by illuminance, with luminaire glyphs.
 
     Each mesh is subdivided (faces no longer than ``max_edge_m``) and every
-    face is coloured by the direct illuminance at its centre on its own side
-    (the side its normal faces), with shadows from the scene's shadow-casting
-    meshes. Faces turned away from the camera are not drawn, so a room whose
-    surfaces face inwards opens like a doll's house towards the viewer. Each
+    face is coloured by the illuminance at its centre on its own side (the
+    side its normal faces), with shadows from the scene's shadow-casting
+    meshes: the total light, direct + interreflected, when the scene's meshes
+    reflect (:meth:`luxkit.scene.Scene.compute`), else the direct light. Faces
+    turned away from the camera are not drawn, so a room whose surfaces face
+    inwards opens like a doll's house towards the viewer. Each
     luminaire is a sphere with an arrow along its photometric axis; the colour
     bar is in lx.
 
@@ -929,16 +956,20 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
     max_edge_m : float, optional
         Longest face edge after subdivision (default: the scene's diagonal / 60).
     shadows : bool
-        Let the scene's shadow-casting meshes block light.
+        Let the scene's shadow-casting meshes block light (interreflections need it).
     title : str, optional
     view : (3,) float
         Direction from the scene towards the camera (default: from the -y side,
         a little from +x, above).
+    interreflections : bool or None
+        As in :meth:`luxkit.scene.Scene.compute`: None (default) adds them
+        when a mesh has a reflectance.
 
     Returns
     -------
     pyvista.Plotter
-        ``plotter.luxkit_info["lux"]`` holds the face illuminances per mesh.
+        ``plotter.luxkit_info["lux"]`` holds the face illuminances per mesh
+        (total), ``["direct_lux"]`` their direct part.
 
     Examples
     --------
@@ -960,7 +991,9 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
                              f"{clim_lx!r}")
     pieces = _scene_faces(sc, max_edge_m)
     occ = Occluder(sc.occluders) if (shadows and sc.occluders) else None
-    lux = [illuminance(s.points, s.normals, sc.luminaires, occ) for _, s in pieces]
+    direct = [illuminance(s.points, s.normals, sc.luminaires, occ) for _, s in pieces]
+    lux = _with_interreflections(sc, pieces, direct, interreflections, shadows)
+    both = lux is not direct
     emax = max(float(np.max(e)) for e in lux)
     if clim is None:
         top = float(_nice_ticks(emax, nbins=8)[-1]) if emax > 0 else 1.0
@@ -1004,8 +1037,10 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
                          lighting=False)
         all_points.append(np.array([p, p + 0.1 * d * diag]))
     text = title if title is not None else (
-        f"{Path(sc.source).name}\ndirect illuminance{' with shadows' if occ is not None else ''}"
-        f", max {_tick_label(_round_sig(emax, 3))} lx")
+        f"{Path(sc.source).name}\n"
+        + ("total illuminance (direct + interreflected)" if both else
+           f"direct illuminance{' with shadows' if occ is not None else ''}")
+        + f", max {_tick_label(_round_sig(emax, 3))} lx")
     plotter.add_text(text, position="upper_left", font_size=12, color="black")
     # the legend, under the title: what the glyphs are (VTK's legend box clips its text)
     lines = text.count("\n") + 1
@@ -1020,6 +1055,8 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
                 window=(0.03, 0.15, 0.97, max(top, 0.5)))
     _attach(plotter, {"kind": "render", "clim": clim, "cmap": cmap, "max_lx": emax,
                       "lux": {name: e for (name, _), e in zip(pieces, lux)},
+                      "direct_lux": {name: e for (name, _), e in zip(pieces, direct)},
+                      "interreflections": both,
                       "surfaces": {name: s for name, s in pieces}})
     return plotter
 
