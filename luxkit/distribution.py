@@ -857,17 +857,18 @@ class Distribution:
         found again by identity, without hashing their bytes; the entry holds the array,
         so its id is not reused."""
         cache = self._index_cache
-        one = angles[0] if len(angles) == 1 and not angles[0].flags.writeable else None
-        if one is not None:
-            got = cache.get((kind, id(one)))
-            if got is not None and got[0] is one:
+        last = angles[-1]  # the read-only one; any before it must be the grid's h_deg
+        fixed = not last.flags.writeable and (len(angles) == 1 or angles[0] is self.h_deg)
+        if fixed:
+            got = cache.get((kind, len(angles), id(last)))
+            if got is not None and got[0] is last:
                 return got[1]
         key = (kind,) + tuple("h_deg" if a is self.h_deg else a.tobytes() for a in angles)
         index = cache.get(key)
         if index is None:
             index = cache[key] = build(self, *angles)
-        if one is not None:
-            cache[(kind, id(one))] = (one, index)
+        if fixed:
+            cache[(kind, len(angles), id(last))] = (last, index)
         return index
 
     # -- scaling --------------------------------------------------------------

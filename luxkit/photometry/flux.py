@@ -59,11 +59,16 @@ def _zone_mean_intensity(dist: Distribution, gamma_deg: np.ndarray) -> np.ndarra
     return dist.intensity(c[:, None], gamma_deg[None, :]).mean(axis=0)
 
 
+_ZONE_EDGES_RAD = np.radians(np.asarray(ZONE_EDGES_DEG))
+#: Solid angle (sr) and midpoint (degrees) of each 10-degree zone; read-only, so the
+#: model's evaluation finds its interpolation indices for them by identity.
+_ZONE_OMEGA_SR = TWO_PI * (np.cos(_ZONE_EDGES_RAD[:-1]) - np.cos(_ZONE_EDGES_RAD[1:]))
+_ZONE_MID_DEG = np.asarray(ZONE_EDGES_DEG[:-1]) + 5.0
+_ZONE_MID_DEG.setflags(write=False)
+
+
 def _flux_zonal(dist: Distribution) -> float:
-    edges = np.radians(np.asarray(ZONE_EDGES_DEG))
-    omega = TWO_PI * (np.cos(edges[:-1]) - np.cos(edges[1:]))
-    mid = np.asarray(ZONE_EDGES_DEG[:-1]) + 5.0
-    return float(_zone_mean_intensity(dist, mid) @ omega)
+    return float(_zone_mean_intensity(dist, _ZONE_MID_DEG) @ _ZONE_OMEGA_SR)
 
 
 #: Methods of :func:`luminous_flux`.
