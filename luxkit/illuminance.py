@@ -74,7 +74,7 @@ from .errors import InputError
 from .geometry import as_point3, as_points, as_vector3, unit_rows, unit_vector
 from .photometry import luminous_flux
 
-__all__ = ["Luminaire", "illuminance", "MODES", "Occluder"]
+__all__ = ["Luminaire", "illuminance", "luminaire_list", "MODES", "Occluder"]
 
 #: The illuminance kinds :func:`illuminance` computes (``mode=``).
 MODES = {"planar": 0, "cylindrical": 1, "semicylindrical": 2}
@@ -814,7 +814,7 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
     facing = _Facing(normals, n, code, mode, ax)
     if n:
         facing.unit(0, min(n, 1))  # validate one vector early
-    luminaires = _luminaire_list(luminaires)
+    luminaires = luminaire_list(luminaires)
     out = np.zeros(n)
     if n == 0 or not luminaires:
         return out
@@ -872,7 +872,8 @@ class _Facing:
         return np.broadcast_to(q, (stop - start, 3)) if len(q) == 1 else q
 
 
-def _luminaire_list(luminaires) -> list[Luminaire]:
+def luminaire_list(luminaires) -> list[Luminaire]:
+    """``luminaires`` (one :class:`Luminaire` or an iterable of them) as a list, checked."""
     if isinstance(luminaires, Luminaire):
         luminaires = [luminaires]
     luminaires = list(luminaires)

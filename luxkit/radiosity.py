@@ -57,7 +57,7 @@ from . import _patches
 from ._radiosity_kernels import kernels
 from .errors import InputError
 from .geometry import as_points, unit_rows
-from .illuminance import SHADOW_OFFSET_M, Luminaire, Occluder, illuminance
+from .illuminance import SHADOW_OFFSET_M, Luminaire, Occluder, illuminance, luminaire_list
 from .photometry import luminous_flux
 
 __all__ = ["Reflector", "RadiositySolution", "solve", "GATHER_PAIRS_MAX", "GATHER_RAYS"]
@@ -348,12 +348,7 @@ def solve(surfaces, luminaires, *, patch_size_m: float | None = None, tolerance:
     """
     t0 = time.perf_counter()
     refl = _reflectors(surfaces)
-    if isinstance(luminaires, Luminaire):
-        luminaires = [luminaires]
-    luminaires = list(luminaires)
-    for lum in luminaires:
-        if not isinstance(lum, Luminaire):
-            raise InputError(f"luminaires must be Luminaire objects, found {type(lum).__name__}")
+    luminaires = luminaire_list(luminaires)
     tol = _positive(tolerance, "tolerance")
     max_it = int(_positive(max_iterations, "max_iterations", integer=True))
     patches = _patches.soup([r.mesh for r in refl], [r.reflectance for r in refl])
