@@ -19,7 +19,11 @@ Two forms:
   watts, mounting height, aim per ``[[luminaire]]`` table, the total power),
   then per surface the area, points, Emin, Eavg, Emax, U0 = Emin/Eavg,
   Ud = Emin/Emax and the power density (W/m², and W/m² per 100 lx of Eavg;
-  as EN 12464-1 reports list them). JSON: ``luminaires`` stays the number of placed
+  as EN 12464-1 reports list them). Each ``[[observer]]`` gets its UGR (CIE 117,
+  :meth:`luxkit.scene.Scene.observer_glare`) in a table after the surfaces, and in
+  JSON ``observers``: ``name``, ``position``, ``view``, ``ugr``,
+  ``background_luminance_cd_m2``, ``background_source``, ``luminaires_seen``
+  (an empty list without observers). JSON: ``luminaires`` stays the number of placed
   luminaires; the schedule is ``luminaire_schedule``, with ``total_power_w``
   (null if any file gives no watts) and per surface ``power_density_w_m2`` and
   ``power_density_w_m2_per_100lx`` (SI also with ``--imperial``). A scene above
@@ -228,6 +232,7 @@ def illuminance_command(
     schedule = sc.schedule()
     total_w = sc.total_power_w
     rows = _stat_rows(result.stats, imperial, factor, total_w)
+    glare = sc.observer_glare(result)
     if json:
         doc = {"scene": str(scene), "unit": unit, "maintenance_factor":
                sc.maintenance_factor, "luminaires": len(sc.luminaires),
@@ -236,9 +241,30 @@ def illuminance_command(
                "total_power_w": total_w, "surfaces": rows}
         if result.interreflections:
             doc.update(_interreflection_json(result, imperial, factor))
+        doc["observers"] = [g.as_dict() for g in glare]
         print_json(doc)
         return
     _print_tables(rows, imperial, sc, scene, schedule, total_w, result)
+    _print_observers(glare)
+
+
+def _print_observers(glare) -> None:
+    """UGR per ``[[observer]]`` (CIE 117): position, view, L_b and its source, luminaires seen."""
+    if not glare:
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title="UGR at the observers (CIE 117)")
+    for col in ("observer", "eye m", "view", "UGR", "L_b cd/m²", "L_b from", "luminaires seen"):
+        table.add_column(col, justify="left" if col in ("observer", "L_b from") else "right")
+    for g in glare:
+        table.add_row(g.name, ",".join(f"{x:.2f}" for x in g.position_m),
+                      ",".join(f"{x + 0.0:.2f}" for x in g.view),
+                      "-" if g.ugr is None else f"{g.ugr:.1f}",
+                      f"{g.background_luminance_cd_m2:.1f}", g.background_source,
+                      str(g.luminaires_seen))
+    Console(width=100).print(table)
 
 
 def _stat_rows(stats, imperial: bool, factor: float, total_w=None, *,

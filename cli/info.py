@@ -8,12 +8,18 @@ from typing import Annotated, Optional
 import typer
 
 import luxkit
+from luxkit.glare import catalogue_ugr
 from cli._app import AllowOutside, command, print_json
 
 
 def info_dict(dist: luxkit.Distribution) -> dict:
-    """The JSON object of ``luxkit info --json``: :func:`luxkit.describe`."""
-    return luxkit.describe(dist)
+    """The JSON object of ``luxkit info --json``: :func:`luxkit.describe` and the UGR pair.
+
+    ``ugr_4h8h_70_50_20`` is :func:`luxkit.glare.catalogue_ugr` (None without a
+    luminous area). It is added here rather than in ``describe``: the
+    photometry package sits below :mod:`luxkit.glare` in the layering.
+    """
+    return {**luxkit.describe(dist), "ugr_4h8h_70_50_20": catalogue_ugr(dist)}
 
 
 @command("info")
@@ -51,6 +57,12 @@ def _zones(zones: dict | None) -> str:
         return "-"
     keys = ("0-30", "0-40", "0-60", "0-90", "90-180")
     return "  ".join(f"{k}: {zones[k]:.0f} lm" for k in keys if zones.get(k) is not None)
+
+
+def _ugr_pair(pair: dict | None) -> str:
+    if not pair:
+        return "- (no luminous area)"
+    return "  ".join(f"{view} {_fmt(x)}" for view, x in pair.items())
 
 
 def _print_human(d: dict) -> None:
@@ -103,6 +115,9 @@ def _print_human(d: dict) -> None:
         ("efficacy", _fmt(d.get("efficacy_lm_per_w"), "lm/W")),
         ("zonal lumens", _zones(d.get("zonal_lumens"))),
         ("IES cutoff class", d.get("cutoff_class") or "-"),
+        ("IES type / throw", " / ".join(x or "-" for x in (d.get("ies_type"),
+                                                             d.get("ies_throw")))),
+        ("UGR 4H x 8H 70/50/20", _ugr_pair(d.get("ugr_4h8h_70_50_20"))),
         ("spacing criterion", "  ".join(f"{k} {v:.2f}" for k, v in
                                        (d.get("spacing_criterion") or {}).items()
                                        if v is not None) or "-"),

@@ -131,6 +131,7 @@ __all__ = [
     "flux_transfer_factors",
     "UGRTable",
     "ugr_table",
+    "catalogue_ugr",
     "ObserverGlare",
     "ugr_at_observer",
 ]
@@ -624,6 +625,33 @@ def ugr_table(dist: Distribution, *, shr: float = 0.25) -> UGRTable:
     sums = _view_sums(dist, s)
     table = np.concatenate([_ugr_from_sum(sums[:, [v]], lb) for v in range(2)], axis=1)
     return UGRTable(table, s, flux, lb)
+
+
+def catalogue_ugr(dist: Distribution) -> dict[str, float | None] | None:
+    """The catalogue pair GLDF stores, or None when no UGR can be computed.
+
+    ``ugr_table(dist).ugr_4h8h_70_50_20`` (4H x 8H, 70/50/20, SHR 0.25), each
+    value rounded to 0.01 (as :meth:`UGRTable.as_dict`) and None where no luminaire is in view; the whole
+    result is None when the file has no luminous area or emits no light
+    (:func:`ugr_table` raises :class:`~luxkit.errors.InputError` there).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution, LuminousOpening, Metadata
+    >>> g = np.arange(0.0, 181.0, 5.0)
+    >>> cd = np.where(g <= 90, 3000 / np.pi * np.cos(np.radians(g)), 0.0)
+    >>> meta = Metadata("ies", "LM-63-2002", opening=LuminousOpening("rectangular", 0.6, 0.6, 0.0))
+    >>> catalogue_ugr(Distribution.from_arrays([0.0], g, [cd], meta=meta))
+    {'crosswise': 20.91, 'endwise': 20.91}
+    >>> catalogue_ugr(Distribution.from_arrays([0.0], g, [cd])) is None   # no luminous area
+    True
+    """
+    try:
+        pair = ugr_table(dist).ugr_4h8h_70_50_20
+    except InputError:
+        return None
+    return {view: round(x, 2) if math.isfinite(x) else None for view, x in pair.items()}
 
 
 # ---------------------------------------------------------------------------

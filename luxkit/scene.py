@@ -48,6 +48,16 @@ allows more, see :mod:`luxkit._input`)::
     max_edge = 0.1                      # optional subdivision
     flip = false                        # optional: reverse the normals
 
+    [[observer]]                        # UGR at an eye (CIE 117), see Scene.observer_glare
+    name = "desk 1"                     # optional
+    position = [2.0, 0.5]               # x, y: the eye at eye_height (default 1.2 m,
+                                        # seated, EN 12464-1 / CIE 117) above z = 0; or
+    # position = [2.0, 0.5, 1.6]        # x, y, z: the eye itself (no eye_height then)
+    # eye_height = 1.6                  # standing
+    view = [0, 1, 0]                    # line of sight (its horizontal part is used)
+    background_luminance = 40.0         # cd/m^2: needed unless interreflections are
+                                        # computed, which give L_b = E_indirect / pi
+
 Reflectances and interreflections: a mesh without ``reflectance`` absorbs all
 light that reaches it (the direct-light report of a scene without reflectances
 is unchanged, bit for bit). When any mesh has one, :meth:`Scene.compute`
@@ -101,6 +111,7 @@ from .distribution import Distribution
 from .errors import EXCERPT_CHARS, InputError, LuxkitError, quote
 from .formats import read
 from .geometry import unit_vector
+from .glare import ugr_at_observer
 from .illuminance import MODES, Luminaire, Occluder, illuminance
 from .photometry import input_watts, luminous_flux
 from .radiosity import GATHER_RAYS, Reflector, solve
@@ -109,7 +120,8 @@ from .surfaces import (Grid, MeshSurface, SurfaceStats, csv_bytes, mesh_output_b
 
 __all__ = ["Scene", "SceneSurface", "SceneResult", "LuminaireEntry", "ScheduleRow",
            "ResourceLimits", "ResourceEstimate", "load_scene", "parse_scene", "input_watts",
-           "power_density", "face_orientation", "gather", "ORIENTATIONS"]
+           "power_density", "face_orientation", "gather", "ORIENTATIONS", "Observer",
+           "ObserverUGR", "observer_glare", "SEATED_EYE_HEIGHT_M"]
 
 _MESH_KEYS = {"name", "file", "transform", "casts_shadows", "reflectance"}
 _LUM_KEYS = {"name", "file", "position", "aim", "direction", "spin_deg", "flux_lm", "flux",
@@ -407,6 +419,12 @@ class Scene:
     #: Diffuse reflectance per face (0..1) of each mesh that has a ``reflectance``, by
     #: mesh name; a mesh not listed absorbs all light that reaches it.
     reflectance: dict = field(default_factory=dict)
+    #: The ``[[observer]]`` tables (:class:`Observer`); :meth:`observer_glare` rates them.
+    observers: list = field(default_factory=list)
+
+    def observer_glare(self, result: "SceneResult | None" = None) -> list["ObserverUGR"]:
+        """UGR at every ``[[observer]]``: :func:`observer_glare` of this scene."""
+        return observer_glare(self, result)
 
     @property
     def reflects(self) -> bool:
@@ -820,6 +838,8 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
         _add_luminaires(ctx, _where("luminaire", k), lum, scene, files)
     for k, s in enumerate(_table_list(ctx, doc, "surface"), 1):
         _add_surface(ctx, _where("surface", k), s, scene)
+    for k, o in enumerate(_table_list(ctx, doc, "observer"), 1):
+        scene.observers.append(_observer(ctx, _where("observer", k), o, k))
     scene.check_resources()
     return scene
 
@@ -833,7 +853,7 @@ def _scene_document(ctx, text: str) -> dict:
     except RecursionError:
         raise InputError(f"{ctx.source}: invalid scene: arrays or tables nested too deep to "
                          "read (a scene needs at most 3 levels)") from None
-    allowed = {"mesh", "luminaire", "surface", "maintenance_factor", "title"}
+    allowed = {"mesh", "luminaire", "surface", "observer", "maintenance_factor", "title"}
     unknown = sorted(set(doc) - allowed)
     if unknown:
         raise ctx.error("", f"unknown key {unknown[0]!r} (valid: {', '.join(sorted(allowed))})")
@@ -1146,3 +1166,138 @@ def load_scene(path: str | Path, *, reader=None, allow_paths=None,
                         allow_paths=allow_paths, limits=limits)
     scene.files.insert(0, p)
     return scene
+
+
+# ---------------------------------------------------------------------------
+# observers: UGR at an eye (CIE 117)
+# ---------------------------------------------------------------------------
+
+#: The default eye height above z = 0 of an ``[[observer]]`` given by x, y (m): seated,
+#: as CIE 117 / CIE 190 and EN 12464-1 take it.
+SEATED_EYE_HEIGHT_M = 1.2
+
+_OBSERVER_KEYS = {"name", "position", "view", "eye_height", "background_luminance"}
+
+
+@dataclass(frozen=True)
+class Observer:
+    """An ``[[observer]]``: an eye, its line of sight and, optionally, L_b.
+
+    ``position_m`` is the eye; ``view`` the line of sight (unit, horizontal);
+    ``background_luminance_cd_m2`` the L_b given in the file (None: only
+    interreflections can give it).
+    """
+
+    name: str
+    position_m: np.ndarray
+    view: np.ndarray
+    background_luminance_cd_m2: float | None = None
+
+
+@dataclass(frozen=True)
+class ObserverUGR:
+    """UGR at one observer (:func:`observer_glare`).
+
+    ``background_source`` is ``"interreflections"`` (L_b = E_indirect / pi at
+    the eye facing the view) or ``"given"`` (the file's ``background_luminance``);
+    ``luminaires_seen`` the luminaires that entered the CIE 117 sum.
+    """
+
+    name: str
+    position_m: np.ndarray
+    view: np.ndarray
+    ugr: float | None
+    background_luminance_cd_m2: float
+    background_source: str
+    luminaires_seen: int
+
+    def as_dict(self) -> dict:
+        return {"name": self.name, "position": [float(x) for x in self.position_m],
+                "view": [float(x) for x in self.view],
+                "ugr": None if self.ugr is None else round(self.ugr, 2),
+                "background_luminance_cd_m2": self.background_luminance_cd_m2,
+                "background_source": self.background_source,
+                "luminaires_seen": self.luminaires_seen}
+
+
+def _observer(ctx, where: str, o: dict, k: int) -> Observer:
+    """One ``[[observer]]`` table (see the module docstring)."""
+    _check_keys(ctx, where, o, _OBSERVER_KEYS, ("position", "view"))
+    name = _string(ctx, where, "name", o["name"]) if "name" in o else f"observer {k}"
+    pos = o["position"]
+    if isinstance(pos, list) and len(pos) == 2:
+        z = (_number(ctx, where, "eye_height", o["eye_height"], positive=True, high=1e7)
+             if "eye_height" in o else SEATED_EYE_HEIGHT_M)
+        eye = np.append(_numbers(ctx, where, "position", pos, 2), z)
+    elif "eye_height" in o:
+        raise ctx.error(where, "give 'eye_height' with a 2-number 'position' (x, y), or the "
+                               f"eye as a 3-number 'position', not both; found position = "
+                               f"{_fmt(pos)}")
+    else:
+        eye = _numbers(ctx, where, "position", pos, 3)
+    if np.max(np.abs(eye)) > 1e7:
+        raise ctx.error(where, f"expected 'position' within +-1e7 m, found {_fmt(pos)}")
+    view = _numbers(ctx, where, "view", o["view"], 3)
+    flat = np.array([view[0], view[1], 0.0])
+    if not np.hypot(flat[0], flat[1]) > 0:
+        raise ctx.error(where, f"expected 'view' with a horizontal part (CIE 117 looks "
+                               f"horizontally), found {_fmt(o['view'])}")
+    lb = (_number(ctx, where, "background_luminance", o["background_luminance"], positive=True,
+                  high=1e9) if "background_luminance" in o else None)
+    return Observer(name, eye, flat / np.linalg.norm(flat), lb)
+
+
+def _background(scene: Scene, obs: Observer, result) -> tuple[float, str]:
+    """L_b at an observer: from the interreflections if solved, else the file's value."""
+    sol = None if result is None else result.solution
+    where = f"{scene.source}: [[observer]] {obs.name!r}"
+    if sol is not None:
+        e = float(sol.indirect_illuminance(obs.position_m[None, :], obs.view[None, :])[0])
+        if not e > 0:
+            raise InputError(f"{where}: no interreflected light reaches the eye from the view "
+                             "direction, so the background luminance is 0; UGR is undefined")
+        return e / math.pi, "interreflections"
+    if obs.background_luminance_cd_m2 is None:
+        raise InputError(f"{where}: needs 'background_luminance' (cd/m^2) when the "
+                         "interreflections are not computed")
+    return obs.background_luminance_cd_m2, "given"
+
+
+def observer_glare(scene: Scene, result: SceneResult | None = None) -> list[ObserverUGR]:
+    """UGR (CIE 117) at each of the scene's observers.
+
+    Every luminaire of the scene enters :func:`luxkit.glare.ugr_at_observer`
+    (luminous area of its file projected towards the eye, its pose, flux and
+    maintenance factor); those behind the eye, not above it or outside the
+    Guth table's field are skipped, as CIE 117 says. Occluders are not
+    considered. L_b is E_indirect / pi, the interreflected illuminance at the
+    eye on a vertical plane facing the view direction, when ``result`` holds
+    solved interreflections; otherwise the observer's ``background_luminance``.
+
+    Parameters
+    ----------
+    scene : Scene
+    result : SceneResult, optional
+        :meth:`Scene.compute`'s result (its ``solution`` gives L_b).
+
+    Returns
+    -------
+    list of ObserverUGR
+        In the order of the ``[[observer]]`` tables.
+
+    Raises
+    ------
+    InputError
+        A luminaire without a luminous area, or no L_b for an observer.
+    """
+    out = []
+    for obs in scene.observers:
+        lb, source = _background(scene, obs, result)
+        try:
+            got = ugr_at_observer(obs.position_m, obs.view, scene.luminaires,
+                                  background_luminance_cd_m2=lb)
+        except InputError as exc:
+            raise InputError(f"{scene.source}: [[observer]] {obs.name!r}: {exc}") from None
+        out.append(ObserverUGR(obs.name, obs.position_m, obs.view, got.ugr, lb, source,
+                               got.counted))
+    return out

@@ -131,7 +131,10 @@ def test_info_json_is_describe_of_the_file(tmp_path):
     luxkit.write(d, path)
     res = CliRunner().invoke(app, ["info", "--json", str(path)])
     assert res.exit_code == 0, res.output
-    expected = json_ready(luxkit.describe(luxkit.read(path)))
+    dist = luxkit.read(path)
+    # describe, plus the catalogue UGR pair (luxkit.glare sits above the photometry package)
+    expected = json_ready({**luxkit.describe(dist),
+                           "ugr_4h8h_70_50_20": luxkit.glare.catalogue_ugr(dist)})
     assert json.loads(res.stdout) == expected
     s = luxkit.summary(luxkit.read(path))
     assert list(s.as_dict()) == list(luxkit.photometry.report.SUMMARY_KEYS)

@@ -15,6 +15,7 @@ weights, antiderivatives, cumulative and sector flux) serves every module:
                           Addendum A), IES cutoff class
 :mod:`.spacing`           spacing criterion (ANSI/IES LS-6-20)
 :mod:`.luminance`         projected luminous area and luminance tables
+:mod:`.roadway`           IES lateral type (I-V, VS) and throw (ANSI/IES RP-8)
 :mod:`.scaling`           a lumen override (:func:`rescale`) and the LM-63 TILT factor
                           (:func:`tilted`)
 :mod:`.report`            :func:`summary` of everything, :func:`describe` for ``luxkit info``
@@ -27,17 +28,19 @@ type B grid the zone fluxes agree with the closed forms within 1e-4 relative.
 
 References
 ----------
-IES LM-63-2002; CIE 121:1996; IES TM-15-11 Addendum A (2011); CIE 52:1982;
+IES LM-63-2002; ANSI/IES RP-8-18; CIE 121:1996; IES TM-15-11 Addendum A (2011); CIE 52:1982;
 CIE 190:2010; CIE S 017:2020 (ILV 17-27-077); ANSI/IES LS-6-20.
 """
 
 from ._engine import FLUX_CODE_EDGES_DEG, ZONE_EDGES_DEG, ZONE_RANGES_DEG
 from .beam import BEAM_DEFINITIONS, BeamAngles, beam_angles
-from .codes import (BUG_LIMITS_LM, CUTOFF_LIMITS_CD_PER_KLM, BugRating, CIEFluxCode,
-                    bug_rating, cie_flux_code, cutoff_class)
+from .codes import (BUG_LIMITS_LM, CUTOFF_LIMITS_CD_PER_KLM, QUADRILATERAL_TOLERANCE, BugRating,
+                    CIEFluxCode, bug_rating, cie_flux_code, cutoff_class, is_quadrilateral)
 from .flux import (FLUX_METHODS, OutputRatios, efficacy_lm_per_w, input_watts,
                    luminous_flux, operating_lamp_flux_lm, output_ratios, zonal_lumens)
 from .luminance import LuminanceTable, luminance_table, projected_area_m2
+from .roadway import (LATERAL_LIMITS_MH, THROW_LIMITS_MH, HalfMaxTrace, IESClassification,
+                      half_maximum_trace, ies_classification)
 from .report import Summary, describe, summary
 from .scaling import rescale, tilted
 from .spacing import SpacingCriterion, spacing_criterion
@@ -67,6 +70,8 @@ __all__ = [
     "BUG_LIMITS_LM",
     "BugRating",
     "bug_rating",
+    "QUADRILATERAL_TOLERANCE",
+    "is_quadrilateral",
     "CUTOFF_LIMITS_CD_PER_KLM",
     "cutoff_class",
     "SpacingCriterion",
@@ -74,4 +79,10 @@ __all__ = [
     "LuminanceTable",
     "luminance_table",
     "projected_area_m2",
+    "LATERAL_LIMITS_MH",
+    "THROW_LIMITS_MH",
+    "HalfMaxTrace",
+    "half_maximum_trace",
+    "IESClassification",
+    "ies_classification",
 ]

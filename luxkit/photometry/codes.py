@@ -5,7 +5,10 @@
   (cumulative solid angles pi/2, pi, 3 pi/2, 2 pi) rather than the 10-degree
   approximation.
 - IES TM-15-11 BUG rating with the decoupled tables of TM-15-11 Addendum A
-  (2011), from absolute luminaire lumens in the ten LCS zones.
+  (2011), from absolute luminaire lumens in the ten LCS zones. Whether the
+  luminaire is quadrilateral (Type V / VS, whose BH glare limit is FH's) is
+  tested on the candela values (:func:`is_quadrilateral`), not on how the file
+  is stored: a square distribution stored as C0-C180 is still Type VS.
 - IES cutoff class (full cutoff / cutoff / semi-cutoff / non-cutoff, IES RP-8)
   from the maximum cd per 1000 lamp lumens at and above 80 and 90 degrees.
 
@@ -32,6 +35,8 @@ __all__ = [
     "BUG_LIMITS_LM",
     "BugRating",
     "bug_rating",
+    "QUADRILATERAL_TOLERANCE",
+    "is_quadrilateral",
     "CUTOFF_LIMITS_CD_PER_KLM",
     "cutoff_class",
     "flux_code_from_table",
@@ -167,9 +172,52 @@ def _bug_from_zones(zones: dict, quadrilateral: bool) -> BugRating:
     return BugRating(ratings["B"], ratings["U"], ratings["G"], dict(zones), limiting)
 
 
+#: Largest difference, as a fraction of the maximum intensity, between I(C, gamma) and
+#: I(C + 90, gamma) below the horizontal that :func:`is_quadrilateral` still calls symmetric.
+QUADRILATERAL_TOLERANCE = 0.05
+
+_QUAD_C_DEG = np.arange(0.0, 360.0, 2.5)
+_QUAD_GAMMA_DEG = np.arange(0.0, 90.01, 1.0)
+
+
+def is_quadrilateral(dist: Distribution, *, tolerance: float = QUADRILATERAL_TOLERANCE) -> bool:
+    """Whether the candela values look the same after a quarter turn about nadir.
+
+    Quadrilateral symmetry in the sense of IES TM-15-11 Addendum A: the Type V
+    (circular) and Type VS (square) distributions, whose front, back and sides
+    are alike. Tested on the model's values below the horizontal (C every 2.5
+    deg, gamma every 1 deg), whatever the storage layout: true when
+    ``|I(C + 90, gamma) - I(C, gamma)| <= tolerance x I_max`` everywhere. A
+    quadrant-symmetric file whose C0 and C90 profiles differ (a linear or Type
+    I luminaire) is not quadrilateral.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution
+    >>> g = np.arange(0.0, 91.0, 5.0)
+    >>> c = np.arange(0.0, 181.0, 15.0)
+    >>> square = 1 + 0.5 * np.cos(np.radians(4 * c))[:, None] * np.sin(np.radians(g))
+    >>> is_quadrilateral(Distribution.from_arrays(c, g, square))        # stored C0-C180
+    True
+    >>> oval = 1 + 0.5 * np.cos(np.radians(2 * c))[:, None] * np.sin(np.radians(g))
+    >>> is_quadrilateral(Distribution.from_arrays(c, g, oval))
+    False
+    """
+    require_distribution(dist)
+    if dist.photometric_type == "C" and dist.symmetry == "rotational":
+        return True
+    cd = dist.intensity(_QUAD_C_DEG[:, None], _QUAD_GAMMA_DEG[None, :])
+    peak = float(cd.max()) if cd.size else 0.0
+    if not peak > 0:
+        return False
+    turned = dist.intensity((_QUAD_C_DEG[:, None] + 90.0) % 360.0, _QUAD_GAMMA_DEG[None, :])
+    return bool(np.max(np.abs(turned - cd)) <= float(tolerance) * peak)
+
+
 def _is_quadrilateral(dist: Distribution, quadrilateral) -> bool:
     if quadrilateral is None:
-        return dist.photometric_type == "C" and dist.symmetry in ("rotational", "quadrant")
+        return is_quadrilateral(dist)
     return bool(quadrilateral)
 
 
@@ -193,7 +241,8 @@ def bug_rating(dist: Distribution, *, forward_c_deg: float = 0.0, quadrilateral:
         0 (forward = C 270 -> 0 -> 90); CIE road data (street side C90) use 90.
     quadrilateral : bool, optional
         Type V / VS luminaires, for which the glare limit of BH is that of FH
-        (IES TM-15-11 Addendum A). Default: rotational or quadrant symmetry.
+        (IES TM-15-11 Addendum A). Default: :func:`is_quadrilateral`, on the
+        values whatever the file's stored symmetry.
 
     Returns
     -------

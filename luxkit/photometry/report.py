@@ -3,7 +3,7 @@
 :func:`summary` computes the zone fluxes once and derives the output ratios,
 zonal lumens, CIE flux code and BUG rating from them, the beam angles of both
 definitions from one set of plane profiles, then the cutoff class, spacing
-criterion and luminance table. :func:`describe` adds what the file holds (its
+criterion, luminance table and IES roadway classification. :func:`describe` adds what the file holds (its
 metadata, angles and warnings): it is the JSON object of ``luxkit info --json``.
 """
 
@@ -19,6 +19,7 @@ from .beam import beam_from_profiles, plane_profiles
 from .codes import bug_from_table, cutoff_class, flux_code_from_table
 from .flux import input_watts, ratios_from_flux, zonal_from_table
 from .luminance import luminance_table
+from .roadway import ies_classification
 from .spacing import spacing_criterion
 
 __all__ = ["SUMMARY_KEYS", "Summary", "summary", "describe"]
@@ -29,7 +30,7 @@ SUMMARY_KEYS = (
     "total_flux_lm", "lamp_flux_lm", "lor", "dlor", "ulor", "dff", "max_intensity_cd",
     "beam_angle_deg", "field_angle_deg", "beam_plane", "beam_angles", "beam_angles_cie",
     "cie_flux_code", "bug_rating", "bug_zone_lumens", "zonal_lumens", "efficacy_lm_per_w",
-    "cutoff_class", "spacing_criterion", "luminance_cd_m2",
+    "cutoff_class", "spacing_criterion", "luminance_cd_m2", "ies_type", "ies_throw",
 )
 
 
@@ -71,6 +72,11 @@ class Summary(dict[str, Any]):
         intensity at nadir.
     luminance_cd_m2 : dict or None
         C0/C90/C180/C270 x gamma 45..85; None without a luminous area.
+    ies_type, ies_throw : str or None
+        IES lateral type (``"I"`` .. ``"V"``, ``"VS"``) and longitudinal throw
+        (``"very short"`` .. ``"long"``), :func:`~luxkit.photometry.ies_classification`;
+        None where it does not apply (types A/B, no light below the horizontal,
+        maximum above it).
     """
 
     def as_dict(self) -> dict[str, Any]:
@@ -102,6 +108,7 @@ def summary(dist: Distribution) -> Summary:
     ies, cie = beam_from_profiles(plane_profiles(dist), ("IES", "CIE"))
     bug = bug_from_table(dist, table, quadrilateral=None)
     watts = input_watts(dist)
+    road = ies_classification(dist)
     main = 0
     return Summary(
         total_flux_lm=ratios.flux_lm,
@@ -124,6 +131,8 @@ def summary(dist: Distribution) -> Summary:
         cutoff_class=cutoff_class(dist, flux_lm=ratios.flux_lm),
         spacing_criterion=_spacing_dict(dist),
         luminance_cd_m2=_luminance_dict(dist),
+        ies_type=None if road is None else road.ies_type,
+        ies_throw=None if road is None else road.throw,
     )
 
 

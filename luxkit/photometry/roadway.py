@@ -1,0 +1,260 @@
+"""Outdoor area classification: IES lateral type (I-IV, V, VS) and longitudinal throw.
+
+ANSI/IES RP-8 (and the IES Handbook / TM-15 wording): the luminaire at mounting
+height MH above the ground, the road along the C90-C270 plane and the street
+side centred on ``forward_c_deg`` (IES orientation, as :func:`~luxkit.photometry.bug_rating`:
+forward = C 270 -> 0 -> 90; CIE road data use ``forward_c_deg=90``). Distances
+on the ground are in multiples of MH: ``x`` across the road (street side > 0),
+``y`` along it.
+
+*Longitudinal throw* (transverse roadway lines, TRL): where the maximum
+candela points, ``|y|`` of its ground point: **very short** below 1.0 MH,
+**short** 1.0-2.25, **medium** 2.25-3.75, **long** from 3.75 (RP-8 tabulates
+long up to 6.0 MH; a maximum beyond that is still called long). Each boundary
+belongs to the class above it ("very short: below 1.0"). When several
+directions share the maximum (a rotational file), the one farthest along the
+road counts.
+
+*Lateral type* (longitudinal roadway lines, LRL): the **half-maximum
+isocandela trace** on the ground, the outermost point along each C plane (every
+1 deg) where the intensity is still half the maximum, is judged on the street
+side within the throw's longitudinal range (very short: 0-1.0 MH; otherwise
+the range above): its farthest reach across the road ``x`` gives **I** up to
+1.0 MH, **II** up to 1.75, **III** up to 2.75 and **IV** beyond. A boundary
+belongs to the class below it ("Type II: beyond 1 MH, not beyond 1.75"). When
+no trace point falls inside the range, the whole street-side trace is used.
+The house side is not judged (Type I's "within 1 MH on the house side" is not
+checked).
+
+*Type V and VS*: when the trace looks the same after a quarter turn
+(``|reach(C + 90) - reach(C)| <= 0.05 x max reach + 0.02 MH`` on every plane),
+it is **V** if circular (``max reach <= 1.1 x min reach``), else **VS**
+(square; informal in RP-8). Type I four-way and II four-way are not told apart
+from VS.
+
+*Which files are classified*: an outdoor area luminaire cannot be told from
+an indoor one by its data, so the rule is physical. Type C photometry whose
+maximum intensity lies below the horizontal (gamma < 90 deg, so that it points
+at the ground) gets a classification (an indoor downlight is then usually Type
+V, as any RP-8 tool would call it); types A/B (floodlights, whose axis is not
+the nadir), files with no light below the horizontal and files whose maximum
+lies at or above it (up- and indirect lights, horizontal beams) get None. The
+trace is followed out to 20 MH (gamma 87.1 deg; every 0.01 MH to 8 MH, then
+every 0.05 MH); a trace still at half maximum there is taken as 20 MH.
+Distances are compared after rounding to 1e-6 MH.
+
+References
+----------
+ANSI/IES RP-8-18 *Recommended Practice for Design and Maintenance of Roadway and
+Parking Facility Lighting*; IES Lighting Handbook, 10th ed., roadway luminaire
+classification; IES TM-15-11.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._checks import check_angles
+from ..distribution import Distribution, require_distribution
+
+__all__ = [
+    "LATERAL_LIMITS_MH",
+    "THROW_LIMITS_MH",
+    "TRACE_REACH_MH",
+    "HalfMaxTrace",
+    "half_maximum_trace",
+    "IESClassification",
+    "ies_classification",
+]
+
+#: Upper limits (inclusive) of the street-side half-maximum reach per lateral type, MH.
+LATERAL_LIMITS_MH = (("I", 1.0), ("II", 1.75), ("III", 2.75))  # beyond: "IV"
+#: Upper limits (exclusive) of the along-road distance of the maximum per throw, MH.
+THROW_LIMITS_MH = (("very short", 1.0), ("short", 2.25), ("medium", 3.75))  # beyond: "long"
+#: How far out on the ground the half-maximum trace is followed, MH.
+TRACE_REACH_MH = 20.0
+
+_TRACE_C_DEG = np.arange(0.0, 360.0, 1.0)
+_TRACE_R_MH = np.round(np.concatenate([np.arange(0.0, 8.0, 0.01),
+                                       np.arange(8.0, TRACE_REACH_MH + 1e-9, 0.05)]), 10)
+_TRACE_GAMMA_DEG = np.degrees(np.arctan(_TRACE_R_MH))
+for _a in (_TRACE_C_DEG, _TRACE_R_MH, _TRACE_GAMMA_DEG):
+    _a.setflags(write=False)
+_ROUND_MH = 6
+_FOUR_FOLD_REL, _FOUR_FOLD_ABS_MH, _CIRCULAR_RATIO = 0.05, 0.02, 1.1
+
+
+@dataclass(frozen=True)
+class HalfMaxTrace:
+    """The half-maximum isocandela trace on the ground.
+
+    Attributes
+    ----------
+    c_deg : (n,) float
+        Luminaire C angles, every 1 deg.
+    reach_mh : (n,) float
+        Outermost ground distance (MH) along each C plane at which the
+        intensity is still half the maximum; 0 where it never is.
+    max_intensity_cd : float
+        The maximum below the horizontal (gamma < 90 deg).
+    """
+
+    c_deg: np.ndarray
+    reach_mh: np.ndarray
+    max_intensity_cd: float
+
+
+def _max_below_horizontal(dist: Distribution) -> tuple[float, np.ndarray, np.ndarray]:
+    """The model's maximum at gamma < 90 (a grid node) and the nodes that reach it."""
+    below = dist.v_deg < 90.0
+    cd = dist.intensity_cd[:, below]
+    peak = float(cd.max()) if cd.size else 0.0
+    i, j = np.nonzero(cd >= peak * (1.0 - 1e-9)) if peak > 0 else (np.array([], int),) * 2
+    return peak, dist.h_deg[i], dist.v_deg[below][j]
+
+
+def half_maximum_trace(dist: Distribution) -> HalfMaxTrace:
+    """The half-maximum isocandela trace on the ground, per C plane (type C only).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution
+    >>> g = np.degrees(np.arctan([0.0, 1.5, 3.0]))
+    >>> t = half_maximum_trace(Distribution.from_arrays([0.0], np.append(g, 180), [[2, 1, 0, 0]]))
+    >>> float(t.reach_mh.min()), float(t.reach_mh.max()), t.max_intensity_cd
+    (1.5, 1.5, 2.0)
+    """
+    require_distribution(dist)
+    peak, _, _ = _max_below_horizontal(dist)
+    cd = dist.intensity_grid(_TRACE_C_DEG, _TRACE_GAMMA_DEG)
+    return HalfMaxTrace(_TRACE_C_DEG, _outermost(cd, 0.5 * peak), peak)
+
+
+def _outermost(cd: np.ndarray, half: float) -> np.ndarray:
+    """Per row, the largest r with cd >= half, refined linearly to the crossing."""
+    r = _TRACE_R_MH
+    if not half > 0:
+        return np.zeros(cd.shape[0])
+    above = cd >= half * (1.0 - 1e-12)
+    any_above = above.any(axis=1)
+    last = cd.shape[1] - 1 - np.argmax(above[:, ::-1], axis=1)
+    reach = r[last].astype(float)
+    inner = any_above & (last < len(r) - 1)
+    k = np.nonzero(inner)[0]
+    i0 = last[k]
+    c0, c1 = cd[k, i0], cd[k, i0 + 1]
+    step = r[i0 + 1] - r[i0]
+    frac = np.where(c0 > c1, (c0 - half) / np.where(c0 > c1, c0 - c1, 1.0), 0.0)
+    reach[k] = r[i0] + frac * step
+    reach[~any_above] = 0.0
+    return reach
+
+
+@dataclass(frozen=True)
+class IESClassification:
+    """IES roadway / area classification (see the module docstring).
+
+    Attributes
+    ----------
+    ies_type : str
+        ``"I"``, ``"II"``, ``"III"``, ``"IV"``, ``"V"`` or ``"VS"``.
+    throw : str
+        ``"very short"``, ``"short"``, ``"medium"`` or ``"long"``.
+    max_distance_mh : float
+        Along-road distance of the maximum candela's ground point (TRL), MH.
+    lateral_reach_mh : float
+        Street-side reach of the half-maximum trace within the throw's range, MH.
+    """
+
+    ies_type: str
+    throw: str
+    max_distance_mh: float
+    lateral_reach_mh: float
+
+    def __str__(self) -> str:
+        return f"Type {self.ies_type}, {self.throw}"
+
+
+def _throw(distance_mh: float) -> tuple[str, float, float]:
+    """The throw class and its longitudinal range (lo, hi) in MH."""
+    lo = 0.0
+    for name, hi in THROW_LIMITS_MH:
+        if distance_mh < hi:
+            return name, lo, hi
+        lo = hi
+    return "long", lo, math.inf
+
+
+def _lateral(reach_mh: float) -> str:
+    for name, hi in LATERAL_LIMITS_MH:
+        if reach_mh <= hi:
+            return name
+    return "IV"
+
+
+def _four_fold(reach: np.ndarray) -> bool:
+    turned = np.roll(reach, -90)   # 1-degree planes: reach(C + 90)
+    top = float(reach.max())
+    return bool(top > 0 and np.max(np.abs(turned - reach)) <= _FOUR_FOLD_REL * top
+                + _FOUR_FOLD_ABS_MH)
+
+
+def ies_classification(dist: Distribution, *, forward_c_deg: float = 0.0
+                       ) -> IESClassification | None:
+    """IES lateral type and longitudinal throw of an outdoor area luminaire.
+
+    Parameters
+    ----------
+    dist : Distribution
+    forward_c_deg : float
+        C angle of the middle of the street side (IES orientation: 0).
+
+    Returns
+    -------
+    IESClassification or None
+        None for types A/B, no light below the horizontal, or a maximum at or
+        above it (see the module docstring).
+
+    Examples
+    --------
+    A forward-throw file: half maximum 2.0 MH out on the street side, 0.5 MH
+    on the house side, the maximum at nadir:
+
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution
+    >>> g = np.degrees(np.arctan([0.0, 0.5, 1.0, 2.0, 4.0]))
+    >>> half = lambda r: np.interp(np.tan(np.radians(g)), [0, r, 2 * r], [1, 0.5, 0])
+    >>> d = Distribution.from_arrays([0.0, 90.0, 180.0], np.append(g, 180.0),
+    ...     [np.append(half(r), 0.0) for r in (2.0, 1.0, 0.5)])
+    >>> str(ies_classification(d))
+    'Type III, very short'
+    """
+    require_distribution(dist)
+    f = float(check_angles(forward_c_deg, "forward_c_deg")[0]) % 360.0
+    if dist.photometric_type != "C":
+        return None
+    peak, c_max, g_max = _max_below_horizontal(dist)
+    if not peak > 0 or float(dist.intensity_cd.max()) > peak * (1.0 + 1e-9):
+        return None
+    along = np.round(np.tan(np.radians(g_max)) * np.abs(np.sin(np.radians(c_max - f))),
+                     _ROUND_MH)
+    distance = float(along.max())
+    throw, lo, hi = _throw(distance)
+    trace = half_maximum_trace(dist)
+    rel = np.radians(trace.c_deg - f)
+    x = np.round(trace.reach_mh * np.cos(rel), _ROUND_MH)
+    y = np.round(np.abs(trace.reach_mh * np.sin(rel)), _ROUND_MH)
+    street = x > 0
+    inside = street & (y >= lo) & (y <= hi)
+    pick = inside if inside.any() else street
+    reach = float(x[pick].max()) if pick.any() else 0.0
+    if _four_fold(trace.reach_mh):
+        circular = trace.reach_mh.max() <= _CIRCULAR_RATIO * trace.reach_mh.min()
+        kind = "V" if circular else "VS"
+    else:
+        kind = _lateral(reach)
+    return IESClassification(kind, throw, distance, reach)

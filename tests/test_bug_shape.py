@@ -1,0 +1,57 @@
+"""BUG: quadrilateral symmetry (Type V / VS limits) decided on the values, not the storage."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from luxkit.distribution import Distribution
+from luxkit.photometry import bug_rating, is_quadrilateral
+
+C_HALF = np.arange(0.0, 181.0, 5.0)
+C_QUARTER = np.arange(0.0, 91.0, 5.0)
+G = np.array([0.0, 60.0, 70.0, 80.0, 180.0])
+RING = np.array([0.0, 0.0, 1.0, 0.0, 0.0])   # all light in 60..80 deg: the H zones
+
+
+def ring_file(c_deg, harmonic: int) -> Distribution:
+    """Light in the FH/BH band, modulated by 1 + 0.5 cos(harmonic C), with BH = 900 lm."""
+    shape = (1.0 + 0.5 * np.cos(np.radians(harmonic * np.asarray(c_deg))))[:, None] * RING
+    unit = Distribution.from_arrays(c_deg, G, shape)
+    bh = bug_rating(unit, quadrilateral=False).zone_lumens["BH"]
+    return Distribution.from_arrays(c_deg, G, shape * 900.0 / bh)
+
+
+def test_type_vs_stored_c0_c180_gets_the_vs_limits():
+    d = ring_file(C_HALF, 4)       # square (four-fold) distribution, stored as a half
+    assert d.symmetry == "bilateral-c0"
+    r = bug_rating(d)
+    assert r.zone_lumens["FH"] == pytest.approx(900.0, rel=1e-6)
+    assert r.zone_lumens["BH"] == pytest.approx(900.0, rel=1e-6)
+    # BH 900 lm: G2 under the BH limits (500, 1000), G1 under FH's (660, 1800)
+    assert is_quadrilateral(d)
+    assert r.g == 1
+    assert bug_rating(d, quadrilateral=False).g == 2
+
+
+def test_type_vs_stored_as_a_full_circle_gets_the_vs_limits():
+    c = np.arange(0.0, 360.0, 5.0)
+    assert bug_rating(ring_file(c, 4)).g == 1
+
+
+@pytest.mark.parametrize("c_deg", [C_HALF, C_QUARTER], ids=["c0-c180", "quadrant"])
+def test_asymmetric_file_keeps_the_back_light_limits(c_deg):
+    d = ring_file(c_deg, 2)        # oval: C0 and C90 differ, front = back
+    assert not is_quadrilateral(d)
+    r = bug_rating(d)
+    assert r.zone_lumens["BH"] == pytest.approx(900.0, rel=1e-6)
+    assert r.g == 2
+
+
+def test_quadrilateral_tolerance_is_relative_to_the_peak():
+    c = C_HALF
+    base = (1.0 + 0.5 * np.cos(np.radians(4 * c)))[:, None] * RING
+    bump = (0.04 * np.cos(np.radians(2 * c)))[:, None] * RING   # 4 % of 1, turned: 8 %
+    assert is_quadrilateral(Distribution.from_arrays(c, G, base + bump / 4))
+    assert not is_quadrilateral(Distribution.from_arrays(c, G, base + bump))
+    assert is_quadrilateral(Distribution.from_arrays(c, G, base + bump), tolerance=0.2)
