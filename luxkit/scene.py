@@ -55,8 +55,8 @@ allows more, see :mod:`luxkit._input`)::
     # position = [2.0, 0.5, 1.6]        # x, y, z: the eye itself (no eye_height then)
     # eye_height = 1.6                  # standing
     view = [0, 1, 0]                    # line of sight (its horizontal part is used)
-    background_luminance = 40.0         # cd/m^2: needed unless interreflections are
-                                        # computed, which give L_b = E_indirect / pi
+    background_luminance = 40.0         # cd/m^2: used when given; without it the
+                                        # interreflections give L_b = E_indirect / pi
 
 Reflectances and interreflections: a mesh without ``reflectance`` absorbs all
 light that reaches it (the direct-light report of a scene without reflectances
@@ -1248,19 +1248,20 @@ def _observer(ctx, where: str, o: dict, k: int) -> Observer:
 
 
 def _background(scene: Scene, obs: Observer, result) -> tuple[float, str]:
-    """L_b at an observer: from the interreflections if solved, else the file's value."""
+    """L_b at an observer: the file's value if given (it wins: an explicit value is never
+    ignored), else from the solved interreflections."""
     sol = None if result is None else result.solution
     where = f"{scene.source}: [[observer]] {obs.name!r}"
+    if obs.background_luminance_cd_m2 is not None:
+        return obs.background_luminance_cd_m2, "given"
     if sol is not None:
         e = float(sol.indirect_illuminance(obs.position_m[None, :], obs.view[None, :])[0])
         if not e > 0:
             raise InputError(f"{where}: no interreflected light reaches the eye from the view "
                              "direction, so the background luminance is 0; UGR is undefined")
         return e / math.pi, "interreflections"
-    if obs.background_luminance_cd_m2 is None:
-        raise InputError(f"{where}: needs 'background_luminance' (cd/m^2) when the "
-                         "interreflections are not computed")
-    return obs.background_luminance_cd_m2, "given"
+    raise InputError(f"{where}: needs 'background_luminance' (cd/m^2) when the "
+                     "interreflections are not computed")
 
 
 def observer_glare(scene: Scene, result: SceneResult | None = None) -> list[ObserverUGR]:
@@ -1270,9 +1271,10 @@ def observer_glare(scene: Scene, result: SceneResult | None = None) -> list[Obse
     (luminous area of its file projected towards the eye, its pose, flux and
     maintenance factor); those behind the eye, not above it or outside the
     Guth table's field are skipped, as CIE 117 says. Occluders are not
-    considered. L_b is E_indirect / pi, the interreflected illuminance at the
-    eye on a vertical plane facing the view direction, when ``result`` holds
-    solved interreflections; otherwise the observer's ``background_luminance``.
+    considered. L_b is the observer's ``background_luminance`` when the file
+    gives one; otherwise E_indirect / pi, the interreflected illuminance at the
+    eye on a vertical plane facing the view direction, from ``result``'s
+    solved interreflections.
 
     Parameters
     ----------
