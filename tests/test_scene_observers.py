@@ -146,6 +146,12 @@ view = [0, 1, 0]
     assert got.ugr == pytest.approx(direct.ugr) and got.luminaires_seen == 1
     with pytest.raises(InputError, match="needs 'background_luminance'"):
         scene.observer_glare(scene.compute(interreflections=False))
+    # a value the file gives is used, never silently replaced by the interreflected one
+    text = (tmp_path / "s.toml").read_text() + "background_luminance = 25.0\n"
+    (tmp_path / "s.toml").write_text(text)
+    scene = load_scene(tmp_path / "s.toml")
+    (given,) = scene.observer_glare(scene.compute())
+    assert given.background_source == "given" and given.background_luminance_cd_m2 == 25.0
 
 
 def test_illuminance_command_reports_observers(tmp_path):
