@@ -9,6 +9,7 @@ Public API (see README.md for a tour):
   :mod:`luxkit.radiosity`: ``radiosity.solve(...)`` -> :class:`RadiositySolution`
   for :class:`Reflector` meshes; see docs/radiosity.md)
 - ``report(dist, path)`` -- a photometric datasheet (PDF or HTML)
+- ``catalog(paths)`` -- a pandas table of every file's figures (extra ``luxkit[catalog]``)
 - errors: :class:`LuxkitError`, :class:`ParseError`, :class:`UnitError`,
   :class:`InputError`
 """
@@ -33,6 +34,7 @@ from .scene import Scene, load_scene
 from . import radiosity
 from .radiosity import RadiositySolution, Reflector
 from .report import report
+from .catalog import catalog
 
 
 __all__ = [
@@ -85,6 +87,7 @@ __all__ = [
     "Reflector",
     "RadiositySolution",
     "report",
+    "catalog",
     "Distribution",
     "Metadata",
     "LampSet",

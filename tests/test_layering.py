@@ -58,7 +58,7 @@ LAYERS = {
     "luxkit.formats.tm33_writer": 5, "luxkit.formats.gldf": 5, "luxkit.formats": 5,
     "luxkit.illuminance": 5, "luxkit.glare": 5, "luxkit.utilisation": 5,
     "luxkit.surfaces": 6, "luxkit.scene": 6, "luxkit.radiosity": 6,
-    "luxkit._radiosity_kernels": 6, "luxkit._patches": 6,
+    "luxkit._radiosity_kernels": 6, "luxkit._patches": 6, "luxkit.catalog": 6,
     "luxkit.viz": 7, "luxkit._sheet": 7, "luxkit._report_pdf": 7, "luxkit._report_html": 7,
     "luxkit.report": 7,
     "luxkit": 8,  # the public API re-exports every layer

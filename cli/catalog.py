@@ -1,0 +1,102 @@
+"""``luxkit catalog DIR|GLOB... -o catalogue.parquet``: one table row per photometric file.
+
+The rows are :func:`luxkit.catalog.catalog`'s (the figures of ``luxkit info
+--json``); a file that does not read is a row with its error, never a stopped
+run. ``--workers N`` reads on a local dask cluster of N processes,
+``--scheduler`` on an existing one (the extra ``luxkit[dask]``).
+"""
+
+from __future__ import annotations
+
+import contextlib
+from pathlib import Path
+from typing import Annotated, Iterator, Optional
+
+import typer
+
+from cli._app import command, fail
+from luxkit.catalog import catalog as build_catalog, write_catalog
+
+
+@contextlib.contextmanager
+def _client(workers: int | None, scheduler: str | None) -> Iterator[object | None]:
+    """A dask client for the options (None for neither), closed afterwards."""
+    if workers is None and scheduler is None:
+        yield None
+        return
+    if workers is not None and scheduler is not None:
+        raise fail("give --workers or --scheduler, not both", code=2)
+    if workers is not None and workers < 1:
+        raise fail(f"--workers must be at least 1, found {workers}", code=2)
+    try:
+        from distributed import Client, LocalCluster
+    except ImportError:
+        raise fail("--workers and --scheduler need dask: pip install 'luxkit[dask]'") from None
+    if scheduler is not None:
+        with Client(scheduler) as client:
+            yield client
+        return
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                      dashboard_address=None, host="127.0.0.1") as cluster, \
+            Client(cluster) as client:
+        yield client
+
+
+class _Bar:
+    """The stderr progress bar with files/s."""
+
+    def __init__(self, quiet: bool):
+        from rich.console import Console
+        from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                                   TimeElapsedColumn)
+
+        self.bar = Progress(TextColumn("cataloguing"), BarColumn(), MofNCompleteColumn(),
+                            TextColumn("{task.fields[rate]}"), TimeElapsedColumn(),
+                            console=Console(stderr=True), transient=True, disable=quiet)
+        self.task = None
+
+    def start(self, total: int) -> None:
+        self.task = self.bar.add_task("", total=total, rate="")
+
+    def step(self, n: int) -> None:
+        self.bar.update(self.task, advance=n)
+        task = self.bar.tasks[0]
+        if task.elapsed:
+            self.bar.update(self.task, rate=f"{task.completed / task.elapsed:.0f} files/s")
+
+
+@command("catalog")
+def catalog(
+    sources: Annotated[list[str], typer.Argument(
+        help="Folders (walked recursively), glob patterns or files.")],
+    output: Annotated[Path, typer.Option(
+        "--output", "-o", help="The table to write: .parquet or .csv.")],
+    update: Annotated[bool, typer.Option(
+        "--update", help="Read only files whose SHA-256 is not in the existing output.")]
+        = False,
+    strict: Annotated[bool, typer.Option(
+        "--strict/--lenient", help="Refuse malformed files (an error row), or read what "
+                                   "can be read and count the repairs.")] = True,
+    workers: Annotated[Optional[int], typer.Option(
+        "--workers", help="Read on a local dask cluster of N processes.")] = None,
+    scheduler: Annotated[Optional[str], typer.Option(
+        "--scheduler", help="Read on an existing dask cluster (tcp://HOST:PORT).")] = None,
+    force: Annotated[bool, typer.Option("--force", help="Allow replacing a read-only output.")]
+        = False,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar or summary.")]
+        = False,
+) -> None:
+    """Write one table row per photometric file (per variant for GLDF), errors included."""
+    if output.suffix.lower() not in (".parquet", ".csv"):
+        raise fail(f"{output}: the catalogue is written as .parquet or .csv", code=2)
+    previous = output if update and output.exists() else None
+    bar = _Bar(quiet)
+    with _client(workers, scheduler) as client, bar.bar:
+        df = build_catalog(sources, strict=strict, previous=previous, client=client,
+                           progress=bar.step, start=bar.start)
+    write_catalog(df, output, force=force)
+    if not quiet:
+        errors = int(df["error"].notna().sum())
+        read = bar.bar.tasks[0].completed if bar.bar.tasks else 0
+        typer.echo(f"luxkit catalog: {len(df)} rows ({errors} errors), {read:.0f} files read, "
+                   f"wrote {output}")

@@ -1,0 +1,311 @@
+"""A catalogue table of photometric files: one row per file (per variant for GLDF).
+
+:func:`catalog` walks folders and globs (:func:`luxkit.convert.batch_inputs`),
+reads every IES, EULUMDAT, TM-33 and GLDF file it finds and returns one
+:mod:`pandas` row per file with its identity (relative path, size, SHA-256)
+and the figures of ``luxkit info --json`` (:func:`luxkit.describe`), so the
+two cannot differ. A file that does not read is a row too, with the one-line
+error in ``error`` and the figures missing; a run never stops on a bad file.
+
+``previous=`` (a catalogue table, or the path of one written earlier) makes an
+update: a file whose path and SHA-256 are in it keeps its rows unread. With a
+``dask.distributed`` ``client=``, the files are read as a dask bag on the
+cluster; the table is the same as from one process.
+
+pandas (and pyarrow for Parquet) are the optional extra ``catalog``, dask the
+extra ``dask``; they are imported only when used, and a missing one is named
+(``pip install luxkit[catalog]``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+from ._io import atomic_output
+from .convert import batch_inputs, one_line
+from .errors import InputError, LuxkitError
+from .formats import detect_format, read
+from .formats.gldf import open_gldf
+from .glare import ugr_table
+from .photometry import describe
+
+__all__ = ["COLUMNS", "catalog", "file_rows", "info_row", "read_catalog", "write_catalog"]
+
+_STR, _INT, _FLOAT = "string", "Int64", "float64"
+
+#: The catalogue's columns and their pandas dtypes, in order. An empty text is missing. UGR is CIE 190 for room
+#: 4H x 8H, reflectances 0.7/0.5/0.2, SHR 0.25 (missing without a luminous area).
+COLUMNS: dict[str, str] = {
+    "path": _STR, "variant": _STR, "size_bytes": _INT, "sha256": _STR,
+    "format": _STR, "version": _STR, "manufacturer": _STR, "catalogue_number": _STR,
+    "luminaire": _STR, "lamp_flux_lm": _FLOAT, "luminaire_flux_lm": _FLOAT,
+    "input_watts": _FLOAT, "efficacy_lm_per_w": _FLOAT,
+    "lor": _FLOAT, "dlor": _FLOAT, "ulor": _FLOAT,
+    "beam_angle_deg": _FLOAT, "field_angle_deg": _FLOAT, "max_intensity_cd": _FLOAT,
+    "cie_flux_code": _STR, "bug_rating": _STR, "cutoff_class": _STR,
+    "ugr_4h8h_crosswise": _FLOAT, "ugr_4h8h_endwise": _FLOAT,
+    "symmetry": _STR, "photometric_type": _STR, "n_c": _INT, "n_gamma": _INT,
+    "warnings": _INT, "error": _STR,
+}
+
+#: Catalogue columns taken as they are from the ``luxkit info --json`` object.
+_INFO_KEYS = ("format", "version", "manufacturer", "luminaire", "lamp_flux_lm", "input_watts",
+              "efficacy_lm_per_w", "lor", "dlor", "ulor", "beam_angle_deg", "field_angle_deg",
+              "max_intensity_cd", "cie_flux_code", "bug_rating", "cutoff_class", "symmetry",
+              "photometric_type", "n_c", "n_gamma")
+
+
+def _pandas():
+    try:
+        import pandas
+    except ImportError:
+        raise InputError("the catalogue needs pandas: pip install 'luxkit[catalog]'") from None
+    return pandas
+
+
+def _sha256(path: Path) -> tuple[int, str]:
+    """(size in bytes, hex SHA-256) of a file."""
+    h = hashlib.sha256()
+    size = 0
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+            size += len(block)
+    return size, h.hexdigest()
+
+
+def _catalogue_number(info: dict[str, Any]) -> str | None:
+    """The IES ``[LUMCAT]`` keyword, else the EULUMDAT luminaire number."""
+    number = (info.get("keywords") or {}).get("LUMCAT")
+    return number or (info.get("ldt") or {}).get("luminaire_number") or None
+
+
+def _ugr_4h8h(dist) -> tuple[float | None, float | None]:
+    """UGR crosswise and endwise, room 4H x 8H, 0.7/0.5/0.2; None without a luminous area."""
+    try:
+        table = ugr_table(dist)
+    except InputError:
+        return None, None
+    cross, end = (table.value(4, 8, view=view) for view in ("crosswise", "endwise"))
+    return (cross if math.isfinite(cross) else None), (end if math.isfinite(end) else None)
+
+
+def _text_or_none(x: Any) -> str | None:
+    """Text as it is, an empty text as missing (a CSV cell cannot tell them apart)."""
+    return None if x is None or x == "" else str(x)
+
+
+def info_row(info: dict[str, Any]) -> dict[str, Any]:
+    """The catalogue figures of one ``luxkit info --json`` object (:func:`luxkit.describe`)."""
+    row = {k: _text_or_none(info.get(k)) if COLUMNS[k] == _STR else info.get(k)
+           for k in _INFO_KEYS}
+    row["photometric_type"] = str(info["photometric_type"])
+    row["luminaire_flux_lm"] = info.get("total_flux_lm")
+    row["catalogue_number"] = _catalogue_number(info)
+    row["warnings"] = len(info.get("warnings") or ())
+    return row
+
+
+def _variant_row(path: Path, variant: str | None, *, strict: bool) -> dict[str, Any]:
+    try:
+        dist = read(path, strict=strict, variant=variant)
+        row = info_row(describe(dist))
+        row["ugr_4h8h_crosswise"], row["ugr_4h8h_endwise"] = _ugr_4h8h(dist)
+    except Exception as exc:  # noqa: BLE001  (an error is a row; one_line marks luxkit bugs)
+        return {"error": one_line(exc)}
+    return row
+
+
+def _variants(path: Path) -> list[str | None]:
+    """The variant ids of a GLDF container, ``[None]`` for any other file."""
+    with open(path, "rb") as fh:
+        head = fh.read(4096)
+    if detect_format(head, str(path)) != "gldf":
+        return [None]
+    return [v.id for v in open_gldf(path).variants] or [None]
+
+
+def file_rows(path: str | os.PathLike, rel: str | os.PathLike | None = None, *,
+              strict: bool = True) -> list[dict[str, Any]]:
+    """The catalogue rows of one file: one, or one per variant of a GLDF container.
+
+    Parameters
+    ----------
+    path : path
+        The file.
+    rel : path, optional
+        The ``path`` column (default: ``path`` as given).
+    strict : bool
+        Passed to :func:`luxkit.read`.
+
+    Returns
+    -------
+    list of dict
+        Keys from :data:`COLUMNS`; a file or variant that does not read has
+        its one-line message under ``"error"`` and no figures.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> bad = pathlib.Path(tempfile.mkdtemp()) / "bad.ies"
+    >>> _ = bad.write_text("not a photometric file")
+    >>> row, = file_rows(bad, "bad.ies")
+    >>> row["path"], row["size_bytes"], row["error"] is not None
+    ('bad.ies', 22, True)
+    """
+    p = Path(path)
+    base: dict[str, Any] = {"path": str(rel if rel is not None else path)}
+    try:
+        base["size_bytes"], base["sha256"] = _sha256(p)
+        variants = _variants(p)
+    except (OSError, LuxkitError) as exc:
+        return [{**base, "error": one_line(exc)}]
+    return [{**base, "variant": v, **_variant_row(p, v, strict=strict)} for v in variants]
+
+
+def _rows_of(item: tuple[str, str, bool]) -> list[dict[str, Any]]:
+    """:func:`file_rows` of one (path, relative path, strict) item of a run (for dask)."""
+    path, rel, strict = item
+    return file_rows(path, rel, strict=strict)
+
+
+def _frame(rows: Iterable[dict[str, Any]]):
+    """The catalogue DataFrame of rows: every column of :data:`COLUMNS`, its dtype."""
+    pd = _pandas()
+    df = pd.DataFrame(list(rows), columns=list(COLUMNS))
+    return df.astype(COLUMNS)
+
+
+def read_catalog(path: str | os.PathLike):
+    """A catalogue table written by :func:`write_catalog` (``.parquet`` or ``.csv``)."""
+    pd = _pandas()
+    p = Path(path)
+    if p.suffix.lower() == ".parquet":
+        return _frame(pd.read_parquet(p).to_dict("records"))
+    return pd.read_csv(p, dtype=COLUMNS, keep_default_na=False,
+                       na_values={k: [""] for k in COLUMNS})
+
+
+def write_catalog(df, path: str | os.PathLike, *, force: bool = False) -> Path:
+    """Write a catalogue table atomically, as Parquet (pyarrow) or CSV by the suffix."""
+    p = Path(path)
+    suffix = p.suffix.lower()
+    if suffix not in (".parquet", ".csv"):
+        raise InputError(f"{p}: the catalogue is written as .parquet or .csv, found "
+                         f"{suffix or 'no suffix'!r}")
+    if suffix == ".parquet":
+        try:
+            import pyarrow  # noqa: F401
+        except ImportError:
+            raise InputError("Parquet needs pyarrow: pip install 'luxkit[catalog]'") from None
+    with atomic_output(p, force=force) as tmp:
+        if suffix == ".parquet":
+            df.to_parquet(tmp, index=False)
+        else:
+            df.to_csv(tmp, index=False)
+    return p
+
+
+def _kept_rows(previous) -> dict[tuple[str, str], list[dict[str, Any]]]:
+    """Rows of an earlier table by (path, sha256)."""
+    if previous is None:
+        return {}
+    df = previous if hasattr(previous, "to_dict") else read_catalog(previous)
+    kept: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    for row in _frame(df.to_dict("records")).to_dict("records"):
+        if isinstance(row["sha256"], str):
+            kept.setdefault((row["path"], row["sha256"]), []).append(row)
+    return kept
+
+
+def _read_serial(items, progress) -> list[list[dict[str, Any]]]:
+    out = []
+    for item in items:
+        out.append(_rows_of(item))
+        if progress is not None:
+            progress(1)
+    return out
+
+
+def _read_dask(items, client, progress) -> list[list[dict[str, Any]]]:
+    """:func:`_rows_of` over the items as a dask bag on ``client``, in order."""
+    try:
+        import dask.bag as db
+        from distributed import as_completed
+    except ImportError:
+        raise InputError("reading on a cluster needs dask: pip install 'luxkit[dask]'") from None
+    if not items:
+        return []
+    n_parts = min(len(items), 4 * max(1, len(client.nthreads())))
+    parts = db.from_sequence(items, npartitions=n_parts).map(_rows_of).to_delayed()
+    futures = client.compute(parts)
+    sizes = {f.key: 0 for f in futures}
+    for future in as_completed(futures):
+        sizes[future.key] = len(future.result())
+        if progress is not None:
+            progress(sizes[future.key])
+    return [rows for part in client.gather(futures) for rows in part]
+
+
+def catalog(paths, *, strict: bool = True, previous=None, client=None,
+            progress: Callable[[int], None] | None = None, start: Callable[[int], None]
+            | None = None):
+    """The catalogue table of the photometric files under ``paths``.
+
+    Parameters
+    ----------
+    paths : path, glob or list of them
+        Folders (walked recursively), glob patterns or files, as for
+        :func:`luxkit.convert.batch_inputs`.
+    strict : bool
+        Passed to :func:`luxkit.read` (``False``: lenient, repairs counted in
+        ``warnings``).
+    previous : DataFrame or path, optional
+        An earlier catalogue: a file with the same path and SHA-256 keeps its
+        rows without being read again.
+    client : dask.distributed.Client, optional
+        Read the files as a dask bag on this cluster.
+    progress : callable, optional
+        Called with the number of files done after each file (or chunk).
+    start : callable, optional
+        Called once with the number of files to read.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns :data:`COLUMNS`, rows sorted by path (variants in file order).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> d = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (d / "bad.ldt").write_text("")
+    >>> df = catalog(d)
+    >>> list(df["path"]), bool(df["error"].notna().all())
+    (['bad.ldt'], True)
+    """
+    kept = _kept_rows(previous)
+    inputs = batch_inputs(paths)
+    found: list[list[dict[str, Any]] | None] = []
+    todo: list[tuple[int, tuple[str, str, bool]]] = []
+    for f, rel in inputs:
+        try:
+            _, digest = _sha256(f)
+        except OSError:
+            digest = ""
+        rows = kept.get((str(rel), digest))
+        found.append(rows)
+        if rows is None:
+            todo.append((len(found) - 1, (str(f), str(rel), strict)))
+    if start is not None:
+        start(len(todo))
+    items = [item for _, item in todo]
+    done = _read_serial(items, progress) if client is None else _read_dask(items, client,
+                                                                           progress)
+    for (i, _), rows in zip(todo, done):
+        found[i] = rows
+    return _frame(row for rows in found for row in rows or ())

@@ -1,0 +1,170 @@
+"""The catalogue table (luxkit.catalog, ``luxkit catalog``): rows equal ``luxkit info --json``."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import sys
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+pd = pytest.importorskip("pandas")
+pytest.importorskip("pyarrow")
+
+from cli.main import app  # noqa: E402
+from luxkit.catalog import COLUMNS, catalog, read_catalog  # noqa: E402
+from luxkit.convert import batch_inputs  # noqa: E402
+from luxkit.errors import InputError  # noqa: E402
+from test_gldf import _PRODUCT, _zip  # noqa: E402  (the three-variant container)
+
+CATALOG = sys.modules["luxkit.catalog"]
+CORPUS = Path("/work/shared/photometry/corpus")
+SAMPLES = Path(__file__).parent.parent / "data" / "ies_samples"
+#: Copies of the corpus in the tree (50 in benchmarks/bench_catalog.py: a few thousand files).
+COPIES = int(os.environ.get("LUXKIT_CATALOG_COPIES", "2"))
+BROKEN = {"mdl-sdk/test_file_format_error.ies", "wei-lim-lighting/0_CIE-2010-Table7.ldt"}
+needs_corpus = pytest.mark.skipif(not CORPUS.is_dir(), reason="corpus not available")
+runner = CliRunner()
+
+#: catalogue column -> info --json key, for the columns copied as they are
+SAME = {k: k for k in ("format", "version", "manufacturer", "luminaire", "lamp_flux_lm",
+                       "input_watts", "efficacy_lm_per_w", "lor", "dlor", "ulor",
+                       "beam_angle_deg", "field_angle_deg", "max_intensity_cd",
+                       "cie_flux_code", "bug_rating", "cutoff_class", "symmetry", "n_c",
+                       "n_gamma")}
+SAME["luminaire_flux_lm"] = "total_flux_lm"
+
+
+def _value(x):
+    """A table cell as a JSON value (missing -> None)."""
+    if x is pd.NA or (isinstance(x, float) and x != x):
+        return None
+    return x.item() if hasattr(x, "item") else x
+
+
+def _info_json(path: Path) -> dict:
+    result = runner.invoke(app, ["info", str(path), "--json"])
+    assert result.exit_code == 0, result.output
+    return json.loads(result.stdout)
+
+
+@pytest.fixture(scope="module")
+def tree(tmp_path_factory) -> Path:
+    root = tmp_path_factory.mktemp("catalogue")
+    files = [f for f, _ in batch_inputs(CORPUS)] if CORPUS.is_dir() else []
+    for i in range(COPIES):
+        for f in files:
+            target = root / f"copy{i:02d}" / f.relative_to(CORPUS)
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(f, target)
+    return root
+
+
+@pytest.fixture(scope="module")
+def table(tree):
+    return catalog(tree)
+
+
+@needs_corpus
+def test_one_row_per_file_with_the_values_of_info_json(tree, table):
+    files = batch_inputs(tree)
+    assert list(table["path"]) == [str(rel) for _, rel in files]
+    assert list(table.columns) == list(COLUMNS)
+    assert table["sha256"].str.len().eq(64).all() and (table["size_bytes"] > 0).all()
+    ok = table[table["error"].isna()]
+    assert len(ok) == len(table) - COPIES * len(BROKEN)
+    for _, row in ok.iloc[::17].iterrows():  # a sample over every folder of the corpus
+        info = _info_json(tree / row["path"])
+        for column, key in SAME.items():
+            assert _value(row[column]) == (info[key] if info[key] != "" else None), \
+                (row["path"], column)
+        assert _value(row["photometric_type"]) == str(info["photometric_type"])
+        assert _value(row["warnings"]) == len(info["warnings"])
+        number = info["keywords"].get("LUMCAT") or (info.get("ldt") or {}).get(
+            "luminaire_number")
+        assert _value(row["catalogue_number"]) == (number or None)
+        assert row["sha256"] == CATALOG._sha256(tree / row["path"])[1]
+
+
+@needs_corpus
+def test_broken_files_are_error_rows_with_the_message_of_info(tree, table):
+    bad = table[table["error"].notna()]
+    assert {p.split("/", 1)[1] for p in bad["path"]} == BROKEN
+    assert bad[["lor", "n_c", "format"]].isna().all().all()
+    for _, row in bad.iterrows():
+        result = runner.invoke(app, ["info", str(tree / row["path"]), "--json"])
+        assert result.exit_code == 1
+        assert row["error"] in result.stderr  # file:line:col and the same words
+
+
+@needs_corpus
+def test_update_on_an_unchanged_tree_reads_nothing(tree, tmp_path, monkeypatch):
+    reads = []
+    real = CATALOG._variant_row
+    monkeypatch.setattr(CATALOG, "_variant_row",
+                        lambda *a, **k: reads.append(a[0]) or real(*a, **k))
+    sub = tree / "copy00"
+    for suffix in (".parquet", ".csv"):
+        out = tmp_path / f"catalogue{suffix}"
+        first = runner.invoke(app, ["catalog", str(sub), "-o", str(out), "-q"])
+        assert first.exit_code == 0, first.output
+        assert len(reads) == len(batch_inputs(sub))
+        before = read_catalog(out)
+        reads.clear()
+        again = runner.invoke(app, ["catalog", str(sub), "-o", str(out), "--update", "-q"])
+        assert again.exit_code == 0, again.output
+        assert reads == []
+        pd.testing.assert_frame_equal(read_catalog(out), before)
+        reads.clear()
+
+
+def test_update_rereads_only_a_changed_file(tmp_path, monkeypatch):
+    for name in ("office.ldt", "streetlight.ies", "downlight.ies"):
+        shutil.copyfile(SAMPLES / name, tmp_path / name)
+    old = catalog(tmp_path)
+    text = (tmp_path / "downlight.ies").read_text()
+    (tmp_path / "downlight.ies").write_text(text.replace("\n", "\n", 1) + "\n")
+    reads = []
+    real = CATALOG._variant_row
+    monkeypatch.setattr(CATALOG, "_variant_row",
+                        lambda *a, **k: reads.append(Path(a[0]).name) or real(*a, **k))
+    new = catalog(tmp_path, previous=old)
+    assert reads == ["downlight.ies"]
+    assert (new["sha256"] != old["sha256"]).tolist() == [True, False, False]
+
+
+def test_strict_and_lenient(tmp_path):
+    text = (SAMPLES / "office.ldt").read_text(encoding="latin-1")
+    (tmp_path / "extra.ldt").write_text(text + "12.5\n", encoding="latin-1")
+    strict = catalog(tmp_path)
+    lenient = catalog(tmp_path, strict=False)
+    assert strict["error"].notna().all() and "extra.ldt:" in strict["error"][0]
+    assert lenient["error"].isna().all() and lenient["warnings"][0] >= 1
+    out = tmp_path / "c.csv"
+    result = runner.invoke(app, ["catalog", str(tmp_path), "-o", str(out), "--lenient", "-q"])
+    assert result.exit_code == 0 and read_catalog(out)["error"].isna().all()
+
+
+def test_a_gldf_container_gives_one_row_per_variant(tmp_path):
+    _zip(tmp_path / "multi.gldf", {"product.xml": _PRODUCT,
+                                   "ldc/rel.ldt": (SAMPLES / "office.ldt").read_bytes(),
+                                   "ldc/abs.ies": (SAMPLES / "streetlight.ies").read_bytes()})
+    df = catalog(tmp_path)
+    assert list(df["variant"]) == ["v-led", "v-t5", "v-remote"]
+    assert list(df["format"][:2]) == ["ies", "ldt"]
+    assert df["error"][:2].isna().all() and "does not fetch" in df["error"][2]
+    assert df["sha256"].nunique() == 1
+
+
+def test_a_missing_pandas_names_the_extra(monkeypatch, tmp_path):
+    monkeypatch.setitem(sys.modules, "pandas", None)
+    with pytest.raises(InputError, match=r"luxkit\[catalog\]"):
+        catalog(tmp_path)
+
+
+def test_cli_refuses_other_output_suffixes(tmp_path):
+    result = runner.invoke(app, ["catalog", str(tmp_path), "-o", str(tmp_path / "c.xlsx")])
+    assert result.exit_code == 2 and ".parquet or .csv" in result.stderr
