@@ -5,8 +5,9 @@ Two definitions (:data:`BEAM_DEFINITIONS`): the IES one (50 % / 10 % of the
 the CIE one (50 % / 10 % of the **centre-beam** intensity on the photometric
 axis, CIE S 017:2020 ILV 17-27-077). Crossings are interpolated linearly
 between the samples of the intensity model of
-:class:`~luxkit.distribution.Distribution`; the search runs in one compiled
-pass per call (numba, through :mod:`luxkit._jit`).
+:class:`~luxkit.distribution.Distribution`; the search runs in one pass per
+call, plain Python for the profiles of ordinary files (so ``luxkit info`` does not
+import numba) and compiled by numba (:mod:`luxkit._jit`) for larger ones.
 """
 
 from __future__ import annotations
@@ -216,9 +217,9 @@ def beam_from_profiles(profiles: PlaneProfiles, definitions: tuple[str, ...]) ->
     # IES: the search starts at each plane's first maximum (a NaN counts as one)
     first_max = (prof.argmax(axis=1) if modes.min() == 0
                  else np.zeros(prof.shape[0], dtype=np.intp))
-    _beam_kernel()(prof, np.ascontiguousarray(theta, dtype=np.float64), modes,
-                   first_max.astype(np.intp, copy=False), int(centre_idx), float(centre),
-                   full)
+    _beam_pass(prof.size)(prof, np.ascontiguousarray(theta, dtype=np.float64), modes,
+                          first_max.astype(np.intp, copy=False), int(centre_idx),
+                          float(centre), full)
     return [BeamAngles(tuple(names), full[i, 0], full[i, 1], d)
             for i, d in enumerate(definitions)]
 
@@ -277,6 +278,19 @@ def _beam_widths(prof, theta, modes, first_max, centre_idx, centre, out):  # pra
                     t = min(t, 1.0) if t > 0.0 else 0.0
                 lo = theta[k1] - t * (theta[k1] - theta[k]) if has else theta[0]
                 out[d, f, i] = hi - lo if thr > 0 else np.nan
+
+
+#: Profiles of at most this many samples are walked by :func:`_beam_widths` uncompiled:
+#: importing numba and loading the cached kernel takes about 0.5 s, the pure pass over the
+#: largest corpus file (360 planes x 722 angles) 40 ms, so ``luxkit info`` never waits for
+#: numba; larger grids (and a catalogue's thousands of calls) are compiled-speed beyond it.
+PURE_MAX_SAMPLES = 300_000
+
+
+def _beam_pass(n_samples: int):
+    """The beam walk for profiles of ``n_samples``: plain Python up to
+    :data:`PURE_MAX_SAMPLES`, else numba (the same operations, the same result bits)."""
+    return _beam_widths if n_samples <= PURE_MAX_SAMPLES else _beam_kernel()
 
 
 @lru_cache(maxsize=1)
