@@ -14,15 +14,22 @@ Two forms:
   adds ``direct_lux`` and ``indirect_lux`` columns; the VTK/PLY adds
   ``direct_illuminance_lx``, ``indirect_illuminance_lx`` and ``luminance_cd_m2``
   (0 on grids). ``--direct-only`` gives the report of the scene without
-  reflectances. A progress bar on stderr shows each stage once a run takes over
-  a second. The luminaire schedule (file, count, flux,
+  reflectances. A progress bar on stderr (a terminal) shows each stage once a run
+  takes over a second; a run that must compile the kernels first says so on
+  stderr. The luminaire schedule (file, count, flux,
   watts, mounting height, aim per ``[[luminaire]]`` table, the total power),
   then per surface the area, points, Emin, Eavg, Emax, U0 = Emin/Eavg,
-  Ud = Emin/Emax and the power density (W/m², and W/m² per 100 lx of Eavg;
-  as EN 12464-1 reports list them). JSON: ``luminaires`` stays the number of placed
-  luminaires; the schedule is ``luminaire_schedule``, with ``total_power_w``
-  (null if any file gives no watts) and per surface ``power_density_w_m2`` and
-  ``power_density_w_m2_per_100lx`` (SI also with ``--imperial``). A scene above
+  Ud = Emin/Emax, then one power density line: the total power over the area
+  of :meth:`luxkit.scene.Scene.power_density_surface` (W/m² and W/m² per 100 lx
+  of its Eavg; W/ft² and W/ft² per 10 fc with ``--imperial``), then a
+  ``warning:`` line per :attr:`luxkit.scene.SceneResult.warnings` (a surface lit
+  only from behind, a luminaire the meshes block). JSON: ``luminaires`` stays the
+  number of placed luminaires; the schedule is ``luminaire_schedule``, with
+  ``total_power_w`` (null if any file gives no watts), ``power_density``
+  (``surface``, ``area_m2``, ``power_w``, ``w_m2``, ``w_m2_per_100lx``, SI also
+  with ``--imperial``; null without a planar surface facing up), per surface
+  ``power_density_w_m2`` and ``power_density_w_m2_per_100lx`` (the figures on
+  the reference surface's row, null on the others) and ``warnings``. A scene above
   the size limits (:class:`luxkit.scene.ResourceLimits`) is refused before it is
   computed; ``--limit NAME=N`` raises one. ``--csv`` and ``--out`` are streamed;
 - ``luxkit illuminance --luminaire FILE --position X,Y,Z [--aim X,Y,Z |
@@ -35,6 +42,7 @@ from __future__ import annotations
 
 import csv
 import io
+import warnings
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -43,11 +51,12 @@ import typer
 
 import luxkit
 from cli._app import AllowOutside, command, print_json
+from luxkit import _jit, _radiosity_kernels
 from luxkit._input import read_input_bytes
 from luxkit._io import check_outputs
-from luxkit.errors import InputError, quote
-from luxkit.illuminance import Luminaire, illuminance
-from luxkit.scene import ResourceLimits, load_scene, power_density, tilt_files
+from luxkit.errors import InputError, LuxkitWarning, quote
+from luxkit.illuminance import Luminaire, illuminance, kernels_compiled
+from luxkit.scene import ResourceLimits, load_scene, tilt_files
 from luxkit.surfaces import write_points_csv, write_surfaces
 from luxkit.units import FOOT_M, UNITS
 
@@ -102,12 +111,32 @@ def read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray]:
     return a[:, :3], a[:, 3:]
 
 
+#: What stderr says before a run that compiles numba's kernels first (10-20 s, once).
+COMPILING = "compiling luxkit's kernels (first run only) ..."
+
+
+def compile_notice(interreflections: bool = False) -> None:
+    """Say on stderr that the kernels are compiled now, when the disk cache lacks them."""
+    ready = kernels_compiled() and (not interreflections
+                                    or _jit.is_compiled(_radiosity_kernels.__file__))
+    if not ready:
+        typer.echo(COMPILING, err=True)
+
+
 #: Seconds a run must take before the progress bar appears (short runs print nothing).
 PROGRESS_DELAY_S = 1.0
 
 #: What the progress bar calls each stage of Scene.compute (and the quick form).
 STAGES = {"illuminance": "direct light", "direct": "light on patches",
           "links": "link rays", "exchange": "exchange sweeps", "gather": "final gather"}
+
+
+def _interactive() -> bool:
+    """True when stderr is a terminal: the progress bar is drawn only there (a bar
+    redrawn into a log or a pipe is noise, and leaves a blank line in captured output)."""
+    import sys
+
+    return sys.stderr.isatty()
 
 
 class _Progress:
@@ -218,7 +247,9 @@ def illuminance_command(
     # checked before the (possibly long) computation
     check_outputs([p for p in (csv_out, out) if p is not None], [scene, *sc.input_files])
     sc.check_resources(csv=csv_out is not None, mesh=out is not None)
-    with _Progress(enabled=True) as bar:
+    compile_notice(sc.reflects and not direct_only)
+    with _Progress(enabled=_interactive()) as bar, warnings.catch_warnings():
+        warnings.simplefilter("ignore", LuxkitWarning)  # result.warnings: printed below
         result = sc.compute(interreflections=False if direct_only else None,
                             shadows=not no_shadows, progress=bar)
     if csv_out is not None:
@@ -227,23 +258,30 @@ def illuminance_command(
         _write_mesh(out, result, factor, unit)
     schedule = sc.schedule()
     total_w = sc.total_power_w
-    rows = _stat_rows(result.stats, imperial, factor, total_w)
+    reference = sc.reference_power_density(result)
+    rows = _stat_rows(result.stats, imperial, factor, reference)
     if json:
         doc = {"scene": str(scene), "unit": unit, "maintenance_factor":
                sc.maintenance_factor, "luminaires": len(sc.luminaires),
                "shadows": bool(sc.occluders) and not no_shadows,
                "luminaire_schedule": [r.as_dict() for r in schedule],
-               "total_power_w": total_w, "surfaces": rows}
+               "total_power_w": total_w, "power_density": reference, "surfaces": rows}
         if result.interreflections:
             doc.update(_interreflection_json(result, imperial, factor))
+        doc["warnings"] = list(result.warnings)
         print_json(doc)
         return
     _print_tables(rows, imperial, sc, scene, schedule, total_w, result)
+    typer.echo(_power_line(reference, imperial, factor))
+    for note in result.warnings:
+        typer.echo(f"warning: {note}")
 
 
-def _stat_rows(stats, imperial: bool, factor: float, total_w=None, *,
+def _stat_rows(stats, imperial: bool, factor: float, reference=None, *,
                power: bool = True) -> list[dict]:
-    """One report row per surface (SI or imperial), with the power density if ``power``."""
+    """One report row per surface (SI or imperial); with ``power``, the power density
+    (SI) on the reference surface's row (``reference``: Scene.reference_power_density),
+    None on the others."""
     rows = []
     for st in stats:
         d = st.as_dict()
@@ -252,11 +290,32 @@ def _stat_rows(stats, imperial: bool, factor: float, total_w=None, *,
                  "e_min_fc": st.e_min_lx * factor, "e_avg_fc": st.e_avg_lx * factor,
                  "e_max_fc": st.e_max_lx * factor, "u0": st.u0, "ud": st.ud}
         if power:
-            density, per_100lx = power_density(total_w, st.area_m2, st.e_avg_lx)
-            d["power_density_w_m2"] = density
-            d["power_density_w_m2_per_100lx"] = per_100lx
+            mine = reference is not None and reference["surface"] == st.name
+            d["power_density_w_m2"] = reference["w_m2"] if mine else None
+            d["power_density_w_m2_per_100lx"] = reference["w_m2_per_100lx"] if mine else None
         rows.append(d)
     return rows
+
+
+def _power_line(reference, imperial: bool, factor: float) -> str:
+    """The report's one power density line (W/m² or W/ft², and per 100 lx / 10 fc)."""
+    if reference is None:
+        return ("power density: - (no planar surface faces up; name one with "
+                "power_density_area = \"...\" in the scene)")
+    if reference["w_m2"] is None:
+        return (f"power density over {reference['surface']!r}: unknown "
+                "(a luminaire file gives no watts)")
+    if imperial:
+        area, unit = reference["area_m2"] / M2_PER_FT2, "ft²"
+        density = reference["w_m2"] * M2_PER_FT2
+        per = reference["w_m2_per_100lx"]  # (W/ft²) / (E fc / 10) = per * ft² / (10 factor)
+        tail = "" if per is None else f", {per * M2_PER_FT2 / (10 * factor):.3f} W/ft² per 10 fc"
+    else:
+        area, unit, density = reference["area_m2"], "m²", reference["w_m2"]
+        per = reference["w_m2_per_100lx"]
+        tail = "" if per is None else f", {per:.2f} W/m² per 100 lx"
+    return (f"power density: {density:.2f} W/{unit}{tail} ({reference['power_w']:g} W over "
+            f"{reference['surface']!r}, {area:.2f} {unit})")
 
 
 def _mesh_rows(result, imperial: bool, factor: float) -> list[dict]:
@@ -340,7 +399,7 @@ def _print_tables(rows, imperial, sc, scene, schedule, total_w, result) -> None:
                         f"{sc.maintenance_factor:g}{light}")
     parts = (f"Eavg direct {u}", f"Eavg indirect {u}") if both else ()
     for col in ("surface", f"area {a}", "points", f"Emin {u}", f"Eavg {u}", f"Emax {u}", "U0",
-                "Ud", *parts, "W/m²", "W/m²/100lx"):
+                "Ud", *parts):
         table.add_column(col, justify="left" if col == "surface" else "right")
     lux = "{:.1f}" if u == "lx" else "{:.2f}"
     for k, r in enumerate(rows):
@@ -350,9 +409,7 @@ def _print_tables(rows, imperial, sc, scene, schedule, total_w, result) -> None:
             for st in (result.direct_stats[k], result.indirect_stats[k])]
         table.add_row(str(vals[0]), f"{vals[1]:.2f}", str(vals[2]),
                       *(lux.format(v) for v in vals[3:6]),
-                      *("-" if v != v else f"{v:.2f}" for v in vals[6:8]), *extra,
-                      _num(r["power_density_w_m2"], ".2f"),
-                      _num(r["power_density_w_m2_per_100lx"], ".2f"))
+                      *("-" if v != v else f"{v:.2f}" for v in vals[6:8]), *extra)
     console.print(table)
     if both:
         _print_meshes(console, result, imperial)
@@ -393,7 +450,8 @@ def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out
     if csv_out is not None:
         check_outputs([csv_out], [points, luminaire, *tilt_files([dist])])
     pts, nrm = read_points_csv(points)
-    with _Progress(enabled=True) as bar:
+    compile_notice()
+    with _Progress(enabled=_interactive()) as bar:
         lux = illuminance(pts, nrm, [lum], progress=lambda d, t: bar("illuminance", d, t)) \
             * factor
     if csv_out is not None:

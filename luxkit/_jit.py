@@ -19,12 +19,14 @@ duration of each luxkit decoration, so other libraries' caches are unaffected.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import stat
+import sys
 from pathlib import Path
 from typing import Any, Callable
 
-__all__ = ["cache_dir", "njit"]
+__all__ = ["cache_dir", "njit", "is_compiled"]
 
 
 def _candidate() -> Path:
@@ -81,3 +83,33 @@ def njit(func: Callable, **options: Any) -> Any:
         return numba.njit(cache=True, **options)(func)
     finally:
         numba.config.CACHE_DIR = previous
+
+
+def is_compiled(module_file: str | os.PathLike) -> bool:
+    """True when the disk cache holds kernels of ``module_file`` newer than its source.
+
+    numba names an index ``<module>.<function>-<line>.py<XY>.nbi`` in a folder
+    ``<parent>_<sha1 of the source folder>`` of the cache (its
+    ``_CacheLocator.get_suitable_cache_subpath``); an index older than the
+    source is stale (numba recompiles). False without a cache folder: a command
+    can then say it is compiling (the first run takes 10-20 s).
+
+    >>> import os, tempfile
+    >>> os.environ["LUXKIT_CACHE_DIR"] = tempfile.mkdtemp()
+    >>> is_compiled(__file__)
+    False
+    >>> del os.environ["LUXKIT_CACHE_DIR"]
+    """
+    folder = cache_dir()
+    if folder is None:
+        return False
+    source = Path(os.path.abspath(module_file))
+    parent = str(source.parent)
+    sub = folder / f"{source.parent.name}_{hashlib.sha1(parent.encode()).hexdigest()}"
+    tag = f"py{sys.version_info.major}{sys.version_info.minor}.nbi"
+    try:
+        newest_source = source.stat().st_mtime
+        return any(p.stat().st_mtime >= newest_source
+                   for p in sub.glob(f"{source.stem}.*.{tag}"))
+    except OSError:
+        return False

@@ -593,6 +593,16 @@ def _kernels():
 _KERNELS = None
 
 
+def kernels_compiled() -> bool:
+    """True when the illuminance kernels are in the disk cache (or loaded): the first
+    :func:`illuminance` of a process then starts at once, not after 10-20 s of compiling.
+
+    >>> isinstance(kernels_compiled(), bool)
+    True
+    """
+    return _KERNELS is not None or _jit.is_compiled(__file__)
+
+
 def _fast_intensity_at(dist: Distribution, directions) -> np.ndarray:
     """The kernel's intensity lookup (cd) for local directions (n, 3); for tests."""
     lum = Luminaire(dist, position=(0.0, 0.0, 0.0))

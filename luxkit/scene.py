@@ -5,6 +5,10 @@ scene file, and inside its folder unless ``allow_paths`` / ``--allow-outside``
 allows more, see :mod:`luxkit._input`)::
 
     maintenance_factor = 0.8            # optional, default 1
+    power_density_area = "work plane"   # optional: the [[surface]] whose area the
+                                        # power density (W/m^2) is of; default the
+                                        # largest planar surface facing up (floor or
+                                        # work plane). Reported once per scene.
 
     [[mesh]]
     name = "room"
@@ -45,7 +49,10 @@ allows more, see :mod:`luxkit._input`)::
     name = "desk top"
     mesh = "desk"                       # a [[mesh]] name
     at = "faces"                        # or "vertices"
-    max_edge = 0.1                      # optional subdivision
+    max_edge = 0.1                      # optional: subdivide to this edge length (m);
+                                        # "auto" (default): EN 12464-1's spacing of the
+                                        # mesh's two longest sides, as grids have; "none":
+                                        # one point per face of the mesh as given
     flip = false                        # optional: reverse the normals
 
 Reflectances and interreflections: a mesh without ``reflectance`` absorbs all
@@ -79,12 +86,17 @@ output bytes; ``--limit NAME=N`` on the command line).
 :meth:`Scene.schedule` gives the luminaire schedule an illuminance report lists
 (EN 12464-1 and IES LM-72 practice: file, count, flux, watts, mounting height, aim per ``[[luminaire]]``
 table) and :attr:`Scene.total_power_w` the installed power;
-:func:`power_density` turns that into W/m^2 and W/m^2 per 100 lx.
+:func:`power_density` turns that into W/m^2 and W/m^2 per 100 lx;
+:meth:`Scene.reference_power_density` gives the scene's one figure, over the
+area of :meth:`Scene.power_density_surface` (a room's power density is of its
+floor or work plane, not of each surface: the desk top's own 1.3 m^2 would make
+a 152 W office read 119 W/m^2).
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 try:
     import tomllib
 except ModuleNotFoundError:  # Python 3.10
@@ -98,18 +110,19 @@ import numpy as np
 
 from ._input import confined_path, read_input_bytes
 from .distribution import Distribution
-from .errors import EXCERPT_CHARS, InputError, LuxkitError, quote
+from .errors import EXCERPT_CHARS, InputError, LuxkitError, LuxkitWarning, quote
 from .formats import read
 from .geometry import unit_vector
 from .illuminance import MODES, Luminaire, Occluder, illuminance
 from .photometry import input_watts, luminous_flux
 from .radiosity import GATHER_RAYS, Reflector, solve
 from .surfaces import (Grid, MeshSurface, SurfaceStats, csv_bytes, mesh_output_bytes,
-                       subdivided_face_count, surface_stats)
+                       mesh_spacing, subdivided_face_count, surface_stats)
 
 __all__ = ["Scene", "SceneSurface", "SceneResult", "LuminaireEntry", "ScheduleRow",
            "ResourceLimits", "ResourceEstimate", "load_scene", "parse_scene", "input_watts",
-           "power_density", "face_orientation", "gather", "ORIENTATIONS"]
+           "power_density", "face_orientation", "gather", "ORIENTATIONS",
+           "dark_warnings", "lit_from_behind"]
 
 _MESH_KEYS = {"name", "file", "transform", "casts_shadows", "reflectance"}
 _LUM_KEYS = {"name", "file", "position", "aim", "direction", "spin_deg", "flux_lm", "flux",
@@ -350,6 +363,9 @@ class SceneResult:
     indirect_stats: list[SurfaceStats] | None = None
     luminance_cd_m2: list[np.ndarray] | None = None
     solution: Any = None
+    #: What looks wrong (:func:`dark_warnings`): a surface lit only from behind, a
+    #: luminaire whose light the meshes block completely. Each was also a LuxkitWarning.
+    warnings: list[str] = field(default_factory=list)
 
     @property
     def interreflections(self) -> bool:
@@ -407,6 +423,39 @@ class Scene:
     #: Diffuse reflectance per face (0..1) of each mesh that has a ``reflectance``, by
     #: mesh name; a mesh not listed absorbs all light that reaches it.
     reflectance: dict = field(default_factory=dict)
+    #: The surface whose area the power density is of (the scene's
+    #: ``power_density_area``); None: :meth:`power_density_surface` chooses.
+    power_density_area: str | None = None
+
+    def power_density_surface(self) -> SceneSurface | None:
+        """The reference area of the power density: the surface named by
+        :attr:`power_density_area`, else the largest planar surface facing up (its
+        area-weighted mean normal within :data:`FACING_DEG` of +z: the floor or the
+        work plane); None if there is none."""
+        if self.power_density_area is not None:
+            named = [s for s in self.surfaces if s.name == self.power_density_area]
+            if not named:
+                raise InputError(f"{self.source}: power_density_area names no surface: "
+                                 f"{self.power_density_area!r}")
+            return named[0]
+        up = [s for s in self.surfaces if s.mode == "planar" and _faces_up(s.surface)]
+        return max(up, key=lambda s: s.surface.area_m2, default=None)
+
+    def reference_power_density(self, result: "SceneResult") -> dict | None:
+        """The scene's power density, once: :attr:`total_power_w` over the area of
+        :meth:`power_density_surface` (W/m^2), and per 100 lx of that surface's Eavg.
+
+        A dict ``surface``, ``area_m2``, ``power_w``, ``w_m2``, ``w_m2_per_100lx``
+        (the last three None when a file gives no watts); None without a reference
+        surface.
+        """
+        ref = self.power_density_surface()
+        if ref is None:
+            return None
+        st = next(st for s, st in zip(result.surfaces, result.stats) if s is ref)
+        density, per_100lx = power_density(self.total_power_w, st.area_m2, st.e_avg_lx)
+        return {"surface": ref.name, "area_m2": st.area_m2, "power_w": self.total_power_w,
+                "w_m2": density, "w_m2_per_100lx": per_100lx}
 
     @property
     def reflects(self) -> bool:
@@ -562,7 +611,7 @@ class Scene:
         if not on:
             stats = self._stats(direct)
             return SceneResult(list(self.surfaces), direct, stats, direct_lux=direct,
-                               direct_stats=stats)
+                               direct_stats=stats, warnings=self._warn(direct, shadows))
         sol = self.solve_interreflections(progress=progress, limits=limits,
                                           patch_size_m=patch_size_m, tolerance=tolerance)
         indirect = gather(sol, self.surfaces, progress=progress)
@@ -571,7 +620,14 @@ class Scene:
         return SceneResult(list(self.surfaces), total, self._stats(total), direct_lux=direct,
                            direct_stats=self._stats(direct), indirect_lux=indirect,
                            indirect_stats=self._stats(indirect), luminance_cd_m2=lum,
-                           solution=sol)
+                           solution=sol, warnings=self._warn(total, shadows))
+
+    def _warn(self, lux, shadows: bool) -> list[str]:
+        """:func:`dark_warnings` of the result ``lux``, each issued as a LuxkitWarning."""
+        notes = dark_warnings(self, lux, shadows=shadows)
+        for note in notes:
+            warnings.warn(note, LuxkitWarning, stacklevel=3)
+        return notes
 
     def _direct_lux(self, shadows: bool, progress) -> list[np.ndarray]:
         """Direct lux per surface, with shadows from the occluders if ``shadows``."""
@@ -594,6 +650,92 @@ class Scene:
     def _stats(self, lux) -> list[SurfaceStats]:
         return [surface_stats(e, s.surface.weights, name=s.name, area_m2=s.surface.area_m2)
                 for s, e in zip(self.surfaces, lux)]
+
+
+#: Points per surface the checks of :func:`dark_warnings` evaluate (evenly spread).
+CHECK_POINTS = 256
+
+
+def _sample(surface, n: int = CHECK_POINTS) -> tuple[np.ndarray, np.ndarray]:
+    """Up to ``n`` of a surface's points and their normals, evenly strided."""
+    pts = np.asarray(surface.points, dtype=float)
+    nrm = np.broadcast_to(np.asarray(surface.normals, dtype=float), pts.shape)
+    step = max(1, len(pts) // n)
+    return pts[::step], np.ascontiguousarray(nrm[::step])
+
+
+def _back_side_note(s: SceneSurface) -> str:
+    """How to turn a surface lit from behind towards its luminaires."""
+    if isinstance(s.surface, Grid):
+        fix = ("swap 'u' and 'v' in its grid (the normal is u x v), or give "
+               "normal = [...] pointing towards the luminaires")
+    else:
+        fix = (f"set flip = {'false' if s.surface.flip else 'true'} on the surface "
+               f"(its mesh {s.mesh!r} is wound the other way)")
+    return (f"surface {s.name!r} receives no light, but the luminaires light its back side: "
+            f"its normals point away from them; {fix}")
+
+
+def lit_from_behind(surfaces, lux, luminaires) -> list[SceneSurface]:
+    """The planar / semi-cylindrical surfaces whose ``lux`` is 0 everywhere while the
+    ``luminaires`` light their back side (some of :data:`CHECK_POINTS` sampled points
+    get light with the normals reversed; shadows not counted)."""
+    found = []
+    for s, e in zip(surfaces, lux):
+        if s.mode == "cylindrical" or np.any(np.asarray(e) > 0) or not luminaires:
+            continue
+        pts, nrm = _sample(s.surface)
+        if np.any(illuminance(pts, -nrm, luminaires, mode=s.mode, axis=s.axis) > 0):
+            found.append(s)
+    return found
+
+
+def dark_warnings(scene: "Scene", lux, *, shadows: bool = True) -> list[str]:
+    """Warnings for light that silently goes nowhere, from a scene's computed light.
+
+    - A (planar or semi-cylindrical) surface whose illuminance ``lux`` (total, or
+      direct without interreflections) is 0 at every point while the luminaires light its back side (its points would be
+      lit with the normals reversed): a grid whose ``u x v`` points away from
+      the luminaires, a mesh wound the other way.
+    - A ``[[luminaire]]`` entry whose light reaches none of the calculation
+      points with shadows but some without: a luminaire inside a closed mesh,
+      above a closed ceiling. (Checked over all the entry's copies together, on
+      :data:`CHECK_POINTS` points per surface.)
+
+    :meth:`Scene.compute` calls it and issues each as a
+    :class:`~luxkit.LuxkitWarning` (``SceneResult.warnings`` keeps them).
+    """
+    notes = [_back_side_note(s) for s in lit_from_behind(scene.surfaces, lux,
+                                                         scene.luminaires)]
+    if shadows and scene.occluders and scene.surfaces:
+        notes.extend(_blocked_notes(scene))
+    return notes
+
+
+def _blocked_notes(scene: "Scene") -> list[str]:
+    """The entries whose light the occluders block from every (sampled) point."""
+    samples = [(s, *_sample(s.surface)) for s in scene.surfaces]
+    occ = Occluder(scene.occluders)
+    entries = scene.entries or [LuminaireEntry(lum.name, "", (lum,)) for lum in scene.luminaires]
+    notes = []
+    for entry in entries:
+        lums = list(entry.luminaires)
+        if not lums:
+            continue
+        lit = blocked = False
+        for s, pts, nrm in samples:
+            normals = None if s.mode == "cylindrical" else nrm
+            if np.any(illuminance(pts, normals, lums, occ, mode=s.mode, axis=s.axis) > 0):
+                lit = True
+                break
+            blocked = blocked or bool(np.any(
+                illuminance(pts, normals, lums, mode=s.mode, axis=s.axis) > 0))
+        if blocked and not lit:
+            copies = f" ({len(lums)} copies)" if len(lums) > 1 else ""
+            notes.append(f"luminaire {entry.name!r}{copies} lights no calculation point: the "
+                         f"meshes block all its light (is it inside a closed mesh, or above "
+                         f"the ceiling?)")
+    return notes
 
 
 #: Vertical directions averaged for the interreflected cylindrical and
@@ -674,6 +816,15 @@ def _luminance(s: SceneSurface, lux, reflectance: dict) -> np.ndarray:
         return np.zeros(len(lux))
     rho = surf.point_values(np.asarray(reflectance[s.mesh])[surf.source_face])
     return rho * np.asarray(lux) / math.pi
+
+
+def _faces_up(surface) -> bool:
+    """True when a surface's area-weighted mean normal is within FACING_DEG of +z."""
+    nrm = np.broadcast_to(np.asarray(surface.normals, dtype=float),
+                          (len(surface.weights), 3))
+    mean = np.asarray(surface.weights, dtype=float) @ nrm
+    length = float(np.linalg.norm(mean))
+    return length > 0 and mean[2] / length >= math.cos(math.radians(FACING_DEG))
 
 
 def _surface_points(surface) -> int:
@@ -820,8 +971,20 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
         _add_luminaires(ctx, _where("luminaire", k), lum, scene, files)
     for k, s in enumerate(_table_list(ctx, doc, "surface"), 1):
         _add_surface(ctx, _where("surface", k), s, scene)
+    if "power_density_area" in doc:
+        scene.power_density_area = _reference_area(ctx, doc["power_density_area"], scene)
     scene.check_resources()
     return scene
+
+
+def _reference_area(ctx, value, scene: Scene) -> str:
+    """``power_density_area``: the name of one of the scene's surfaces."""
+    name = _string(ctx, "", "power_density_area", value)
+    names = [s.name for s in scene.surfaces]
+    if name not in names:
+        raise ctx.error("", f"power_density_area {name!r} is no [[surface]] name "
+                            f"(surfaces: {', '.join(map(repr, names)) or 'none'})")
+    return name
 
 
 def _scene_document(ctx, text: str) -> dict:
@@ -833,7 +996,8 @@ def _scene_document(ctx, text: str) -> dict:
     except RecursionError:
         raise InputError(f"{ctx.source}: invalid scene: arrays or tables nested too deep to "
                          "read (a scene needs at most 3 levels)") from None
-    allowed = {"mesh", "luminaire", "surface", "maintenance_factor", "title"}
+    allowed = {"mesh", "luminaire", "surface", "maintenance_factor", "title",
+               "power_density_area"}
     unknown = sorted(set(doc) - allowed)
     if unknown:
         raise ctx.error("", f"unknown key {unknown[0]!r} (valid: {', '.join(sorted(allowed))})")
@@ -1004,15 +1168,29 @@ def _mesh_surface(ctx, where: str, s: dict, name: str, scene: Scene) -> MeshSurf
     at = s.get("at", "faces")
     if at not in ("faces", "vertices"):
         raise ctx.error(where, f"expected 'at' as 'faces' or 'vertices', found {_fmt(at)}")
-    max_edge = s.get("max_edge")
-    if max_edge is not None:
-        max_edge = _number(ctx, where, "max_edge", max_edge, positive=True)
+    max_edge = _max_edge(ctx, where, s.get("max_edge", "auto"), scene.meshes[mname])
     flip = s.get("flip", False)
     if not isinstance(flip, bool):
         raise ctx.error(where, f"expected 'flip' as true or false, found {_fmt(flip)}")
     mesh = scene.meshes[mname]
     _check_mesh_size(ctx, where, scene, mesh, at, max_edge)
     return MeshSurface(mesh, at=at, max_edge_m=max_edge, flip=flip, name=name)
+
+
+def _max_edge(ctx, where: str, value, mesh) -> float:
+    """``max_edge``: "auto" (EN 12464-1's spacing, :func:`~luxkit.surfaces.mesh_spacing`),
+    "none" (the mesh as given: inf) or a length > 0 in m."""
+    if value == "auto":
+        try:
+            return mesh_spacing(mesh)
+        except InputError as exc:
+            raise ctx.error(where, str(exc)) from None
+    if value == "none":
+        return math.inf
+    if isinstance(value, str):
+        raise ctx.error(where, f"expected 'max_edge' as a length in m, \"auto\" or \"none\", "
+                               f"found {_fmt(value)}")
+    return _number(ctx, where, "max_edge", value, positive=True)
 
 
 def _check_semicylinders(ctx, where: str, surf: Grid | MeshSurface, axis: np.ndarray) -> None:
@@ -1104,11 +1282,11 @@ def _check_mesh_size(ctx, where: str, scene: Scene, mesh, at: str, max_edge) -> 
     """Refuse a mesh surface whose subdivision would exceed the face or point limits."""
     limits = scene.limits
     f0 = len(mesh.faces)
-    faces = f0 if max_edge is None else subdivided_face_count(mesh, max_edge)
+    faces = subdivided_face_count(mesh, max_edge) if math.isfinite(max_edge) else f0
     done = sum(len(s.surface.mesh.faces) for s in scene.surfaces
                if isinstance(s.surface, MeshSurface))
     label = f"{ctx.source}: {where}: "
-    extra = f" after subdivision to max_edge {max_edge:g} m" if max_edge is not None else ""
+    extra = f" after subdivision to max_edge {max_edge:g} m" if faces > f0 else ""
     limits.check("faces", done + faces, f"mesh faces{extra} (estimated)", label)
     points = faces if at == "faces" else len(mesh.vertices) + (faces - f0) // 2
     limits.check("points", scene.n_points + points,

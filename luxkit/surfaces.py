@@ -9,7 +9,10 @@ A calculation surface is a set of points with normals and area weights:
   5^log10(d) m); one point at the centre of each cell; one normal for all
   (``u x v`` unless given).
 - :class:`MeshSurface`: the faces (centroids, face normals, face areas) or the
-  vertices (vertex normals, one third of the adjacent face areas) of a mesh.
+  vertices (vertex normals, one third of the adjacent face areas) of a mesh,
+  subdivided until no edge is longer than a length (default
+  :func:`mesh_spacing`: EN 12464-1's spacing of the mesh's two longest
+  bounding-box sides, so a 2-triangle 10 m x 8 m floor has 384 points, no edge over 1 m, not 2).
 
 :func:`surface_stats` gives the report of section 6.4: area, point count,
 E_min, area-weighted E_avg, E_max, U0 = E_min / E_avg and Ud = E_min / E_max.
@@ -32,7 +35,8 @@ from .errors import InputError
 
 __all__ = ["Grid", "MeshSurface", "SurfaceStats", "surface_stats", "en12464_spacing",
            "write_surfaces", "write_points_csv", "LOCATIONS", "grid_shape",
-           "subdivided_face_count", "csv_bytes", "mesh_output_bytes"]
+           "subdivided_face_count", "csv_bytes", "mesh_output_bytes", "mesh_spacing",
+           "resolved_max_edge"]
 
 #: Where a mesh surface is evaluated.
 LOCATIONS = ("faces", "vertices")
@@ -53,6 +57,24 @@ def en12464_spacing(length_m: float, width_m: float) -> float:
         raise InputError(f"grid sides must be positive, found {length_m!r} x {width_m!r}")
     d = b if b / a < 2.0 else a
     return min(10.0, 0.2 * 5.0 ** math.log10(d))
+
+
+def mesh_spacing(mesh) -> float:
+    """The automatic edge length of a mesh surface (m): :func:`en12464_spacing` of its
+    two longest bounding-box sides (the longest twice for a mesh along a line).
+
+    >>> import trimesh
+    >>> floor = trimesh.Trimesh([[0, 0, 0], [10, 0, 0], [10, 8, 0], [0, 8, 0]],
+    ...                         [[0, 1, 2], [0, 2, 3]], process=False)
+    >>> round(mesh_spacing(floor), 6)
+    1.0
+    """
+    sides = np.sort(np.ptp(np.asarray(mesh.vertices, dtype=float), axis=0))[::-1]
+    length = float(sides[0])
+    if not length > 0:
+        raise InputError("mesh surface has no extent (all vertices at one point)")
+    width = float(sides[1]) if sides[1] > 0 else length
+    return en12464_spacing(length, width)
 
 
 def grid_shape(length_u_m: float, length_v_m: float, spacing_m: float) -> tuple[int, int]:
@@ -268,6 +290,25 @@ class Grid:
         return np.repeat(np.asarray(lux, dtype=float), 2)
 
 
+def resolved_max_edge(mesh, max_edge_m: float | None) -> float:
+    """The edge length a mesh surface is subdivided to (m; ``inf``: not subdivided).
+
+    None: :func:`mesh_spacing`; else a number > 0 (``math.inf`` allowed).
+
+    >>> resolved_max_edge(None, 0.25), resolved_max_edge(None, float("inf"))
+    (0.25, inf)
+    """
+    if max_edge_m is None:
+        return mesh_spacing(mesh)
+    try:
+        e = float(max_edge_m)
+    except (TypeError, ValueError):
+        raise InputError(f"max_edge must be a number in m, found {max_edge_m!r}") from None
+    if not e > 0:
+        raise InputError(f"max_edge must be > 0 m, found {max_edge_m!r}")
+    return e
+
+
 @dataclass(frozen=True, eq=False)
 class MeshSurface:
     """The faces or vertices of a mesh as a calculation surface.
@@ -278,8 +319,10 @@ class MeshSurface:
     at : {"faces", "vertices"}
         Evaluate at face centroids (weights: face areas) or at vertices
         (weights: a third of the adjacent faces' areas).
-    max_edge_m : float, optional
-        Subdivide the mesh first until no edge is longer than this.
+    max_edge_m : float or None
+        Subdivide the mesh first until no edge is longer than this (m). None
+        (default): :func:`mesh_spacing`, EN 12464-1's automatic spacing as grids
+        have; ``math.inf``: the mesh as given, one point per face (or vertex).
     flip : bool
         Use the opposite normals (e.g. a room mesh whose normals point out).
     name : str
@@ -308,10 +351,8 @@ class MeshSurface:
             raise InputError(f"mesh surface {self.name!r} has no faces")
         m = self.mesh
         source = np.arange(len(m.faces))
-        if self.max_edge_m is not None:
-            e = float(self.max_edge_m)
-            if not (e > 0 and math.isfinite(e)):
-                raise InputError(f"max_edge must be > 0 m, found {self.max_edge_m!r}")
+        e = resolved_max_edge(m, self.max_edge_m)
+        if math.isfinite(e):
             v, f, source = trimesh.remesh.subdivide_to_size(m.vertices, m.faces, max_edge=e,
                                                            max_iter=20, return_index=True)
             m = trimesh.Trimesh(v, f, process=False)
@@ -356,7 +397,7 @@ class MeshSurface:
         """Per-face values of the mesh at the surface's points (vertices: area-weighted mean).
 
         >>> import trimesh
-        >>> s = MeshSurface(trimesh.creation.box(), at="vertices")
+        >>> s = MeshSurface(trimesh.creation.box(), at="vertices", max_edge_m=math.inf)
         >>> s.point_values(np.full(12, 0.5))[:2].tolist()
         [0.5, 0.5]
         """

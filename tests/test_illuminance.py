@@ -530,7 +530,8 @@ def test_area_weighted_average_on_a_fine_grid_matches_the_integral():
 
 def test_write_vtk_and_ply(tmp_path):
     g = Grid((0, 0, 0), (2.0, 0, 0), (0, 1.0, 0), spacing_m=0.5)
-    box = MeshSurface(trimesh.creation.box(extents=(1, 1, 1)), at="vertices")
+    box = MeshSurface(trimesh.creation.box(extents=(1, 1, 1)), at="vertices",
+                      max_edge_m=math.inf)                      # as given: 8 vertices
     lux = [np.arange(8.0), np.arange(8.0) * 10]
     vtk = write_surfaces(tmp_path / "a.vtk", [g, box], lux)
     text = vtk.read_text()

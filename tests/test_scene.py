@@ -519,10 +519,13 @@ def test_cli_sample_scene_schedule_and_power():
     s = {r["name"]: r for r in doc["surfaces"]}
     wp = s["work plane"]
     assert wp["area_m2"] == pytest.approx(15.0)
-    assert wp["power_density_w_m2"] == pytest.approx(152.0 / 15.0)
-    assert wp["power_density_w_m2_per_100lx"] == pytest.approx(
-        152.0 / 15.0 / (wp["e_avg_lx"] / 100.0))
-    assert s["floor"]["power_density_w_m2"] == pytest.approx(152.0 / 24.0)
+    # one power density for the room: over the largest planar surface facing up, the floor
+    assert wp["power_density_w_m2"] is None and s["desk top"]["power_density_w_m2"] is None
+    fl = s["floor"]
+    assert fl["power_density_w_m2"] == pytest.approx(152.0 / 24.0)
+    assert fl["power_density_w_m2_per_100lx"] == pytest.approx(
+        152.0 / 24.0 / (fl["e_avg_lx"] / 100.0))
+    assert doc["power_density"]["surface"] == "floor"
     # the human output: a luminaire table above the surface table
     out = _run(["illuminance", str(SCENES / "office.toml")]).output
     assert "total power 152 W" in out
@@ -531,7 +534,8 @@ def test_cli_sample_scene_schedule_and_power():
     cells = [c.strip() for c in row.strip("│ ").split("│")]
     assert cells[:7] == ["downlight", "downlight.ies", "6", "1700", "19", "114", "2.75"]
     wp_row = next(line for line in out.splitlines() if "work plane" in line)
-    assert f"{152 / 15:.2f}" in wp_row
+    assert f"{152 / 15:.2f}" not in wp_row and "W/m²" not in out.split("power density:")[0]
+    assert f"power density: {152 / 24:.2f} W/m²" in out    # once, over the floor
 
 
 def test_cli_scene_with_a_file_without_watts(tmp_path):

@@ -21,7 +21,7 @@ import trimesh
 from typer.testing import CliRunner
 
 import luxkit
-from luxkit import Distribution, InputError, Luminaire
+from luxkit import Distribution, InputError, Luminaire, LuxkitWarning
 from luxkit.scene import (ResourceLimits, Scene, SceneSurface, face_orientation, load_scene,
                           parse_scene)
 from luxkit.surfaces import Grid
@@ -311,11 +311,17 @@ def test_progress_reports_every_stage_in_order():
 
 def test_compute_options_and_their_errors():
     sc = _sphere_scene(["planar"])
-    assert sc.compute(interreflections=False).solution is None
-    assert sc.compute(interreflections=False).indirect_lux is None
+    # the grid faces away from the source: without interreflections it gets nothing, and
+    # says so (issue 17)
+    dark = pytest.warns(LuxkitWarning, match="'planar' receives no light")
+    with dark:
+        assert sc.compute(interreflections=False).solution is None
+    with dark:
+        assert sc.compute(interreflections=False).indirect_lux is None
     with pytest.raises(InputError, match="interreflections need the meshes to block light"):
         sc.compute(shadows=False)
-    assert sc.compute(shadows=False, interreflections=False).lux[0].shape == (4,)
+    with dark:
+        assert sc.compute(shadows=False, interreflections=False).lux[0].shape == (4,)
     with pytest.raises(InputError, match="interreflections must be True, False or None"):
         sc.compute(interreflections="yes")
     with pytest.raises(InputError, match=r"mesh faces the interreflection solver cuts into "
@@ -323,7 +329,8 @@ def test_compute_options_and_their_errors():
         sc.compute(limits=ResourceLimits(faces=100))
     # interreflections=True on a scene without reflectances: the meshes absorb everything
     sc.reflectance = {}
-    res = sc.compute(interreflections=True)
+    with dark:
+        res = sc.compute(interreflections=True)
     assert res.solution is not None and np.all(res.indirect_lux[0] == 0.0)
 
 
