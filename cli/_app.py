@@ -16,6 +16,7 @@ import inspect
 import json
 import re
 import sys
+from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -23,6 +24,8 @@ from typer.core import TyperGroup
 
 import luxkit
 from luxkit import LuxkitError, ParseError
+from luxkit._input import read_stream_bytes
+from luxkit.formats import read_data
 from luxkit.jsonable import json_ready
 
 # typer vendors click in some versions: take its error classes from typer's own BadParameter
@@ -140,6 +143,19 @@ def command(*args, **kwargs):
         return app.command(*args, **kwargs)(wrapper)
 
     return decorate
+
+
+#: The file name that means standard input (as an input) or standard output (as an output).
+STDIO = "-"
+
+
+def read_photometry(spec: str | Path, *, strict: bool = True, allow_paths=None):
+    """:func:`luxkit.read` of the file ``spec``, or of standard input when it is ``-``
+    (same size cap; a TILT file is looked up only where ``allow_paths`` allows)."""
+    if str(spec) != STDIO:
+        return luxkit.read(spec, strict=strict, allow_paths=allow_paths)
+    data = read_stream_bytes(sys.stdin.buffer, what="a photometric file")
+    return read_data(data, source="<stdin>", strict=strict, allow_paths=allow_paths)
 
 
 def print_json(obj) -> None:

@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
+import sys
 from enum import Enum
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
-from cli._app import AllowOutside, command, fail, print_json
-from luxkit.convert import FORMATS, convert, convert_many, expand_inputs
+from cli._app import STDIO, AllowOutside, command, fail, print_json, read_photometry
+from luxkit.convert import FORMATS, convert, convert_many, encode, expand_inputs, write
 from luxkit.formats.gldf import extract_photometry, is_gldf
 
 
@@ -41,10 +42,12 @@ def _print_report(report, quiet: bool) -> None:
 @command("convert")
 def convert_command(
     sources: Annotated[list[str], typer.Argument(
-        help="Input files, folders (walked recursively) or quoted glob patterns.")],
+        help="Input files, folders (walked recursively) or quoted glob patterns; - reads "
+             "one file from standard input.")],
     target: Annotated[Path, typer.Argument(
         help="Output file (format from its extension), or a folder for several inputs "
-             "(the inputs' folder tree is kept under it).")],
+             "(the inputs' folder tree is kept under it); - writes to standard output "
+             "(needs --to).")],
     to: Annotated[Optional[Target], typer.Option(
         "--to", help="Output format; needed when OUT is a folder.")] = None,
     version: Annotated[Optional[Version], typer.Option(
@@ -90,6 +93,10 @@ def convert_command(
                                      "several files, a folder or a glob", param_hint="--to")
         _batch(sources, target, to.value, options, strict=not lenient, json=json, quiet=quiet)
         return
+    if STDIO in (sources[0], str(target)):
+        _convert_stdio(sources[0], str(target), to.value if to else None, options,
+                       strict=not lenient, json=json, quiet=quiet)
+        return
     src = Path(sources[0])
     if not src.is_file():
         raise fail(f"{src}: no such file")
@@ -109,6 +116,31 @@ def convert_command(
             typer.echo(f"luxkit: warning: {target.name}: {w}", err=True)
     else:
         _print_report(report, quiet)
+
+
+def _convert_stdio(source: str, target: str, fmt: str | None, options: dict, *, strict: bool,
+                   json: bool, quiet: bool) -> None:
+    """``-`` as input (standard input) or as output (standard output, not atomic)."""
+    allow = options.pop("allow_paths")
+    dist = read_photometry(source, strict=strict, allow_paths=allow)
+    if target != STDIO:
+        report = write(dist, target, format=fmt, lossy="allow", **options)
+        if json:
+            print_json(report.to_dict())
+        _print_report(report, quiet=quiet or json)
+        return
+    if fmt is None:
+        raise typer.BadParameter("give --to (ies, ldt, tm33 or gldf) when OUT is - "
+                                 "(standard output)", param_hint="--to")
+    if json:
+        raise typer.BadParameter("--json prints on standard output, where OUT - writes the "
+                                 "file; give an output file", param_hint="--json")
+    options.pop("force")
+    data, report = encode(dist, fmt, target=STDIO, **options)
+    sys.stdout.buffer.write(data)
+    sys.stdout.buffer.flush()
+    for w in report.warnings:
+        typer.echo(f"luxkit: warning: {w}", err=True)
 
 
 def _is_gldf_file(path: Path) -> bool:

@@ -3,7 +3,7 @@
 Two forms:
 
 - ``luxkit illuminance SCENE.toml [--json] [--csv FILE] [--out FILE.vtk|.ply]
-  [--imperial] [--no-shadows] [--direct-only]``: when a mesh has a
+  [--imperial] [--shadows/--no-shadows] [--direct-only]``: when a mesh has a
   ``reflectance``, every figure is total light (direct + diffuse
   interreflections, :meth:`luxkit.scene.Scene.compute`), the surface table adds
   the direct and indirect Eavg beside it, and a table of the reflecting meshes
@@ -176,9 +176,10 @@ def illuminance_command(
                       "(.vtk or .ply).")] = None,
     imperial: Annotated[bool, typer.Option(
         "--imperial", help="Foot-candles and square feet instead of lux and m^2.")] = False,
-    no_shadows: Annotated[bool, typer.Option(
-        "--no-shadows", help="Ignore the meshes' shadows (direct light only: needs "
-                             "--direct-only when a mesh has a reflectance).")] = False,
+    shadows: Annotated[bool, typer.Option(
+        "--shadows/--no-shadows", help="Let meshes cast shadows (default); --no-shadows "
+                                       "ignores them (direct light only: needs "
+                                       "--direct-only when a mesh has a reflectance).")] = True,
     direct_only: Annotated[bool, typer.Option(
         "--direct-only", help="Direct light only, without the interreflections between "
                               "meshes that have a reflectance (the report of a scene "
@@ -220,7 +221,7 @@ def illuminance_command(
     sc.check_resources(csv=csv_out is not None, mesh=out is not None)
     with _Progress(enabled=True) as bar:
         result = sc.compute(interreflections=False if direct_only else None,
-                            shadows=not no_shadows, progress=bar)
+                            shadows=shadows, progress=bar)
     if csv_out is not None:
         _write_csv(csv_out, result, factor, imperial)
     if out is not None:
@@ -231,7 +232,7 @@ def illuminance_command(
     if json:
         doc = {"scene": str(scene), "unit": unit, "maintenance_factor":
                sc.maintenance_factor, "luminaires": len(sc.luminaires),
-               "shadows": bool(sc.occluders) and not no_shadows,
+               "shadows": bool(sc.occluders) and shadows,
                "luminaire_schedule": [r.as_dict() for r in schedule],
                "total_power_w": total_w, "surfaces": rows}
         if result.interreflections:

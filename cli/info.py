@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
 import luxkit
-from cli._app import AllowOutside, command, print_json
+from cli._app import AllowOutside, command, error_line, print_json, read_photometry
+from luxkit import LuxkitError
 
 
 def info_dict(dist: luxkit.Distribution) -> dict:
@@ -18,23 +18,59 @@ def info_dict(dist: luxkit.Distribution) -> dict:
 
 @command("info")
 def info(
-    file: Annotated[Path, typer.Argument(help="An IES (.ies) or EULUMDAT (.ldt) file.")],
-    json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    files: Annotated[list[str], typer.Argument(
+        help="IES, EULUMDAT, TM-33 or GLDF files; - reads standard input.")],
+    json: Annotated[bool, typer.Option(
+        "--json", help="Print one JSON object (a JSON array for several files).")] = False,
+    quiet: Annotated[bool, typer.Option(
+        "--quiet", "-q", help="Print only errors: the exit status says whether all were read.")]
+    = False,
     lenient: Annotated[bool, typer.Option("--lenient",
                                           help="Read what can be read; list each repair.")] = False,
     lumens: Annotated[Optional[float], typer.Option(
         "--lumens", help="Rescale to this luminaire flux (lm) before computing.")] = None,
     allow_outside: AllowOutside = False,
 ) -> None:
-    """Show what a photometric file holds: format, lamps, angles, symmetry, metrics."""
-    dist = luxkit.read(file, strict=not lenient, allow_paths=allow_outside or None)
+    """Show what photometric files hold: format, lamps, angles, symmetry, metrics.
+
+    Several files give one block each (a JSON array with --json); a file that cannot be
+    read is an error line on stderr and exit status 1, the others are still shown."""
+    if len(files) == 1:  # one file: its error is the command's error
+        data = _info_of(files[0], lenient, lumens, allow_outside)
+        _show([data], json=json, quiet=quiet, array=False)
+        return
+    results, failed = [], False
+    for name in files:
+        try:
+            results.append(_info_of(name, lenient, lumens, allow_outside))
+        except LuxkitError as exc:
+            failed = True
+            message = error_line(exc, lenient_hint=not lenient)
+            typer.echo(f"luxkit: error: {message}", err=True)
+            results.append({"file": name, "error": message})
+    _show(results, json=json, quiet=quiet, array=True)
+    if failed:
+        raise typer.Exit(1)
+
+
+def _info_of(name: str, lenient: bool, lumens: float | None, allow_outside: bool) -> dict:
+    dist = read_photometry(name, strict=not lenient, allow_paths=allow_outside or None)
     if lumens is not None:
         dist = luxkit.rescale(dist, luminaire_flux_lm=lumens)
-    data = info_dict(dist)
-    if json:
-        print_json(data)
+    return info_dict(dist)
+
+
+def _show(results: list[dict], *, json: bool, quiet: bool, array: bool) -> None:
+    if quiet:
         return
-    _print_human(data)
+    if json:
+        print_json(results if array else results[0])
+        return
+    shown = [d for d in results if "error" not in d]
+    for i, d in enumerate(shown):
+        if i:
+            typer.echo("")
+        _print_human(d)
 
 
 def _fmt(x, unit: str = "", digits: int = 4) -> str:

@@ -10,6 +10,7 @@ from cli import convert  # noqa: F401  (registers `luxkit convert`)
 from cli import illuminance  # noqa: F401  (registers `luxkit illuminance`)
 from cli import ugr, cu  # noqa: F401  (registers `luxkit ugr` and `luxkit cu`)
 from cli import report  # noqa: F401  (registers `luxkit report`)
+from cli import validate  # noqa: F401  (registers `luxkit validate`)
 
 
 def main() -> None:

@@ -36,7 +36,7 @@ from typing import Iterable, Union
 from .errors import EXCERPT_CHARS, InputError, quote
 
 __all__ = ["MAX_INPUT_BYTES", "MAX_MESH_BYTES", "max_input_bytes", "read_input_bytes",
-           "confined_path", "AllowPaths"]
+           "read_stream_bytes", "confined_path", "AllowPaths"]
 
 #: Default cap on a text input (photometric, TILT, SPD, points, scene file), bytes.
 MAX_INPUT_BYTES = 64 * 2 ** 20
@@ -148,18 +148,50 @@ def read_input_bytes(path: str | os.PathLike, *, what: str = "an input file",
         if not stat.S_ISREG(st.st_mode):  # replaced between stat and open
             raise InputError(f"{p}: expected {what} (a regular file), found "
                              f"{_kind(st.st_mode)}")
-        return _read_capped(fd, p, what, cap, kind)
+        return _read_capped(lambda n: os.read(fd, n), p, what, cap, kind)
     finally:
         os.close(fd)
 
 
-def _read_capped(fd: int, p: Path, what: str, cap: int, kind: str) -> bytes:
-    """Read ``fd`` to its end, but never more than ``cap + 1`` bytes."""
+def read_stream_bytes(stream, *, name: str = "<stdin>", what: str = "an input file",
+                      max_bytes: int | None = None, kind: str = "input") -> bytes:
+    """The bytes of an open binary stream (``sys.stdin.buffer``), capped as files are.
+
+    Parameters
+    ----------
+    stream : binary file object
+        Read to its end, never more than ``max_bytes + 1`` bytes.
+    name : str
+        The stream's name in messages.
+    what, max_bytes, kind
+        As for :func:`read_input_bytes`.
+
+    Raises
+    ------
+    InputError
+        More than the cap, or the stream cannot be read.
+
+    Examples
+    --------
+    >>> import io
+    >>> read_stream_bytes(io.BytesIO(b"IESNA:LM-63-2002"))
+    b'IESNA:LM-63-2002'
+    >>> read_stream_bytes(io.BytesIO(b"x" * 11), max_bytes=10)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    luxkit.errors.InputError: <stdin>: expected an input file of at most 10 bytes, found more ...
+    """
+    cap = max_input_bytes(kind) if max_bytes is None else int(max_bytes)
+    return _read_capped(stream.read, Path(name), what, cap, kind)
+
+
+def _read_capped(read, p: Path, what: str, cap: int, kind: str) -> bytes:
+    """Read with ``read(n)`` to the end, but never more than ``cap + 1`` bytes."""
     chunks: list[bytes] = []
     total = 0
     while total <= cap:
         try:
-            chunk = os.read(fd, min(cap + 1 - total, 1 << 20))
+            chunk = read(min(cap + 1 - total, 1 << 20))
         except OSError as exc:
             raise _os_error(p, exc) from None
         if not chunk:

@@ -47,7 +47,7 @@ from .formats.ies_writer import ies_bytes
 from .formats.tm33_writer import encode_tm33, format_tm33
 from .photometry import luminous_flux
 
-__all__ = ["write", "convert", "convert_many", "expand_inputs", "ConversionReport",
+__all__ = ["write", "encode", "convert", "convert_many", "expand_inputs", "ConversionReport",
            "BatchResult", "FORMATS"]
 
 #: Output formats and their file extension.
@@ -182,6 +182,39 @@ def format_text(dist: Distribution, fmt: str, report: ConversionReport, *, versi
                      c_step_deg=c_step_deg, gamma_step_deg=gamma_step_deg, file_name=file_name)
 
 
+def encode(dist: Distribution, format: str, *, version: str | int | None = None,
+           symmetry: str = "keep", symmetry_tol: float = 1e-6,
+           c_step_deg: float | None = None, gamma_step_deg: float | None = None,
+           source: str | os.PathLike | None = None,
+           target: str | os.PathLike = "-") -> tuple[bytes, ConversionReport]:
+    """The bytes of ``dist`` in ``format`` and the report of what they lose (nothing written).
+
+    Options as for :func:`write`; ``target`` names the destination in the report
+    (``"-"``: standard output) and, for EULUMDAT and GLDF, the file name stored inside.
+
+    Examples
+    --------
+    >>> import luxkit
+    >>> d = luxkit.Distribution.from_arrays([0.0], [0.0, 90.0], [[100.0, 0.0]])
+    >>> data, report = encode(d, "ies")
+    >>> data.startswith(b"IESNA:LM-63-2002"), report.target, report.written
+    (True, '-', False)
+    """
+    if not isinstance(dist, Distribution):
+        raise InputError(f"encode expects a Distribution, found {type(dist).__name__}")
+    fmt = _target_format(Path("x"), format)
+    src = source if source is not None else dist.meta.source
+    stem = Path(target).stem if str(target) != "-" else Path(str(src or "photometry")).stem
+    report = ConversionReport(str(src) if src and not str(src).startswith("<") else None,
+                              str(target), fmt)
+    data = format_text(dist, fmt, report, version=version, symmetry=symmetry,
+                       symmetry_tol=symmetry_tol, c_step_deg=c_step_deg,
+                       gamma_step_deg=gamma_step_deg,
+                       file_name=stem[:8] if fmt == "ldt" else stem if fmt == "gldf" else None)
+    _verify(dist, data, fmt, report)
+    return data, report
+
+
 def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = None,
           version: str | int | None = None, symmetry: str = "keep",
           symmetry_tol: float = 1e-6, c_step_deg: float | None = None,
@@ -241,14 +274,9 @@ def write(dist: Distribution, path: str | os.PathLike, *, format: str | None = N
         raise InputError(f"{target}: refusing to overwrite the input file (use "
                          "force=True)")
     check_target(target, force=force)  # before the work; checked again at the rename
-    report = ConversionReport(str(src) if src and not str(src).startswith("<") else None,
-                              str(target), fmt)
-    data = format_text(dist, fmt, report, version=version, symmetry=symmetry,
-                       symmetry_tol=symmetry_tol, c_step_deg=c_step_deg,
-                       gamma_step_deg=gamma_step_deg,
-                       file_name=target.stem[:8] if fmt == "ldt" else
-                       target.stem if fmt == "gldf" else None)
-    _verify(dist, data, fmt, report)
+    data, report = encode(dist, fmt, version=version, symmetry=symmetry,
+                          symmetry_tol=symmetry_tol, c_step_deg=c_step_deg,
+                          gamma_step_deg=gamma_step_deg, source=src, target=target)
     if report.warnings and lossy == "error":
         raise InputError(f"{target}: not written, the target cannot hold everything: "
                          + "; ".join(report.warnings))

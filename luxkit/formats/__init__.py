@@ -12,7 +12,7 @@ from .gldf import read_gldf
 from .ies import parse_ies
 from .tm33 import is_tm33, parse_tm33
 
-__all__ = ["read", "parse", "detect_format", "FORMAT_NAMES", "decode", "read_bytes",
+__all__ = ["read", "read_data", "parse", "detect_format", "FORMAT_NAMES", "decode", "read_bytes",
            "TextReader", "parse_number"]
 
 
@@ -148,13 +148,43 @@ def read(path: str | Path, *, format: str | None = None, strict: bool = True,
     """
     p = Path(path)
     data = read_bytes(p)
-    fmt = format or detect_format(data, str(p))
-    if fmt not in FORMAT_NAMES:
-        raise InputError(f"format must be one of {', '.join(FORMAT_NAMES)}, found {format!r}")
+    fmt = _format_of(data, str(p), format)
     if fmt == "gldf":
         return read_gldf(p, variant=variant, strict=strict)
+    return read_data(data, format=fmt, source=str(p), strict=strict, base_dir=p.parent,
+                     allow_paths=allow_paths, emitter=emitter)
+
+
+def _format_of(data: bytes, source: str, format: str | None) -> str:
+    fmt = format or detect_format(data, source)
+    if fmt not in FORMAT_NAMES:
+        raise InputError(f"format must be one of {', '.join(FORMAT_NAMES)}, found {format!r}")
+    return fmt
+
+
+def read_data(data: bytes, *, format: str | None = None, source: str = "<stdin>",
+              strict: bool = True, base_dir: str | Path | None = None, allow_paths=None,
+              emitter: int | None = None):
+    r"""A :class:`~luxkit.Distribution` from the bytes of an IES, EULUMDAT or TM-33 file.
+
+    For data that come from no file (standard input): ``source`` names it in
+    messages; the text is decoded as :func:`read` decodes a file; ``base_dir``,
+    ``allow_paths`` and ``emitter`` are as for :func:`parse` and :func:`read`.
+    A GLDF container (a zip) is only read from a file (:func:`read`).
+
+    Examples
+    --------
+    >>> d = read_data(b"IESNA:LM-63-2002\nTILT=NONE\n1 -1 1 2 1 1 2 0 0 0\n1 1 10\n0 90\n0\n"
+    ...               b"100 0\n")
+    >>> d.meta.format, d.meta.source
+    ('ies', '<stdin>')
+    """
+    fmt = _format_of(data, source, format)
+    if fmt == "gldf":
+        raise InputError(f"{source}: a GLDF container is read from a file only; give its "
+                         "file name")
     if fmt == "tm33":
-        return parse_tm33(data, source=str(p), strict=strict, emitter=emitter)
+        return parse_tm33(data, source=source, strict=strict, emitter=emitter)
     text, encoding = decode(data)
-    return parse(text, format=fmt, source=str(p), strict=strict, base_dir=p.parent,
+    return parse(text, format=fmt, source=source, strict=strict, base_dir=base_dir,
                  encoding=encoding, allow_paths=allow_paths)

@@ -1,0 +1,64 @@
+"""``luxkit validate FILE|FOLDER...``: read every photometric file strictly, for CI over catalogues.
+
+One line per file with a problem (``path[:line:col]: message``) on stdout, a summary line
+on stderr, and exit status 0
+when every file reads (1 otherwise). ``--lenient`` accepts files that can be repaired and
+lists each repair as a warning line; ``--json`` prints the list of results.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from cli._app import AllowOutside, STDIO, command, error_line, fail, print_json, read_photometry
+from luxkit import LuxkitError
+from luxkit.convert import expand_inputs
+
+
+def validate_one(name: str, *, lenient: bool, allow_outside: bool) -> dict:
+    """``{"file", "ok", "error", "warnings"}`` of one file read strictly (or leniently)."""
+    try:
+        dist = read_photometry(name, strict=not lenient, allow_paths=allow_outside or None)
+    except LuxkitError as exc:
+        return {"file": name, "ok": False, "error": error_line(exc), "warnings": []}
+    return {"file": name, "ok": True, "error": None,
+            "warnings": [w.message for w in dist.warnings]}
+
+
+@command("validate")
+def validate(
+    sources: Annotated[list[str], typer.Argument(
+        help="Photometric files, folders (walked recursively) or quoted globs; - reads "
+             "standard input.")],
+    lenient: Annotated[bool, typer.Option(
+        "--lenient", help="Accept files that can be repaired; print each repair as a "
+                          "warning.")] = False,
+    json: Annotated[bool, typer.Option("--json", help="Print a JSON list of results.")] = False,
+    quiet: Annotated[bool, typer.Option(
+        "--quiet", "-q", help="Print only the problem lines, no summary.")] = False,
+    allow_outside: AllowOutside = False,
+) -> None:
+    """Check that photometric files read without error; exit status 1 if any does not."""
+    files = [STDIO] if sources == [STDIO] else [str(p) for p in expand_inputs(sources)]
+    if not files:
+        raise fail(f"{' '.join(sources)}: no photometric files (.ies, .ldt, .eul, .xml, "
+                   ".gldf) found")
+    results = [validate_one(f, lenient=lenient, allow_outside=allow_outside) for f in files]
+    bad = [r for r in results if not r["ok"]]
+    if json:
+        print_json(results)
+    else:
+        for r in results:
+            if not r["ok"]:  # the message names the file (and line) when it can
+                where = "" if r["error"].startswith(r["file"]) else f"{r['file']}: "
+                typer.echo(f"{where}{r['error']}")
+            for w in r["warnings"]:
+                typer.echo(f"{r['file']}: warning: {w}")
+        if not quiet:
+            typer.echo(f"{len(files)} file(s) checked: {len(files) - len(bad)} ok, "
+                       f"{len(bad)} failed", err=True)
+    if bad:
+        raise typer.Exit(1)
+
