@@ -86,6 +86,9 @@ def read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray]:
         try:
             vals = [float(c) for c in cells]
         except ValueError:
+            if _space_separated(cells):
+                raise InputError(f"{path}:{lineno}: expected commas between the 6 numbers "
+                                 f"x,y,z,nx,ny,nz, found {quote(cells[0])}") from None
             if not rows and lineno == 1:  # a header
                 continue
             raise InputError(f"{path}:{lineno}: expected 6 numbers x,y,z,nx,ny,nz, found "
@@ -100,6 +103,16 @@ def read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray]:
         raise InputError(f"{path}: no points")
     a = np.array(rows)
     return a[:, :3], a[:, 3:]
+
+
+def _space_separated(cells: list[str]) -> bool:
+    """One cell holding several numbers apart by spaces or tabs ("0 0 0 0 0 1")."""
+    parts = cells[0].split() if len(cells) == 1 else []
+    try:
+        [float(p) for p in parts]
+    except ValueError:
+        return False
+    return len(parts) > 1
 
 
 #: Seconds a run must take before the progress bar appears (short runs print nothing).
@@ -230,7 +243,7 @@ def illuminance_command(
     total_w = sc.total_power_w
     rows = _stat_rows(result.stats, imperial, factor, total_w)
     if json:
-        doc = {"scene": str(scene), "unit": unit, "maintenance_factor":
+        doc = {"scene": str(scene), "title": sc.title, "unit": unit, "maintenance_factor":
                sc.maintenance_factor, "luminaires": len(sc.luminaires),
                "shadows": bool(sc.occluders) and shadows,
                "luminaire_schedule": [r.as_dict() for r in schedule],
@@ -321,6 +334,8 @@ def _print_tables(rows, imperial, sc, scene, schedule, total_w, result) -> None:
     h = "ft" if imperial else "m"
     to_len = 1.0 / FOOT_M if imperial else 1.0
     power = "unknown (a file gives no watts)" if total_w is None else f"{total_w:g} W"
+    if sc.title:  # the report's heading
+        console.print(f"{sc.title} ({scene.name})", style="bold", markup=False)
     lums = Table(title=f"{scene.name}: {len(sc.luminaires)} luminaires, total power {power}")
     for col in ("luminaire", "file", "count", "lm each", "W each", "W", f"z {h}", "aim",
                 "tilt°", "MF"):
@@ -401,6 +416,7 @@ def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out
         write_points_csv(csv_out, [("", pts, nrm, lux)],
                          value_name="lux" if unit == "lx" else unit, surface_column=False)
     if json:
-        print_json({"unit": unit, "lux" if unit == "lx" else "fc": lux})
+        print_json({"unit": unit, "points_m": pts, "lux" if unit == "lx" else "fc": lux})
         return
-    typer.echo("\n".join(f"{e:.6g}" for e in lux))
+    typer.echo(f"x_m,y_m,z_m,{'lux' if unit == 'lx' else unit}")
+    typer.echo("\n".join(f"{x:.6g},{y:.6g},{z:.6g},{e:.6g}" for (x, y, z), e in zip(pts, lux)))

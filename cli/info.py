@@ -89,6 +89,25 @@ def _zones(zones: dict | None) -> str:
     return "  ".join(f"{k}: {zones[k]:.0f} lm" for k in keys if zones.get(k) is not None)
 
 
+def lamp_text(lamp: dict) -> str:
+    """One lamp set of :func:`luxkit.describe` in words; its flux is the set's total.
+
+    EULUMDAT's negative count (absolute photometry) is shown as the count; the
+    ``photometry`` row says absolute or relative.
+
+    >>> lamp_text({"count": 2, "type": "LED", "flux_lm": 379.6, "watts": 4.0})
+    '2 x LED, 379.6 lm in total (189.8 lm each), 4 W'
+    >>> lamp_text({"count": -1, "type": "LED engine", "flux_lm": None, "watts": 150.0})
+    '1 x LED engine, 150 W'
+    """
+    n = abs(lamp["count"])
+    text = f"{n} x {lamp['type'] or 'lamp'}"
+    flux = lamp["flux_lm"]
+    if flux is not None:
+        text += f", {flux:g} lm" + (f" in total ({flux / n:.4g} lm each)" if n > 1 else "")
+    return text + (f", {lamp['watts']:g} W" if lamp["watts"] else "")
+
+
 def _print_human(d: dict) -> None:
     from rich.console import Console
     from rich.table import Table
@@ -97,11 +116,7 @@ def _print_human(d: dict) -> None:
     t = Table(show_header=False, box=None, pad_edge=False)
     t.add_column(style="bold")
     t.add_column()
-    lamps = ", ".join(
-        f"{lp['count']} x {lp['type'] or 'lamp'}"
-        + (f", {lp['flux_lm']:g} lm" if lp["flux_lm"] is not None else ", absolute")
-        + (f", {lp['watts']:g} W" if lp["watts"] else "")
-        for lp in d["lamps"]) or "-"
+    lamps = "; ".join(lamp_text(lp) for lp in d["lamps"]) or "-"
     rows = [
         ("file", d["file"]),
         ("format", f"{d['format'].upper()} {d['version']}"),

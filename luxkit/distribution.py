@@ -714,6 +714,17 @@ class Distribution:
     def max_intensity_cd(self) -> float:
         return float(self.values_stored.max() * self.factor) if self.values_stored.size else 0.0
 
+    def __repr__(self) -> str:
+        """One line: type, symmetry, stored planes x angles, peak, lamp flux, source.
+
+        >>> Distribution.from_arrays([0.0], [0.0, 90.0], [[100.0, 0.0]])
+        Distribution(type C, rotational, 1 x 2 angles, max 100 cd, absolute, '<string>')
+        """
+        flux = "absolute" if self.lamp_flux_lm is None else f"lamp flux {self.lamp_flux_lm:g} lm"
+        n_h, n_v = self.values_stored.shape
+        return (f"Distribution(type {self.photometric_type}, {self.symmetry}, {n_h} x {n_v} "
+                f"angles, max {self.max_intensity_cd:.4g} cd, {flux}, {self.meta.source!r})")
+
     @cached_property
     def _pole_values(self):
         """Span-weighted mean of the pole values over the planes that hold data."""

@@ -399,6 +399,8 @@ class Scene:
     surfaces: list[SceneSurface] = field(default_factory=list)
     maintenance_factor: float = 1.0
     source: str = "<scene>"
+    #: The scene file's ``title`` ("" when it has none): the heading of its report.
+    title: str = ""
     #: Every file the scene reads (the scene file itself, meshes, luminaire files):
     #: outputs must not overwrite them.
     files: list = field(default_factory=list)
@@ -813,7 +815,8 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
     doc = _scene_document(ctx, text)
     mf = _maintenance_factor(ctx, "", doc.get("maintenance_factor", 1.0))
     files = _SceneFiles(Path(base_dir), allow_paths, reader)
-    scene = Scene(maintenance_factor=mf, source=source, limits=limits)
+    title = _string(ctx, "", "title", doc["title"]) if "title" in doc else ""
+    scene = Scene(maintenance_factor=mf, source=source, limits=limits, title=title)
     for k, m in enumerate(_table_list(ctx, doc, "mesh"), 1):
         _add_mesh(ctx, _where("mesh", k), m, scene, files)
     for k, lum in enumerate(_table_list(ctx, doc, "luminaire"), 1):

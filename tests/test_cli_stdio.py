@@ -93,3 +93,53 @@ def test_validate_reports_problem_files_and_exit_status(tmp_path):
 def test_one_spelling_of_the_shadows_flags(command):
     res = run(command, "-h")
     assert "--no-shadows" in res.output and "--shadows" in res.output.replace("--no-shadows", "")
+
+
+def test_info_lamps_row_reads_as_words():
+    """Issue 17.10: no raw EULUMDAT count -1, "absolute" once, a set's flux said to be a total."""
+    res = run("info", SAMPLES / "floodlight.ldt")
+    row = next(line for line in res.stdout.splitlines() if line.startswith("lamps"))
+    assert "-1 x" not in row and row.count("absolute") <= 1, row
+    from cli.info import lamp_text
+    assert "in total" in lamp_text({"count": 2, "type": "LED", "flux_lm": 379.6, "watts": None})
+
+
+def test_distribution_repr_is_one_line():
+    d = luxkit.read(SAMPLES / "streetlight.ies")
+    text = repr(d)
+    assert "\n" not in text and len(text) < 200
+    assert "type C" in text and "37 x 37" in text and "streetlight.ies" in text
+
+
+QUICK = ["illuminance", "--luminaire", DOWNLIGHT, "--position", "0,0,3", "--points"]
+
+
+def test_quick_illuminance_prints_coordinates_and_unit(tmp_path):
+    pts = tmp_path / "p.csv"
+    pts.write_text("0,0,0,0,0,1\n1,2,0,0,0,1\n")
+    res = run(*QUICK, pts)
+    assert res.exit_code == 0, res.output
+    lines = res.stdout.strip().splitlines()
+    assert lines[0] == "x_m,y_m,z_m,lux"
+    assert [line.split(",")[:3] for line in lines[1:]] == [["0", "0", "0"], ["1", "2", "0"]]
+    res = run(*QUICK, pts, "--imperial")
+    assert res.stdout.splitlines()[0] == "x_m,y_m,z_m,fc"
+
+
+@pytest.mark.parametrize("text", ["0 0 0 0 0 1\n", "x y z nx ny nz\n0 0 0 0 0 1\n",
+                                  "0\t0\t0\t0\t0\t1\n"])
+def test_space_separated_points_file_asks_for_commas(tmp_path, text):
+    pts = tmp_path / "p.csv"
+    pts.write_text(text)
+    res = run(*QUICK, pts)
+    assert res.exit_code == 1 and "expected commas" in res.output, res.output
+
+
+def test_scene_title_heads_the_report():
+    from conftest import REPO
+    scene = REPO / "data" / "scenes" / "office.toml"
+    assert 'title = "sample office"' in scene.read_text()
+    res = run("illuminance", scene)
+    assert res.exit_code == 0
+    assert res.stdout.lstrip().splitlines()[0].startswith("sample office")
+    assert json.loads(run("illuminance", scene, "--json").stdout)["title"] == "sample office"

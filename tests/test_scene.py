@@ -376,10 +376,12 @@ def test_cli_quick_form(tmp_path):
     rows = (tmp_path / "out.csv").read_text().splitlines()
     assert rows[0] == "x,y,z,nx,ny,nz,lux" and len(rows) == 4
     assert float(rows[1].split(",")[6]) == pytest.approx(500 / 9, rel=1e-8)
-    # plain output: one value per line
+    # plain output: a header, then x,y,z and the value per line
     res = _run(["illuminance", "--luminaire", str(lum), "--position", "0,0,3",
                 "--points", str(pts)])
-    assert [float(x) for x in res.output.split()] == pytest.approx([500 / 9, 125 / 9, 0.0])
+    lines = res.output.split()
+    assert lines[0] == "x_m,y_m,z_m,lux"
+    assert [float(x.split(",")[3]) for x in lines[1:]] == pytest.approx([500 / 9, 125 / 9, 0.0])
 
 
 @pytest.mark.parametrize("args, message", [
