@@ -92,7 +92,8 @@ def plot(
     height: Annotated[Optional[float], typer.Option(
         "--height", help="Isolux: mounting height above the plane, m, 1e-6 to 1e7 in size "
                          "(negative: the plane lies that far above the luminaire, for "
-                         "uplights).")] = None,
+                         "uplights). Default: the diagram in multiples of the mounting "
+                         "height h (E x h², axes x/h, y/h).")] = None,
     extent: Annotated[Optional[float], typer.Option(
         "--extent", help="Isolux: half width of the plotted square, m (default: automatic).")
     ] = None,
@@ -112,10 +113,7 @@ def plot(
 
     kind_name = kind.value
     _check_output(output, show, [file], three_d=kind_name == "solid")
-    if kind_name == "isolux":
-        if height is None:
-            raise InputError("--kind isolux needs --height (mounting height above the plane, m)")
-    else:
+    if kind_name != "isolux":
         for name, value in (("--height", height), ("--extent", extent), ("--levels", levels)):
             if value is not None:
                 raise InputError(f"{name} applies to --kind isolux only")

@@ -419,7 +419,9 @@ def cartesian_curve(dist: Distribution, *, planes_deg=(0.0, 90.0), unit: str = "
     ax.tick_params(labelsize=8.5)
     ax.grid(True, color="#dddddd", linewidth=0.6)
     ax.axvline(0.0, color="#999999", linewidth=0.8)
-    ax.legend(fontsize=9, title="planes", title_fontsize=8.5, loc="upper right")
+    # outside the axes, so it never covers a curve
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=9, title="planes",
+               title_fontsize=8.5, loc="outside right upper")
     fig.suptitle(title if title is not None else
                  _title(dist, f"Luminous intensity ({unit})"), fontsize=10)
     fig.luxkit_info = {"kind": "cartesian", "unit": unit, "axes": ax, "max_value": vmax}
@@ -572,7 +574,8 @@ def _outline(dist: Distribution):
     return ("circle" if round_ else "rect"), length, width
 
 
-def isolux_diagram(dist: Distribution, *, height_m: float, extent_m: float | None = None,
+def isolux_diagram(dist: Distribution, *, height_m: float | None = None,
+                   extent_m: float | None = None,
                    levels_lx=None, size_px=(1200, 1050), dpi: float = _DEFAULT_DPI,
                    title: str | None = None, n: int = 241, into=None):
     """Isolux diagram: labelled lux contours on the plane ``height_m`` below the luminaire.
@@ -584,14 +587,18 @@ def isolux_diagram(dist: Distribution, *, height_m: float, extent_m: float | Non
     Parameters
     ----------
     dist : luxkit.Distribution
-    height_m : float
+    height_m : float, optional
         Mounting height above the plane, metres; negative for a plane above
         the luminaire (uplights). A plane that receives no light is an
-        InputError.
+        InputError. None (default): the diagram for every height at once, in
+        multiples of the mounting height h: axes x/h and y/h, contours of
+        E x h^2 in lx·m² (divide by h² for the illuminance in lx).
     extent_m : float, optional
-        Half width of the plotted square (default: automatic).
+        Half width of the plotted square (default: automatic); in multiples of
+        h without ``height_m``.
     levels_lx : sequence of float, optional
-        Contour levels in lx (default: a 1-2-5 series from about 2 % of E_max).
+        Contour levels in lx, or in lx·m² without ``height_m`` (default: a
+        1-2-5 series from about 2 % of E_max).
     size_px, dpi, title :
         As for :func:`polar_curve`.
     n : int
@@ -610,12 +617,17 @@ def isolux_diagram(dist: Distribution, *, height_m: float, extent_m: float | Non
     >>> fig = isolux_diagram(d, height_m=3.0)
     >>> fig.axes[0].get_xlabel()
     'x along C0 (m)'
+    >>> isolux_diagram(d).axes[0].get_xlabel()
+    'x / h along C0'
     """
     from matplotlib import colormaps
     from matplotlib.colors import BoundaryNorm
     from matplotlib.patches import Ellipse, Rectangle
 
-    grid = isolux_grid(dist, height_m=height_m, extent_m=extent_m, n=n)
+    relative = height_m is None  # E h^2 over (x/h, y/h): E at h = 1 m, in lx·m²
+    grid = isolux_grid(dist, height_m=1.0 if height_m is None else height_m, extent_m=extent_m,
+                       n=n)
+    e_unit = "lx·m²" if relative else "lx"
     emax = float(grid.lux.max())
     h = grid.height_m
     peak = float(dist.max_intensity_cd)
@@ -643,14 +655,15 @@ def isolux_diagram(dist: Distribution, *, height_m: float, extent_m: float | Non
     filled = ax.contourf(grid.x_m, grid.y_m, grid.lux, levels=bounds, cmap=cmap, norm=norm)
     lines = ax.contour(grid.x_m, grid.y_m, grid.lux, levels=levels, colors="#222222",
                        linewidths=0.8)
-    ax.clabel(lines, fmt=lambda v: f"{_tick_label(v)} lx", fontsize=7.5, inline=True,
+    ax.clabel(lines, fmt=lambda v: f"{_tick_label(v)} {e_unit}", fontsize=7.5, inline=True,
               inline_spacing=3)
     cbar = fig.colorbar(filled, ax=ax, ticks=bounds[1:], shrink=0.92, pad=0.02)
     cbar.ax.set_yticklabels([_tick_label(v) for v in bounds[1:-1]]
                             + [f"{_tick_label(_round_sig(emax, 3))} (max)"], fontsize=8)
-    cbar.set_label("Illuminance (lx)", fontsize=9)
-    # the luminaire
-    outline = _outline(dist)
+    cbar.set_label("E x h² (lx·m²; divide by h² for lx)" if relative else "Illuminance (lx)",
+                   fontsize=9)
+    # the luminaire (its true size has no meaning in multiples of h)
+    outline = None if relative else _outline(dist)
     if outline is not None:
         kind, length, width = outline
         style: dict[str, Any] = dict(fill=False, edgecolor="#1f4e9c", linewidth=1.4, zorder=5)
@@ -661,15 +674,17 @@ def isolux_diagram(dist: Distribution, *, height_m: float, extent_m: float | Non
     ax.plot([0.0], [0.0], marker="+", markersize=12, markeredgewidth=1.6, color="#1f4e9c",
             linestyle="none", label="luminaire (photometric centre)", zorder=6)
     ax.set_aspect("equal")
-    ax.set_xlabel("x along C0 (m)", fontsize=9)
-    ax.set_ylabel("y along C90 (m)", fontsize=9)
+    ax.set_xlabel("x / h along C0" if relative else "x along C0 (m)", fontsize=9)
+    ax.set_ylabel("y / h along C90" if relative else "y along C90 (m)", fontsize=9)
     ax.tick_params(labelsize=8.5)
     ax.grid(True, color="#ffffff", linewidth=0.4, alpha=0.6)
     ax.legend(loc="upper left", fontsize=8, framealpha=0.85,
-              title=f"E max = {_tick_label(_round_sig(emax, 3))} lx", title_fontsize=8)
-    what = f"Isolux diagram: horizontal plane {_plane_words(h)} the luminaire"
+              title=f"E max = {_tick_label(_round_sig(emax, 3))} {e_unit}", title_fontsize=8)
+    what = ("Isolux diagram in multiples of the mounting height h (E x h²)" if relative else
+            f"Isolux diagram: horizontal plane {_plane_words(h)} the luminaire")
     fig.suptitle(title if title is not None else _title(dist, what), fontsize=10)
     fig.luxkit_info = {"kind": "isolux", "axes": ax, "grid": grid, "levels_lx": levels,
+                       "relative": relative,
                        "cmap": cmap, "norm": norm}
     return fig
 

@@ -228,7 +228,10 @@ def test_cartesian_curve_peak_position_and_height():
     img = rgb(fig)
     assert img.shape == (800, 1200, 3)
     ax = fig.axes[0]
-    rows, cols = np.nonzero(pixels_near(img, RED))
+    red = pixels_near(img, RED)
+    box = ax.get_window_extent()  # the legend (its red sample) lies outside the axes
+    red[:, int(box.x1):] = False
+    rows, cols = np.nonzero(red)
     k = int(np.argmin(rows))  # the top of the curve
     x_data, y_data = ax.transData.inverted().transform((cols[k], fig.bbox.height - rows[k]))
     assert x_data == pytest.approx(35.0, abs=1.5)
@@ -575,7 +578,6 @@ def test_cli_plot_svg_and_planes(runner, downlight_file, tmp_path):
 
 
 @pytest.mark.parametrize("args,message", [
-    (["--kind", "isolux"], "needs --height"),
     (["--height", "3"], "isolux only"),
     (["--kind", "solid", "--planes", "0"], "--planes applies"),
     (["--planes", "x,y"], "--planes must be numbers"),
