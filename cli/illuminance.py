@@ -3,7 +3,7 @@
 Two forms:
 
 - ``luxkit illuminance SCENE.toml [--json] [--csv FILE] [--out FILE.vtk|.ply]
-  [--imperial] [--no-shadows] [--direct-only]``: when a mesh has a
+  [--imperial] [--shadows/--no-shadows] [--direct-only]``: when a mesh has a
   ``reflectance``, every figure is total light (direct + diffuse
   interreflections, :meth:`luxkit.scene.Scene.compute`), the surface table adds
   the direct and indirect Eavg beside it, and a table of the reflecting meshes
@@ -99,6 +99,9 @@ def read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray]:
         try:
             vals = [float(c) for c in cells]
         except ValueError:
+            if _space_separated(cells):
+                raise InputError(f"{path}:{lineno}: expected commas between the 6 numbers "
+                                 f"x,y,z,nx,ny,nz, found {quote(cells[0])}") from None
             if not rows and lineno == 1:  # a header
                 continue
             raise InputError(f"{path}:{lineno}: expected 6 numbers x,y,z,nx,ny,nz, found "
@@ -125,6 +128,16 @@ def compile_notice(interreflections: bool = False) -> None:
                                     or _jit.is_compiled(_radiosity_kernels.__file__))
     if not ready:
         typer.echo(COMPILING, err=True)
+
+
+def _space_separated(cells: list[str]) -> bool:
+    """One cell holding several numbers apart by spaces or tabs ("0 0 0 0 0 1")."""
+    parts = cells[0].split() if len(cells) == 1 else []
+    try:
+        [float(p) for p in parts]
+    except ValueError:
+        return False
+    return len(parts) > 1
 
 
 #: Seconds a run must take before the progress bar appears (short runs print nothing).
@@ -209,9 +222,10 @@ def illuminance_command(
                       "(.vtk or .ply).")] = None,
     imperial: Annotated[bool, typer.Option(
         "--imperial", help="Foot-candles and square feet instead of lux and m^2.")] = False,
-    no_shadows: Annotated[bool, typer.Option(
-        "--no-shadows", help="Ignore the meshes' shadows (direct light only: needs "
-                             "--direct-only when a mesh has a reflectance).")] = False,
+    shadows: Annotated[bool, typer.Option(
+        "--shadows/--no-shadows", help="Let meshes cast shadows (default); --no-shadows "
+                                       "ignores them (direct light only: needs "
+                                       "--direct-only when a mesh has a reflectance).")] = True,
     direct_only: Annotated[bool, typer.Option(
         "--direct-only", help="Direct light only, without the interreflections between "
                               "meshes that have a reflectance (the report of a scene "
@@ -255,7 +269,7 @@ def illuminance_command(
     with _Progress(enabled=_interactive()) as bar, warnings.catch_warnings():
         warnings.simplefilter("ignore", LuxkitWarning)  # result.warnings: printed below
         result = sc.compute(interreflections=False if direct_only else None,
-                            shadows=not no_shadows, progress=bar)
+                            shadows=shadows, progress=bar)
     if csv_out is not None:
         _write_csv(csv_out, result, factor, imperial)
     if out is not None:
@@ -266,9 +280,9 @@ def illuminance_command(
     rows = _stat_rows(result.stats, imperial, factor, reference)
     glare = sc.observer_glare(result)
     if json:
-        doc = {"scene": str(scene), "unit": unit, "maintenance_factor":
+        doc = {"scene": str(scene), "title": sc.title, "unit": unit, "maintenance_factor":
                sc.maintenance_factor, "luminaires": len(sc.luminaires),
-               "shadows": bool(sc.occluders) and not no_shadows,
+               "shadows": bool(sc.occluders) and shadows,
                "luminaire_schedule": [r.as_dict() for r in schedule],
                "total_power_w": total_w, "power_density": reference, "surfaces": rows}
         if result.interreflections:
@@ -405,6 +419,8 @@ def _print_tables(rows, imperial, sc, scene, schedule, total_w, result) -> None:
     h = "ft" if imperial else "m"
     to_len = 1.0 / FOOT_M if imperial else 1.0
     power = "unknown (a file gives no watts)" if total_w is None else f"{total_w:g} W"
+    if sc.title:  # the report's heading
+        console.print(f"{sc.title} ({scene.name})", style="bold", markup=False)
     lums = Table(title=f"{scene.name}: {len(sc.luminaires)} luminaires, total power {power}")
     for col in ("luminaire", "file", "count", "lm each", "W each", "W", f"z {h}", "aim",
                 "tilt°", "MF"):
@@ -484,6 +500,7 @@ def _quick(luminaire, position, aim, direction, spin, points, json, csv_out, out
         write_points_csv(csv_out, [("", pts, nrm, lux)],
                          value_name="lux" if unit == "lx" else unit, surface_column=False)
     if json:
-        print_json({"unit": unit, "lux" if unit == "lx" else "fc": lux})
+        print_json({"unit": unit, "points_m": pts, "lux" if unit == "lx" else "fc": lux})
         return
-    typer.echo("\n".join(f"{e:.6g}" for e in lux))
+    typer.echo(f"x_m,y_m,z_m,{'lux' if unit == 'lx' else unit}")
+    typer.echo("\n".join(f"{x:.6g},{y:.6g},{z:.6g},{e:.6g}" for (x, y, z), e in zip(pts, lux)))

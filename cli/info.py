@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
 import luxkit
+from cli._app import AllowOutside, command, error_line, print_json, read_photometry
+from luxkit import LuxkitError
 from luxkit.glare import catalogue_ugr
-from cli._app import AllowOutside, command, print_json
 
 
 def info_dict(dist: luxkit.Distribution) -> dict:
@@ -24,23 +24,59 @@ def info_dict(dist: luxkit.Distribution) -> dict:
 
 @command("info")
 def info(
-    file: Annotated[Path, typer.Argument(help="An IES (.ies) or EULUMDAT (.ldt) file.")],
-    json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    files: Annotated[list[str], typer.Argument(
+        help="IES, EULUMDAT, TM-33 or GLDF files; - reads standard input.")],
+    json: Annotated[bool, typer.Option(
+        "--json", help="Print one JSON object (a JSON array for several files).")] = False,
+    quiet: Annotated[bool, typer.Option(
+        "--quiet", "-q", help="Print only errors: the exit status says whether all were read.")]
+    = False,
     lenient: Annotated[bool, typer.Option("--lenient",
                                           help="Read what can be read; list each repair.")] = False,
     lumens: Annotated[Optional[float], typer.Option(
         "--lumens", help="Rescale to this luminaire flux (lm) before computing.")] = None,
     allow_outside: AllowOutside = False,
 ) -> None:
-    """Show what a photometric file holds: format, lamps, angles, symmetry, metrics."""
-    dist = luxkit.read(file, strict=not lenient, allow_paths=allow_outside or None)
+    """Show what photometric files hold: format, lamps, angles, symmetry, metrics.
+
+    Several files give one block each (a JSON array with --json); a file that cannot be
+    read is an error line on stderr and exit status 1, the others are still shown."""
+    if len(files) == 1:  # one file: its error is the command's error
+        data = _info_of(files[0], lenient, lumens, allow_outside)
+        _show([data], json=json, quiet=quiet, array=False)
+        return
+    results, failed = [], False
+    for name in files:
+        try:
+            results.append(_info_of(name, lenient, lumens, allow_outside))
+        except LuxkitError as exc:
+            failed = True
+            message = error_line(exc, lenient_hint=not lenient)
+            typer.echo(f"luxkit: error: {message}", err=True)
+            results.append({"file": name, "error": message})
+    _show(results, json=json, quiet=quiet, array=True)
+    if failed:
+        raise typer.Exit(1)
+
+
+def _info_of(name: str, lenient: bool, lumens: float | None, allow_outside: bool) -> dict:
+    dist = read_photometry(name, strict=not lenient, allow_paths=allow_outside or None)
     if lumens is not None:
         dist = luxkit.rescale(dist, luminaire_flux_lm=lumens)
-    data = info_dict(dist)
-    if json:
-        print_json(data)
+    return info_dict(dist)
+
+
+def _show(results: list[dict], *, json: bool, quiet: bool, array: bool) -> None:
+    if quiet:
         return
-    _print_human(data)
+    if json:
+        print_json(results if array else results[0])
+        return
+    shown = [d for d in results if "error" not in d]
+    for i, d in enumerate(shown):
+        if i:
+            typer.echo("")
+        _print_human(d)
 
 
 def _fmt(x, unit: str = "", digits: int = 4) -> str:
@@ -65,6 +101,25 @@ def _ugr_pair(pair: dict | None) -> str:
     return "  ".join(f"{view} {_fmt(x)}" for view, x in pair.items())
 
 
+def lamp_text(lamp: dict) -> str:
+    """One lamp set of :func:`luxkit.describe` in words; its flux is the set's total.
+
+    EULUMDAT's negative count (absolute photometry) is shown as the count; the
+    ``photometry`` row says absolute or relative.
+
+    >>> lamp_text({"count": 2, "type": "LED", "flux_lm": 379.6, "watts": 4.0})
+    '2 x LED, 379.6 lm in total (189.8 lm each), 4 W'
+    >>> lamp_text({"count": -1, "type": "LED engine", "flux_lm": None, "watts": 150.0})
+    '1 x LED engine, 150 W'
+    """
+    n = abs(lamp["count"])
+    text = f"{n} x {lamp['type'] or 'lamp'}"
+    flux = lamp["flux_lm"]
+    if flux is not None:
+        text += f", {flux:g} lm" + (f" in total ({flux / n:.4g} lm each)" if n > 1 else "")
+    return text + (f", {lamp['watts']:g} W" if lamp["watts"] else "")
+
+
 def _print_human(d: dict) -> None:
     from rich.console import Console
     from rich.table import Table
@@ -73,11 +128,7 @@ def _print_human(d: dict) -> None:
     t = Table(show_header=False, box=None, pad_edge=False)
     t.add_column(style="bold")
     t.add_column()
-    lamps = ", ".join(
-        f"{lp['count']} x {lp['type'] or 'lamp'}"
-        + (f", {lp['flux_lm']:g} lm" if lp["flux_lm"] is not None else ", absolute")
-        + (f", {lp['watts']:g} W" if lp["watts"] else "")
-        for lp in d["lamps"]) or "-"
+    lamps = "; ".join(lamp_text(lp) for lp in d["lamps"]) or "-"
     rows = [
         ("file", d["file"]),
         ("format", f"{d['format'].upper()} {d['version']}"),

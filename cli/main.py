@@ -11,6 +11,7 @@ from cli import illuminance  # noqa: F401  (registers `luxkit illuminance`)
 from cli import ugr, cu  # noqa: F401  (registers `luxkit ugr` and `luxkit cu`)
 from cli import report  # noqa: F401  (registers `luxkit report`)
 from cli import catalog  # noqa: F401  (registers `luxkit catalog`)
+from cli import validate  # noqa: F401  (registers `luxkit validate`)
 
 
 def main() -> None:
