@@ -42,6 +42,7 @@ from __future__ import annotations
 import io
 import os
 import sys
+import warnings
 from pathlib import Path
 from typing import Any, Callable, NamedTuple
 
@@ -49,11 +50,11 @@ import numpy as np
 
 from ._io import atomic_output
 from .distribution import Distribution
-from .errors import InputError
+from .errors import InputError, LuxkitWarning
 from .geometry import MAX_COORDINATE_M
 from .illuminance import Luminaire, Occluder, illuminance
 from .photometry import luminous_flux, operating_lamp_flux_lm
-from .scene import Scene, SceneSurface, gather, load_scene
+from .scene import Scene, SceneSurface, gather, lit_from_behind, load_scene
 from .surfaces import MeshSurface
 
 __all__ = [
@@ -910,7 +911,31 @@ def _scene_faces(scene, max_edge_m):
             for name, mesh in meshes]
 
 
-def _with_interreflections(sc, pieces, direct, interreflections, shadows):
+def _warn_back_lit(pieces, lux, luminaires) -> None:
+    """A LuxkitWarning per mesh drawn dark because it is lit only from behind."""
+    for s in lit_from_behind([SceneSurface(name, m) for name, m in pieces], lux, luminaires):
+        warnings.warn(f"mesh {s.name!r} is drawn black and, seen from the lit side, not at "
+                      "all: no light reaches the side its normals face, but the luminaires "
+                      "light its back (its faces are wound the other way); reverse its faces "
+                      "in the mesh file (e.g. trimesh's mesh.invert())", LuxkitWarning,
+                      stacklevel=3)
+
+
+def _direct_render_lux(sc, pieces, occ, progress) -> list[np.ndarray]:
+    """Direct lux at the render's faces, ``progress("illuminance", pairs, total)``."""
+    total = sum(len(s.points) for _, s in pieces) * len(sc.luminaires)
+    out, base = [], 0
+    for _, s in pieces:
+        cb = None
+        if progress is not None:
+            def cb(done, _total, _base=base):
+                progress("illuminance", _base + done, total)
+        out.append(illuminance(s.points, s.normals, sc.luminaires, occ, progress=cb))
+        base += len(s.points) * len(sc.luminaires)
+    return out
+
+
+def _with_interreflections(sc, pieces, direct, interreflections, shadows, progress=None):
     """Total lux on the render's faces (``direct`` itself when interreflections are off)."""
 
     on = sc.reflects if interreflections is None else bool(interreflections)
@@ -920,15 +945,16 @@ def _with_interreflections(sc, pieces, direct, interreflections, shadows):
         raise InputError(f"{sc.source}: interreflections need the meshes to block light; "
                          "render without shadows shows the direct light only "
                          "(interreflections=False, --direct-only)")
-    sol = sc.solve_interreflections()
-    indirect = gather(sol, [SceneSurface(name, s) for name, s in pieces])
+    sol = sc.solve_interreflections(progress=progress)
+    indirect = gather(sol, [SceneSurface(name, s) for name, s in pieces], progress=progress)
     return [d + i for d, i in zip(direct, indirect)]
 
 
 def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
                  cmap: str = "inferno", clim_lx=None, max_edge_m: float | None = None,
                  shadows: bool = True, title: str | None = None,
-                 view=(0.45, -1.0, 0.95), interreflections: bool | None = None):
+                 view=(0.45, -1.0, 0.95), interreflections: bool | None = None,
+                 progress: Callable[[str, int, int], None] | None = None):
     """A scene's meshes in false colour by illuminance, with luminaire glyphs.
 
     Each mesh is subdivided (faces no longer than ``max_edge_m``) and every
@@ -964,6 +990,10 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
     interreflections : bool or None
         As in :meth:`luxkit.scene.Scene.compute`: None (default) adds them
         when a mesh has a reflectance.
+    progress : callable(stage, done, total), optional
+        As in :meth:`luxkit.scene.Scene.compute` (a fine render is long):
+        ``"illuminance"`` counts point-luminaire pairs over all meshes, then
+        the solver's stages and ``"gather"`` with interreflections.
 
     Returns
     -------
@@ -991,8 +1021,9 @@ def scene_render(scene, *, size_px=(1400, 1000), off_screen: bool | None = True,
                              f"{clim_lx!r}")
     pieces = _scene_faces(sc, max_edge_m)
     occ = Occluder(sc.occluders) if (shadows and sc.occluders) else None
-    direct = [illuminance(s.points, s.normals, sc.luminaires, occ) for _, s in pieces]
-    lux = _with_interreflections(sc, pieces, direct, interreflections, shadows)
+    direct = _direct_render_lux(sc, pieces, occ, progress)
+    lux = _with_interreflections(sc, pieces, direct, interreflections, shadows, progress)
+    _warn_back_lit(pieces, lux, sc.luminaires)
     both = lux is not direct
     emax = max(float(np.max(e)) for e in lux)
     if clim is None:

@@ -634,7 +634,7 @@ def small_scene(position=(1.0, 1.0, 2.5)):
     from luxkit.scene import Scene
 
     floor = quad((0, 0, 0), (4, 0, 0), (0, 4, 0))          # normal +z
-    wall = quad((0, 4, 0), (0, 0, 2.5), (4, 0, 0))         # y = 4, normal -y (into the room)
+    wall = quad((0, 4, 0), (4, 0, 0), (0, 0, 2.5))         # y = 4, normal -y (into the room)
     lum = Luminaire(lambertian(i0=1000.0), position=position)
     return Scene(meshes={"floor": floor, "wall": wall}, occluders=[floor, wall],
                  luminaires=[lum], source="small.toml")
@@ -751,3 +751,26 @@ def test_cd_per_klm_does_not_depend_on_the_ballast_factor():
     # 100 cd for 2000 lm lamps = 50 cd/klm, with or without the ballast factor applied
     assert d.max_intensity_cd * intensity_unit_factor(d, "cd/klm") == pytest.approx(50.0)
     assert off.max_intensity_cd * intensity_unit_factor(off, "cd/klm") == pytest.approx(50.0)
+
+
+def test_render_warns_about_a_mesh_lit_only_from_behind():
+    from luxkit import LuxkitWarning
+
+    sc = small_scene((1.0, 1.0, 2.5))
+    flipped = quad((0, 0, 0), (0, 4, 0), (4, 0, 0))        # the floor wound the other way
+    sc.meshes["floor"] = flipped
+    sc.occluders = [flipped, sc.meshes["wall"]]
+    with pytest.warns(LuxkitWarning, match="mesh 'floor' is drawn black.*reverse its faces"):
+        viz.scene_render(sc, size_px=(160, 120), max_edge_m=0.5).close()
+
+
+def test_render_reports_progress_over_all_faces():
+    seen = []
+    p = viz.scene_render(small_scene(), size_px=(160, 120), max_edge_m=0.5,
+                         progress=lambda stage, done, total: seen.append((stage, done, total)))
+    faces = sum(len(lux) for lux in p.luxkit_info["lux"].values())   # one value per face
+    p.close()
+    assert seen and {s for s, _, _ in seen} == {"illuminance"}
+    done = [d for _, d, _ in seen]
+    assert done == sorted(done) and done[-1] == seen[-1][2]      # ends at the total
+    assert seen[-1][2] == faces                                   # one luminaire

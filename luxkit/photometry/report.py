@@ -21,7 +21,19 @@ from .flux import input_watts, ratios_from_flux, zonal_from_table
 from .luminance import luminance_table
 from .spacing import spacing_criterion
 
-__all__ = ["SUMMARY_KEYS", "Summary", "summary", "describe"]
+__all__ = ["SUMMARY_KEYS", "Summary", "summary", "describe", "plausibility_warnings",
+           "MAX_EFFICACY_LM_PER_W", "LOR_TOLERANCE"]
+
+#: Luminaire efficacy above which ``luxkit info`` warns (lm/W). The luminous efficacy of
+#: radiation of white light is about 250-370 lm/W depending on its spectrum (683 lm/W is
+#: monochromatic 555 nm green), before any loss in the LEDs, drivers and optics; the best
+#: white LED luminaires reach about 200-220 lm/W. Above 250 lm/W the watts or the flux are
+#: almost surely wrong (a per-lamp wattage, a kilolumen file read as lumen ...).
+MAX_EFFICACY_LM_PER_W = 250.0
+
+#: Largest difference between the computed and the declared LOR before a warning (0.05 is
+#: 5 percentage points: more than rounding, a file's own LOR and its intensities disagree).
+LOR_TOLERANCE = 0.05
 
 
 #: The keys of a :class:`Summary`, in order.
@@ -164,6 +176,45 @@ def describe(dist: Distribution) -> dict[str, Any]:
     if dist.meta.format == "ldt":
         out["ldt"] = _ldt_fields(dist)
     out.update(summary(dist).as_dict())
+    out["warnings"] = out["warnings"] + plausibility_warnings(out)
+    return out
+
+
+def plausibility_warnings(info: dict[str, Any]) -> list[str]:
+    """What in a :func:`describe` result cannot be right, each as one warning line.
+
+    - computed LOR more than :data:`LOR_TOLERANCE` from the declared LOR, or above 100 %;
+    - efficacy above :data:`MAX_EFFICACY_LM_PER_W` (no white light reaches it);
+    - total flux 0 lm (no light at all), or a beam angle of 0 deg (no plane holds half
+      the peak beyond the axis: a spike, or zeros read with ``--lenient``).
+
+    :func:`describe` appends them to its ``warnings``; ``luxkit info`` prints them.
+
+    >>> notes = plausibility_warnings({"lor": 2.916, "declared_lor": 0.85, "total_flux_lm": 1.0})
+    >>> [n.split(":")[0] for n in notes]
+    ['computed LOR 291.6 % is above 100 %', 'computed LOR 291.6 % differs from the declared LOR 85.0 % by more than 5 points']
+    """
+    out = []
+    lor, declared = info.get("lor"), info.get("declared_lor")
+    if lor is not None and lor > 1.0 + 1e-6:
+        out.append(f"computed LOR {100 * lor:.1f} % is above 100 %: a luminaire cannot emit "
+                   "more than its lamps (the lamp flux or the intensities are off)")
+    if lor is not None and declared is not None and abs(lor - declared) > LOR_TOLERANCE:
+        out.append(f"computed LOR {100 * lor:.1f} % differs from the declared LOR "
+                   f"{100 * declared:.1f} % by more than {100 * LOR_TOLERANCE:g} points: the "
+                   "intensities and the declared ratio disagree")
+    eff = info.get("efficacy_lm_per_w")
+    if eff is not None and eff > MAX_EFFICACY_LM_PER_W:
+        out.append(f"efficacy {eff:.1f} lm/W is above {MAX_EFFICACY_LM_PER_W:g} lm/W, more "
+                   "than white light allows (its luminous efficacy of radiation is about "
+                   "250-370 lm/W before any loss; the best LED luminaires reach about "
+                   "220 lm/W): the input watts or the flux are wrong")
+    flux = info.get("total_flux_lm")
+    if flux is not None and not flux > 0:
+        out.append("total flux 0 lm: every intensity is 0, the file holds no light")
+    elif info.get("beam_angle_deg") == 0:
+        out.append("beam angle 0 deg: the intensity falls below half its peak within the "
+                   "first angle step (a single spike, or values lost in reading)")
     return out
 
 
