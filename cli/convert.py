@@ -10,6 +10,7 @@ from typing import Annotated, Optional
 import typer
 
 from cli._app import STDIO, AllowOutside, command, fail, print_json, read_photometry
+from luxkit._input import require_regular_file
 from luxkit.convert import FORMATS, convert, convert_many, encode, expand_inputs, write
 from luxkit.formats.gldf import extract_photometry, is_gldf
 
@@ -98,8 +99,7 @@ def convert_command(
                        strict=not lenient, json=json, quiet=quiet)
         return
     src = Path(sources[0])
-    if not src.is_file():
-        raise fail(f"{src}: no such file")
+    require_regular_file(src, what="a photometric file")
     fmt = to.value if to is not None else None
     if fmt is None and (target.is_dir() or not target.suffix) and _is_gldf_file(src):
         _extract(src, target, force=force, json=json, quiet=quiet)

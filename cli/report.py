@@ -11,6 +11,7 @@ import typer
 
 import luxkit
 from cli._app import AllowOutside, command, fail
+from luxkit._input import require_regular_file
 from luxkit.convert import expand_inputs
 from luxkit.report import REPORT_FORMATS, report_many
 
@@ -69,8 +70,7 @@ def report_command(
                allow=allow, force=force, quiet=quiet)
         return
     src = Path(source)
-    if not src.is_file():
-        raise fail(f"{src}: no such file")
+    require_regular_file(src, what="a photometric file")
     if output.is_dir():
         output = output / (src.stem + "." + (format or Format.pdf).value)
     elif output.suffix.lower() not in REPORT_FORMATS:

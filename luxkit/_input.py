@@ -36,7 +36,7 @@ from typing import Iterable, Union
 from .errors import EXCERPT_CHARS, InputError, quote
 
 __all__ = ["MAX_INPUT_BYTES", "MAX_MESH_BYTES", "max_input_bytes", "read_input_bytes",
-           "read_stream_bytes", "confined_path", "AllowPaths"]
+           "read_stream_bytes", "require_regular_file", "confined_path", "AllowPaths"]
 
 #: Default cap on a text input (photometric, TILT, SPD, points, scene file), bytes.
 MAX_INPUT_BYTES = 64 * 2 ** 20
@@ -95,6 +95,24 @@ def _os_error(p: Path, exc: OSError) -> InputError:
     if isinstance(exc, NotADirectoryError):
         return InputError(f"{p}: no such file (a part of the path is not a folder)")
     return InputError(f"{p}: cannot read ({exc.strerror or exc})")
+
+
+def require_regular_file(path: str | os.PathLike, *, what: str = "an input file") -> Path:
+    """``path`` if it names a regular file, else an InputError saying what it is instead.
+
+    >>> require_regular_file("/dev/null", what="a photometric file")
+    Traceback (most recent call last):
+    ...
+    luxkit.errors.InputError: /dev/null: expected a photometric file (a regular file), found a character device
+    """
+    p = Path(path)
+    try:
+        mode = os.stat(p).st_mode
+    except OSError as exc:
+        raise _os_error(p, exc) from None
+    if not stat.S_ISREG(mode):
+        raise InputError(f"{p}: expected {what} (a regular file), found {_kind(mode)}")
+    return p
 
 
 def read_input_bytes(path: str | os.PathLike, *, what: str = "an input file",

@@ -37,6 +37,7 @@ from pathlib import Path
 import numpy as np
 
 from .distribution import Distribution
+from ._input import require_regular_file
 from ._io import (check_target, is_temp_name, output_conflicts, remove_stale_temps,
                   same_file, write_atomic)
 from .errors import InputError, LuxkitError, LuxkitWarning, ParseError
@@ -416,8 +417,8 @@ def batch_inputs(specs, *, skip: str | os.PathLike | None = None) -> list[tuple[
             root = _glob_root(s)
             pairs += [(Path(f), Path(os.path.relpath(f, root))) for f in
                       _glob.glob(s, recursive=True) if not is_temp_name(f) and Path(f).is_file()]
-        elif p.is_file():
-            loose.append(p)
+        elif p.exists():
+            loose.append(require_regular_file(p, what="a photometric file"))
         else:
             raise InputError(f"{s}: no such file, folder or matching pattern")
     if loose:

@@ -354,3 +354,14 @@ def test_tilt_file_name_too_long_for_the_file_system_is_a_positioned_problem(tmp
     assert (err.value.line, err.value.column) == (2, 6)
     d = luxkit.read(path, strict=False)
     assert d.meta.tilt is None and any("tilt file name" in w.message for w in d.warnings)
+
+
+@pytest.mark.parametrize("command", [["validate"], ["convert", "{x}/out.ldt"],
+                                     ["report", "-o", "{x}/s.pdf"], ["info"]])
+def test_commands_name_what_a_non_regular_input_is(tmp_path, command):
+    fifo = tmp_path / "lamp.ies"
+    os.mkfifo(fifo)
+    args = [command[0], str(fifo)] + [a.format(x=tmp_path) for a in command[1:]]
+    res = CliRunner().invoke(app, args)
+    assert res.exit_code == 1
+    assert "found a FIFO (named pipe)" in res.output and "no such file" not in res.output
