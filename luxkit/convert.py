@@ -446,18 +446,18 @@ def expand_inputs(spec) -> list[Path]:
     return [f for f, _ in batch_inputs(spec)]
 
 
-def plan_outputs(inputs: list[tuple[Path, Path]], out_dir: Path, fmt: str) -> list[Path]:
+def plan_outputs(inputs: list[tuple[Path, Path]], out_dir: Path, ext: str) -> list[Path]:
     """The output of each (file, relative path): ``out_dir / relative`` with the target's
-    extension. Where several inputs would share an output (``lamp.ies`` and ``lamp.ldt``
-    to EULUMDAT), an input already in the target format keeps the plain name and each
-    other keeps its own extension too (``lamp.ies.ldt``).
+    extension ``ext`` (``".ldt"``, ``".pdf"``, ...). Where several inputs would share an
+    output (``lamp.ies`` and ``lamp.ldt`` to EULUMDAT), an input already in the target
+    format keeps the plain name and each other keeps its own extension too
+    (``lamp.ies.ldt``).
 
     >>> from pathlib import Path
     >>> [str(p) for p in plan_outputs([(Path("a/l.ies"), Path("l.ies")),
-    ...     (Path("a/l.ldt"), Path("l.ldt")), (Path("a/m.ies"), Path("s/m.ies"))], Path("o"), "ldt")]
+    ...     (Path("a/l.ldt"), Path("l.ldt")), (Path("a/m.ies"), Path("s/m.ies"))], Path("o"), ".ldt")]
     ['o/l.ies.ldt', 'o/l.ldt', 'o/s/m.ldt']
     """
-    ext = FORMATS[fmt]
     plain = [out_dir / rel.with_suffix(ext) for _, rel in inputs]
     count: dict[Path, int] = {}
     for t in plain:
@@ -510,7 +510,7 @@ def convert_many(sources, out_dir: str | os.PathLike, *, to: str, strict: bool =
     out.mkdir(parents=True, exist_ok=True)
     remove_stale_temps(out)
     options.setdefault("lossy", "allow")
-    targets = plan_outputs(inputs, out, fmt)
+    targets = plan_outputs(inputs, out, FORMATS[fmt])
     refused = _refusals(files, targets)
     result = BatchResult()
     for k, (f, dst) in enumerate(zip(files, targets)):

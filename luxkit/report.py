@@ -58,7 +58,7 @@ from ._report_html import html_text
 from ._report_pdf import write_pdf
 from ._sheet import PAPER_SIZES, Block, Facts, HeaderCell, Notes, Picture, Section, Sheet, Table
 from ._version import __version__
-from .convert import batch_inputs, one_line
+from .convert import batch_inputs, one_line, plan_outputs
 from .errors import InputError
 from .formats import read
 from .glare import UGR_REFLECTANCES, UGR_ROOMS, ugr_table
@@ -708,17 +708,6 @@ class ReportBatch:
     failed: list[tuple[str, str]] = field(default_factory=list)
 
 
-def _plan(inputs, out_dir: Path, ext: str) -> list[Path]:
-    """``out_dir / relative`` with ``ext``; ``lamp.ies`` and ``lamp.ldt`` both keep their
-    extension (``lamp.ies.pdf``, ``lamp.ldt.pdf``) when they would share a name."""
-    plain = [out_dir / rel.with_suffix(ext) for _, rel in inputs]
-    count: dict[Path, int] = {}
-    for t in plain:
-        count[t] = count.get(t, 0) + 1
-    return [t if count[t] == 1 else out_dir / rel.with_name(rel.name + ext)
-            for t, (_, rel) in zip(plain, inputs)]
-
-
 def report_many(sources, out_dir: str | os.PathLike, *, format: str = "pdf",
                 units: str = "si", paper: str = "a4", lumens: float | None = None,
                 strict: bool = True, allow_paths=None, force: bool = False,
@@ -751,7 +740,7 @@ def report_many(sources, out_dir: str | os.PathLike, *, format: str = "pdf",
     files = [f for f, _ in inputs]
     out.mkdir(parents=True, exist_ok=True)
     remove_stale_temps(out)
-    targets = _plan(inputs, out, "." + format)
+    targets = plan_outputs(inputs, out, "." + format)
     refused = {c.index: f"output {targets[c.index]} is an input of this batch; not overwritten"
                for c in output_conflicts(targets, files) if c.input is not None}
     result = ReportBatch()
