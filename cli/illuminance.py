@@ -83,6 +83,7 @@ from luxkit import _jit, _radiosity_kernels
 from luxkit._dask import client as dask_client, usage_problem as dask_usage_problem
 from luxkit._input import read_input_bytes
 from luxkit._io import check_outputs
+from luxkit.emergency import EMERGENCY_HOOK, check
 from luxkit.errors import InputError, LuxkitWarning, quote
 from luxkit.glare import ugr_text
 from luxkit.illuminance import Luminaire, illuminance, kernels_compiled
@@ -244,8 +245,9 @@ def illuminance_command(
     if luminaire is not None or points is not None or position is not None:
         raise InputError("give a scene file or the quick form (--luminaire, --position, "
                          "--points), not both")
+    # the emergency tables are read too: the project report gets their section
     sc = load_scene(scene, allow_paths=allow_outside or None,
-                    limits=ResourceLimits.from_strings(limit))
+                    limits=ResourceLimits.from_strings(limit), hooks=(EMERGENCY_HOOK,))
     # no output may be the scene, a mesh, a luminaire or TILT file, or the other output;
     # checked before the (possibly long) computation
     written = [p for p in (csv_out, out, view, report_out) if p is not None]
@@ -290,7 +292,11 @@ def illuminance_command(
     if report_out is not None:
         _write_report(report_out, sc, result, shadows, glare)
     doc["outputs"] = outputs(written)
-    doc["warnings"] = list(result.warnings)
+    notes = list(result.warnings)
+    if not result.surfaces:
+        notes.append(f"{scene}: the scene has no calculation surface ([[surface]], a "
+                     "[[room]]'s work plane or a [[mesh]]): no illuminance computed")
+    doc["warnings"] = notes
 
     def report() -> None:
         _print_tables(rows, imperial, sc, scene, schedule, total_w, result)
@@ -301,17 +307,35 @@ def illuminance_command(
 
     emit(doc, json=json, quiet=quiet, text=report)
     if not json:  # after the report (the JSON holds them)
-        for note in result.warnings:
+        for note in notes:
             warn(note)
 
 
+def _emergency_sections(sc, shadows: bool) -> tuple:
+    """The emergency lighting section when the scene has emergency tables to check."""
+    plan = sc.extensions.get("emergency")
+    if plan is None or not (plan.targets or plan.luminaires):
+        return ()
+    if not plan.targets or not plan.luminaires:
+        warn(f"{sc.source}: the emergency tables name "
+             + ("no escape route, open area, high-risk area or safety point"
+                if not plan.targets else "no emergency luminaire")
+             + ": the report has no emergency lighting section")
+        return ()
+    from luxkit.emergency.report import emergency_section
+
+    return (emergency_section(check(plan, shadows=shadows)),)
+
+
 def _write_report(path: Path, sc, result, shadows: bool, glare) -> None:
-    """The project report (:mod:`luxkit.report.project`); its warnings on stderr."""
+    """The project report (:mod:`luxkit.report.project`), with the emergency lighting
+    section when the scene has emergency tables; its warnings on stderr."""
     from luxkit.report import ProjectReport, project_report
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", LuxkitWarning)
-        project_report(ProjectReport.build(sc, result, shadows=shadows, observers=glare),
+        project_report(ProjectReport.build(sc, result, shadows=shadows, observers=glare,
+                                           sections=_emergency_sections(sc, shadows)),
                        path)
     for w in caught:
         if issubclass(w.category, LuxkitWarning):

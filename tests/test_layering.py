@@ -101,6 +101,8 @@ LAZY = {
     ("cli.road", "luxkit.road.report"): "the report engine loads only for luxkit road --report",
     ("cli.illuminance", "luxkit.report"): "the report engine loads only for luxkit "
     "illuminance --report",
+    ("cli.illuminance", "luxkit.emergency.report"): "the report engine loads only for "
+    "luxkit illuminance --report of a scene with emergency tables",
     ("cli.emergency", "luxkit.emergency.plan"): "pictures: matplotlib loads only for luxkit "
     "emergency --plan",
     ("cli.emergency", "luxkit.emergency.report"): "the report engine loads only for luxkit "

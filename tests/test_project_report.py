@@ -328,3 +328,44 @@ def test_cli_writes_the_report_and_lists_it(tmp_path):
     assert "one downlight" in text and "floor grid" in text and "Surface: floor grid" in text
     bad = runner.invoke(app, ["illuminance", str(scene), "--report", str(tmp_path / "r.png")])
     assert bad.exit_code == 1 and "--report" in bad.stderr and not (tmp_path / "r.png").exists()
+
+
+def test_cli_report_of_a_scene_with_emergency_tables_has_their_section(tmp_path):
+    """`illuminance SCENE --report` reads a scene's emergency tables (it used to refuse the
+    file: "unknown key 'emergency'") and adds the EN 1838 section; the route's centre-line
+    minimum it shows is the point-source sum of the emergency luminaires' light there,
+    E = sum k I(gamma) cos^3(gamma) / h^2 (k = emergency_factor 0.05, the 'office'
+    luminaire off), computed here from the file."""
+    import luxkit
+
+    scenes = ROOT / "data" / "scenes"
+    (tmp_path / "luminaires").mkdir()
+    lum = scenes / "luminaires" / "downlight.ies"
+    (tmp_path / "luminaires" / "downlight.ies").write_bytes(lum.read_bytes())
+    scene = tmp_path / "emergency.toml"
+    scene.write_text((scenes / "emergency.toml").read_text(encoding="utf-8")
+                     + '\n[[surface]]\nname = "floor"\ngrid = { origin = [0, 0, 0], '
+                       'u = [16, 0, 0], v = [0, 12, 0], spacing = 0.5 }\n',
+                     encoding="utf-8")
+    runner = CliRunner()
+    out = tmp_path / "r.html"
+    res = runner.invoke(app, ["illuminance", str(scene), "--report", str(out)])
+    assert res.exit_code == 0, res.output
+    em = runner.invoke(app, ["emergency", str(scene), "--json"])
+    assert em.exit_code == 0, em.output
+    route = next(t for t in json.loads(em.stdout)["targets"] if t["name"] == "corridor")
+    x, y, z = route["figures"]["centre_min_at"]
+    dist = luxkit.read(lum)
+    on = [(2.5, 1.0), (8.0, 1.0), (14.0, 1.0), (14.0, 6.5), (2.0, 5.0), (7.0, 5.0),
+          (2.0, 10.0), (7.0, 10.0)]
+    h = 3.0 - z
+    e_lx = 0.0
+    for lx, ly in on:
+        dx, dy = x - lx, y - ly
+        gamma = np.degrees(np.arctan2(np.hypot(dx, dy), h))
+        c = np.degrees(np.arctan2(dy, dx)) % 360.0
+        e_lx += 0.05 * float(dist.intensity(c, gamma)) * np.cos(np.radians(gamma)) ** 3 / h**2
+    assert route["figures"]["centre_min_lx"] == pytest.approx(e_lx, rel=2e-3)
+    text = out.read_text(encoding="utf-8")
+    assert "Emergency lighting" in text and "extinguisher" in text
+    assert f"{route['figures']['centre_min_lx']:.2f}" in text

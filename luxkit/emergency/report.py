@@ -149,7 +149,8 @@ def emergency_sheet(result: EmergencyResult, *, source: str | os.PathLike | None
     name = Path(source).name if source else scene.source
     return Sheet(scene.title or "Emergency lighting", "Emergency lighting (EN 1838 / NFPA 101)",
                  (emergency_section(result, new_page=False),), name,
-                 _digest(source) if source else None, __version__)
+                 _digest(source) if source else None, __version__,
+                 kind="emergency lighting report")
 
 
 def emergency_report(result: EmergencyResult, path: str | os.PathLike, *,

@@ -113,7 +113,9 @@ class ProjectReport:
     Optional sections: ``compliance`` (empty: the scene names no requirement),
     ``maintenance_factors`` ((label, value) rows stating how the maintenance factor
     was made, e.g. CIE 97's LLMF, LSF, LMF, RSMF), ``observers`` (UGR at each
-    ``[[observer]]``), ``render`` (False: no 3-D view).
+    ``[[observer]]``), ``render`` (False: no 3-D view), ``sections`` (further
+    :class:`~luxkit.report.Section` s of domain packages, e.g.
+    :func:`luxkit.emergency.report.emergency_section`, placed before the method).
     """
 
     scene: Scene
@@ -127,6 +129,7 @@ class ProjectReport:
     maintenance_factors: tuple[tuple[str, str], ...] = ()
     render: bool = True
     notes: tuple[str, ...] = field(default_factory=tuple)
+    sections: tuple[Section, ...] = ()
 
     @property
     def title(self) -> str:
@@ -135,8 +138,8 @@ class ProjectReport:
     @classmethod
     def build(cls, scene, result, *, date: str | None = None, shadows: bool = True,
               tolerance: float = 1e-3, compliance=None, excluded_points=None,
-              maintenance_factors=None, observers=None, render: bool = True
-              ) -> "ProjectReport":
+              maintenance_factors=None, observers=None, render: bool = True,
+              sections=()) -> "ProjectReport":
         """The report of ``scene`` computed as ``result`` (``scene.compute(...)``).
 
         Parameters
@@ -155,6 +158,8 @@ class ProjectReport:
             Default: the CIE 97 factors of the scene's ``[maintenance]`` table, if any.
         observers : sequence of ObserverUGR, optional
             Default: ``scene.observer_glare(result, shadows=shadows)``.
+        sections : sequence of Section, optional
+            Further sections (e.g. emergency lighting), before the method.
         """
         checks = result.compliance if compliance is None else compliance
         if maintenance_factors is None:
@@ -176,7 +181,8 @@ class ProjectReport:
         return cls(scene, result, tuple(rows), date or datetime.date.today().isoformat(),
                    shadows=shadows, tolerance=tolerance, observers=tuple(observers),
                    compliance=tuple(checks),
-                   maintenance_factors=tuple(maintenance_factors), render=render)
+                   maintenance_factors=tuple(maintenance_factors), render=render,
+                   sections=tuple(sections))
 
 
 # ---------------------------------------------------------------------------
@@ -540,6 +546,9 @@ def _view_picture(rep: ProjectReport, omitted: list[str]) -> Picture | None:
     off-screen OpenGL is at hand (a LuxkitWarning says so)."""
     if not rep.render:
         return None
+    if rep.result.solution is None and not rep.result.surfaces:
+        omitted.append("3-D view: not drawn (the scene has no calculation surfaces)")
+        return None
     try:
         image = _render_image(rep)
     except (ImportError, RuntimeError, OSError) as exc:  # no OpenGL: say so, go on
@@ -622,6 +631,7 @@ def project_sheet(rep: ProjectReport) -> Sheet:
     omitted: list[str] = []
     sections = [_cover(rep, omitted), _schedule(rep)]
     sections += [_surface_section(rep, s, omitted) for s in rep.surfaces]
+    sections += rep.sections
     sections.append(_method(rep, omitted))
     name = Path(rep.scene.source).name
     return Sheet(rep.title, f"Lighting design report \u00b7 {name} \u00b7 {rep.date}",

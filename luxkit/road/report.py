@@ -163,7 +163,8 @@ def road_sheet(result: RoadResult, *, rp8: RP8Result | None = None,
                             new_page=False))
     name = Path(source).name if source else (road.source or "<road>")
     return Sheet(road.title or "Road lighting", "Road lighting report (EN 13201 / RP-8)",
-                 tuple(sections), name, _digest(str(source)) if source else None, __version__)
+                 tuple(sections), name, _digest(str(source)) if source else None, __version__,
+                 kind="road lighting report")
 
 
 def _draw_plan(result: RoadResult, fig) -> None:
