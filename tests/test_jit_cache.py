@@ -8,6 +8,8 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
+
 import luxkit
 from luxkit import _jit
 
@@ -23,17 +25,34 @@ print(luxkit.beam_angles(d).beam_deg[0])  # numba is loaded: the compiled beam w
 """
 
 
+@pytest.fixture(scope="module")
+def fresh_caches(tmp_path_factory):
+    """Both scripts, each in a fresh cache folder, run at once (compiling every kernel
+    takes 20-60 s of one core: side by side the two tests take the time of the longer).
+    Maps script name -> (its cache folder, the CompletedProcess-like result, start time)."""
+    start = time.time() - 1.0
+    runs = {}
+    for name, script in (("illuminance", _RUN), ("radiosity", _RUN_RADIOSITY)):
+        folder = tmp_path_factory.mktemp(name)
+        env = dict(os.environ, LUXKIT_CACHE_DIR=str(folder / "cache"), PYTHONPATH=str(REPO))
+        runs[name] = (folder / "cache", subprocess.Popen(
+            [sys.executable, "-c", script], env=env, cwd=folder, stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE, text=True))
+    done = {}
+    for name, (cache, proc) in runs.items():
+        out, err = proc.communicate(timeout=600)
+        done[name] = (cache, subprocess.CompletedProcess(proc.args, proc.returncode, out, err),
+                      start)
+    return done
+
+
 def _numba_files(folder: Path, since: float) -> list[Path]:
     return [p for p in folder.rglob("*") if p.suffix in (".nbi", ".nbc")
             and p.stat().st_mtime >= since]
 
 
-def test_kernels_cache_in_the_user_cache_folder_not_the_package(tmp_path):
-    cache = tmp_path / "cache"
-    env = dict(os.environ, LUXKIT_CACHE_DIR=str(cache), PYTHONPATH=str(REPO))
-    start = time.time() - 1.0
-    out = subprocess.run([sys.executable, "-c", _RUN], env=env, cwd=tmp_path,
-                         capture_output=True, text=True, timeout=300)
+def test_kernels_cache_in_the_user_cache_folder_not_the_package(fresh_caches):
+    cache, out, start = fresh_caches["illuminance"]
     assert out.returncode == 0, out.stderr
     assert abs(float(out.stdout.split()[0]) - 100.0 / 9.0) < 1e-9
     written = _numba_files(cache, start)
@@ -89,15 +108,11 @@ print(float(sol.indirect_illuminance([[0, 0, -1.0]], [0, 0, 1])[0]) > 0)
 """
 
 
-def test_radiosity_kernels_cache_in_the_user_cache_folder_not_the_package(tmp_path):
+def test_radiosity_kernels_cache_in_the_user_cache_folder_not_the_package(fresh_caches):
     # numba's default (cache next to the source) left site-packages/luxkit/__pycache__
     # behind after `pip install .` ran the sample office, which then shadowed the editable
     # install as an empty namespace package
-    cache = tmp_path / "cache"
-    env = dict(os.environ, LUXKIT_CACHE_DIR=str(cache), PYTHONPATH=str(REPO))
-    start = time.time() - 1.0
-    out = subprocess.run([sys.executable, "-c", _RUN_RADIOSITY], env=env, cwd=tmp_path,
-                         capture_output=True, text=True, timeout=600)
+    cache, out, start = fresh_caches["radiosity"]
     assert out.returncode == 0, out.stderr
     assert out.stdout.split()[-1] == "True"
     written = _numba_files(cache, start)

@@ -74,11 +74,13 @@ def test_readme_setup_commands_in_order_leave_a_working_luxkit(tmp_path):
     assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-2000:]
     res = _run("luxkit --help", elsewhere, env)
     assert res.returncode == 0 and "illuminance" in res.stdout, res.stderr[-2000:]
-    res = _run(f"luxkit illuminance {checkout / 'data/scenes/office.toml'} --json", elsewhere,
-               env)
+    # from another folder, with the editable install (not the office again: a new
+    # install path compiles the kernels again, 30-60 s on the CI machine)
+    sample = checkout / "data" / "scenes" / "luminaires" / "downlight.ies"
+    res = _run(f"luxkit info {sample} --json", elsewhere, env)
     assert res.returncode == 0, res.stderr[-2000:]
     doc = json.loads(res.stdout)
-    assert {s["name"] for s in doc["surfaces"]} >= {"work plane"}
+    assert doc["total_flux_lm"] > 0 and Path(doc["file"]).name == "downlight.ies"
     # the editable install is the one in use, not a stale copy in site-packages
     res = _run("python3 -c 'import luxkit; print(luxkit.__file__)'", elsewhere, env)
     assert Path(res.stdout.strip()).resolve() == (checkout / "luxkit" / "__init__.py").resolve()

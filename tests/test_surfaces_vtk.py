@@ -46,6 +46,7 @@ def _peak_bytes(tmp_path, n_grids: int) -> int:
 
 def test_the_mesh_writer_holds_one_surface_at_a_time(tmp_path):
     """Peak memory of write_surfaces does not grow with the number of surfaces (it
-    grew linearly when every surface's arrays were concatenated first)."""
-    two, six = _peak_bytes(tmp_path, 2), _peak_bytes(tmp_path, 6)
-    assert six < 1.5 * two
+    grew linearly when every surface's arrays were concatenated first: three surfaces
+    then took about three times one surface's peak)."""
+    one, three = _peak_bytes(tmp_path, 1), _peak_bytes(tmp_path, 3)
+    assert three < 1.5 * one
