@@ -65,6 +65,9 @@ class Scene:
     requirement: Any = None
     #: The ``[maintenance]`` factors (CIE 97) the maintenance factor is the product of.
     maintenance: Any = None
+    #: What the parse hooks of domain packages read, by hook name (e.g. ``"emergency"``:
+    #: :class:`luxkit.emergency.EmergencyPlan`); see :class:`~luxkit.scene.ParseHook`.
+    extensions: dict = field(default_factory=dict)
 
     def observer_glare(self, result: "SceneResult | None" = None, *,
                        shadows: bool = True) -> list["ObserverUGR"]:
