@@ -36,15 +36,13 @@ extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.napoleon",
     "myst_parser",
-    "sphinx_click",
     "sphinx_gallery.gen_gallery",
     "luxkit_docs",
 ]
 
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
 root_doc = "index"
-exclude_patterns = ["_build", "_generated/*.md", "gallery/*.ipynb", "gallery/*.py",
-                    "gallery/*.zip", "gallery/*.json", "make_*.py", "conftest.py",
+exclude_patterns = ["_build", "_generated/*.md", "make_*.py", "conftest.py",
                     "**/sg_execution_times.rst"]
 templates_path: list[str] = []
 
@@ -61,13 +59,14 @@ napoleon_numpy_docstring = True
 napoleon_use_rtype = False
 napoleon_use_param = False       # types as text: '(n, 3) float' is no cross-reference
 napoleon_use_ivar = True
+napoleon_custom_sections = [("Keys", "params_style")]  # photometry.Summary's keys
 add_module_names = False
 
 nitpicky = True
 # names of other projects (no intersphinx: the build needs no network)
 nitpick_ignore_regex = [
     (r"py:.*", r"(numpy|np|pathlib|typing|collections|pandas|pd|matplotlib|pyvista|pv|trimesh"
-               r"|scipy|dask|distributed|click|typer|datetime|io|os|enum|concurrent)\b.*"),
+               r"|scipy|dask|distributed|click|typer|datetime|io|os|enum|concurrent|zipfile|webbrowser)\b.*"),
     (r"py:.*", r"(str|int|float|bool|bytes|dict|list|tuple|set|frozenset|object|callable"
                r"|None|Path|ndarray|array_like|optional|iterable|sequence|mapping|any|type"
                r"|ValueError|TypeError|Exception|UserWarning|Warning|OSError|KeyError"
@@ -76,8 +75,8 @@ nitpick_ignore_regex = [
 
 # -- the gallery ----------------------------------------------------------------------------
 sphinx_gallery_conf = {
-    "examples_dirs": str(REPO / "examples"),
-    "gallery_dirs": "gallery",
+    "examples_dirs": [str(REPO / "examples"), str(REPO / "benchmarks" / "validation")],
+    "gallery_dirs": ["gallery", "validation"],
     "filename_pattern": r"/plot_",
     "download_all_examples": False,
     "remove_config_comments": True,

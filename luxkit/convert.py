@@ -104,11 +104,13 @@ class ConversionReport:
         self._seen_warnings, self._seen_notes = set(self.warnings), set(self.notes)
 
     def warn(self, message: str) -> None:
+        """Record a warning of the loss report (each message once)."""
         if message not in self._seen_warnings:
             self._seen_warnings.add(message)
             self.warnings.append(message)
 
     def note(self, message: str) -> None:
+        """Record a note of the loss report: information, not a loss (each message once)."""
         if message not in self._seen_notes:
             self._seen_notes.add(message)
             self.notes.append(message)
@@ -121,6 +123,7 @@ class ConversionReport:
         return self.flux_written_lm / self.flux_source_lm - 1.0
 
     def to_dict(self) -> dict:
+        """The report as a JSON-ready dict (what ``luxkit convert --json`` prints per file)."""
         return {"source": self.source, "target": self.target, "format": self.format,
                 "version": self.version, "written": self.written, "warnings": self.warnings,
                 "notes": self.notes, "flux_source_lm": self.flux_source_lm,

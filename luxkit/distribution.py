@@ -305,10 +305,12 @@ class Metadata:
 
     @property
     def manufacturer(self) -> str | None:
+        """The manufacturer: IES ``[MANUFAC]``, else the EULUMDAT company (None if neither)."""
         return self.keywords.get("MANUFAC") or self.company
 
     @property
     def luminaire(self) -> str | None:
+        """The luminaire's name: IES ``[LUMINAIRE]``, the EULUMDAT luminaire name, else ``[LUMCAT]`` (None if none)."""
         return (self.keywords.get("LUMINAIRE") or self.luminaire_name
                 or self.keywords.get("LUMCAT") or None)
 
@@ -677,6 +679,8 @@ class Distribution:
         InputError
             Saying what was expected and what was found.
 
+        Examples
+        --------
         >>> Distribution.from_arrays([0.0], [90.0, 0.0], [[1.0, 2.0]])
         Traceback (most recent call last):
         ...
@@ -741,6 +745,7 @@ class Distribution:
 
     @property
     def max_intensity_cd(self) -> float:
+        """The largest stored intensity in operating candela (every factor applied); 0 for no data."""
         return float(self.values_stored.max() * self.factor) if self.values_stored.size else 0.0
 
     def __repr__(self) -> str:

@@ -221,7 +221,7 @@ def guth_position_index(h_over_r, t_over_r) -> np.ndarray:
     Returns
     -------
     ndarray
-        p (>= 1); NaN outside the table (H/R > 1.9, |T/R| > 3, H/R < 0), in
+        p (>= 1); NaN outside the table (H/R > 1.9, abs(T/R) > 3, H/R < 0), in
         or next to a blank cell, or for NaN input. A grid value is returned
         exactly on the table's own points.
 

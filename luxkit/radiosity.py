@@ -218,6 +218,7 @@ class RadiositySolution:
 
     @property
     def exitance_lm_m2(self) -> np.ndarray:
+        """Each patch's luminous exitance M = rho (E_direct + E_indirect) in lm/m^2, (n_patches,)."""
         return self.reflectance * (self.direct_lx + self.indirect_lx)
 
     @property
@@ -234,6 +235,7 @@ class RadiositySolution:
 
     @property
     def n_patches(self) -> int:
+        """The number of patches the surfaces were cut into."""
         return len(self.areas_m2)
 
     def surface_luminance_cd_m2(self) -> np.ndarray:

@@ -248,6 +248,7 @@ class Grid:
 
     @property
     def normals(self) -> np.ndarray:
+        """The unit normal of each point, (n, 3): every point faces the grid's normal."""
         # set by __post_init__ (the given normal, or u x v)
         return np.broadcast_to(np.asarray(self.normal), (self.shape[0] * self.shape[1], 3))
 
@@ -289,6 +290,7 @@ class Grid:
         return trimesh.Trimesh(verts, faces, process=False)
 
     def face_values(self, lux: np.ndarray) -> np.ndarray:
+        """Per-point values as the values of the two triangles of each cell (for drawing), (2 n,)."""
         return np.repeat(np.asarray(lux, dtype=float), 2)
 
     @property
@@ -421,21 +423,25 @@ class MeshSurface:
 
     @property
     def location(self) -> str:
+        """Where the points are: ``"faces"`` (face centres) or ``"vertices"``."""
         return self.at
 
     @property
     def points(self) -> np.ndarray:
+        """The calculation points, (n, 3) in m: the (subdivided) mesh's face centres or vertices."""
         m = self.mesh
         return np.asarray(m.triangles_center if self.at == "faces" else m.vertices, dtype=float)
 
     @property
     def normals(self) -> np.ndarray:
+        """The unit normal at each point, (n, 3): the face normals, or the vertex normals."""
         m = self.mesh
         return np.asarray(m.face_normals if self.at == "faces" else m.vertex_normals,
                           dtype=float)
 
     @property
     def weights(self) -> np.ndarray:
+        """The area each point stands for (m^2), (n,): a face's area, or a third of the areas of the faces around a vertex."""
         m = self.mesh
         if self.at == "faces":
             return np.asarray(m.area_faces, dtype=float)
@@ -445,9 +451,11 @@ class MeshSurface:
 
     @property
     def area_m2(self) -> float:
+        """The mesh's total area (m^2)."""
         return float(self.mesh.area)
 
     def face_values(self, lux: np.ndarray) -> np.ndarray:
+        """Per-point values as per-face values (vertices: the mean of each face's three), (n_faces,)."""
         lux = np.asarray(lux, dtype=float)
         return lux if self.at == "faces" else lux[self.mesh.faces].mean(axis=1)
 
@@ -477,6 +485,7 @@ class SurfaceStats:
     ud: float
 
     def as_dict(self) -> dict:
+        """The statistics as a JSON-ready dict (lx, m^2, ratios), as ``--json`` prints them."""
         return {"name": self.name, "area_m2": self.area_m2, "points": self.points,
                 "e_min_lx": self.e_min_lx, "e_avg_lx": self.e_avg_lx,
                 "e_max_lx": self.e_max_lx, "u0": self.u0, "ud": self.ud}

@@ -8,7 +8,7 @@ naming its axes.
 The colour vector graphic (ANSI/IES TM-30-20, Annex: the graphic) draws, per
 hue bin j = 1..16, the reference's mean chromaticity on the unit circle at its
 mean hue angle and the test source's at reference + (test - reference) /
-|reference| (:attr:`luxkit.colour.ColourMetrics.cvg_test`): a red polygon
+abs(reference) (:attr:`luxkit.colour.ColourMetrics.cvg_test`): a red polygon
 outside the circle is more saturated than the reference, inside it less.
 """
 

@@ -352,6 +352,11 @@ def test_errors_name_the_cli_options_not_the_python_arguments(tmp_path):
 # -- 18: what README promises a newcomer ----------------------------------------------------
 
 README = (Path(__file__).resolve().parent.parent / "README.md").read_text(encoding="utf-8")
+#: README and the documentation's pages (the tour moved from README to docs/, issue 32)
+USER_DOCS = README + "".join(
+    p.read_text(encoding="utf-8")
+    for p in sorted((Path(__file__).resolve().parent.parent / "docs").rglob("*.md"))
+    if "_build" not in p.parts)
 
 
 def _c0_lobe() -> luxkit.Distribution:
@@ -370,8 +375,8 @@ def test_spin_turns_c0_the_way_readme_says(tmp_path):
 
     import numpy as np
 
-    said = re.search(r"`spin_deg = \+90` turns C0 from \+x to ([+-][xy])", README)
-    assert said, "README states which way spin_deg turns"
+    said = re.search(r"`spin_deg = \+90` turns C0 from \+x to ([+-][xy])", USER_DOCS)
+    assert said, "the documentation states which way spin_deg turns"
     axes = {"+x": (3, 0, 0), "+y": (0, 3, 0), "-x": (-3, 0, 0), "-y": (0, -3, 0)}
     points = np.array(list(axes.values()), dtype=float)
     normals = np.tile([0.0, 0.0, 1.0], (4, 1))
@@ -411,7 +416,7 @@ def test_readme_states_python_venv_extras_test_time_and_poppler():
         assert f'pip install ".[{extra}]"' in setup, extra
     assert re.search(r"suite takes about \d+ to \d+ minutes", setup)
     assert "pdftoppm" in setup and "poppler-utils" in setup
-    assert "MANIFEST.tsv" in README and "../shared/photometry/corpus/" in README
+    assert "MANIFEST.tsv" in USER_DOCS and "../shared/photometry/corpus/" in USER_DOCS
 
 
 def test_readme_documents_catalog_and_every_observer_key():
@@ -420,12 +425,12 @@ def test_readme_documents_catalog_and_every_observer_key():
     from cli.main import app
     from luxkit.scene.observers import OBSERVER_KEYS  # the parser's own key set
 
-    assert "### Catalogues" in README
+    assert "## Catalogues" in USER_DOCS
     catalog = typer.main.get_command(app).commands["catalog"]
     for option in ("--update", "--workers"):
         assert any(option in p.opts for p in catalog.params)
-        assert "catalog photometry/ -o catalogue" in README and option in README
-    block = README.split("[[observer]]\nname", 1)[1].split("```", 1)[0]
+        assert "catalog photometry/ -o catalogue" in USER_DOCS and option in USER_DOCS
+    block = USER_DOCS.split("[[observer]]\nname", 1)[1].split("```", 1)[0]
     assert sorted(k for k in OBSERVER_KEYS if f"{k} =" in "name =" + block) == \
         sorted(OBSERVER_KEYS)
 

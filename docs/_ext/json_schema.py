@@ -37,6 +37,9 @@ SAMPLES: dict[str, list[list[str]]] = {
     "report": [["report", f"{IES}/streetlight.ies", "-o", "{tmp}/sheet.html"]],
     "road": [["road", "data/roads/street.toml"]],
     "illuminance": [["illuminance", "data/scenes/open_plan.toml"]],
+    "emergency": [["emergency", "data/scenes/emergency.toml"]],
+    "emergency-spacing": [["emergency-spacing", "data/scenes/luminaires/downlight.ies",
+                           "--factor", "0.05", "--heights", "2.5:3:0.5"]],
 }
 
 #: A key's unit from how its name ends (the longest ending that matches wins).

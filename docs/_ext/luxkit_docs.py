@@ -8,7 +8,9 @@ writes are not kept in git (``docs/.gitignore``):
   documented once, at the shortest path a user imports it from (``luxkit.read`` before
   ``luxkit.formats.read``); the other places list it as a link.
 - ``reference/cli/*.rst``: one page per command of the typer app (:data:`cli.main.COMMAND_MODULES`),
-  through sphinx-click; a new command appears by itself.
+  its usage, help and every option read from the typer command (sphinx-click cannot read
+  typer 0.29's commands: typer carries its own copy of click); a new command or option
+  appears by itself.
 - ``_generated/scene_keys.md``: every key a scene file accepts (:data:`luxkit.scene.parse.SCENE_KEYS`),
   with the unit, default and meaning from :data:`scene_keys.DESCRIPTIONS`; a key the parser
   accepts that has no description stops the build.
@@ -31,6 +33,8 @@ import pkgutil
 import sys
 import types
 from pathlib import Path
+
+from docutils import nodes
 
 DOCS = Path(__file__).resolve().parents[1]
 REPO = DOCS.parent
@@ -147,9 +151,11 @@ def _kind(obj) -> str:
     return "data"
 
 
-def undocumented_public_names() -> list[str]:
-    """Public functions and classes (and their public methods) without a docstring: what
-    ``tests/test_docs.py`` refuses."""
+def undocumented_public_names(methods: str = "all") -> list[str]:
+    """Public modules, functions and classes without a docstring of their own, and the
+    public methods and properties of public classes without one: what
+    ``tests/test_docs.py`` refuses. ``methods``: ``"all"`` (every public class's),
+    ``"top"`` (only the classes of the ``luxkit`` namespace) or ``"none"``."""
     missing = []
     for modname in public_modules():
         module = importlib.import_module(modname)
@@ -161,7 +167,8 @@ def undocumented_public_names() -> list[str]:
             obj = getattr(module, name)
             if not _own_doc(obj):
                 missing.append(f"{modname}.{name}")
-            if kind == "class":
+            if kind == "class" and (methods == "all" or methods == "top" and
+                                    modname == "luxkit"):
                 missing += [f"{modname}.{name}.{m}" for m in _undocumented_methods(obj)]
     return missing
 
@@ -205,7 +212,8 @@ def api_page(page: str, modules) -> str:
         if modname != page:
             head = f"``{modname}``"
             lines += [head, "-" * len(head), ""]
-        lines += [f".. automodule:: {modname}", "   :no-members:", ""]
+        lines += [f".. automodule:: {modname}", "   :no-members:"]
+        lines += ["   :no-index:", ""] if _shadowed(modname) else [""]
         here = [r for r in rows if r[2] is None]
         there = [r for r in rows if r[2] is not None]
         for name, kind, _ in here:
@@ -216,6 +224,15 @@ def api_page(page: str, modules) -> str:
                 else f":py:obj:`{name} <{target}>`" for name, kind, target in there)
             lines += [f".. rubric:: Also in ``{modname}``", "", links, ""]
     return "\n".join(lines) + "\n"
+
+
+def _shadowed(modname: str) -> bool:
+    """Whether the module's full name is also a function's or class's (``luxkit.catalog``,
+    the function, hides the module ``luxkit.catalog``): the module then gets no index entry
+    and links to it go to its page (:func:`_resolve_short_name`)."""
+    parent, _, last = modname.rpartition(".")
+    return bool(parent) and not inspect.ismodule(getattr(importlib.import_module(parent),
+                                                         last, None))
 
 
 def _directive(full: str, kind: str) -> list[str]:
@@ -253,30 +270,57 @@ def cli_group():
 
 
 def cli_commands() -> dict:
-    """The commands of ``luxkit`` by name (sphinx-click documents each from here)."""
+    """The commands of ``luxkit`` by name."""
     return dict(cli_group().commands)
 
 
-def __getattr__(name: str):
-    """``cmd_NAME``: the click command of ``luxkit NAME`` (what the CLI pages point
-    sphinx-click at)."""
-    if name.startswith("cmd_"):
-        commands = cli_commands()
-        if name[4:] in commands:
-            return commands[name[4:]]
-    if name == "group":
-        return cli_group()
-    raise AttributeError(name)
+def _rst_text(text: str) -> str:
+    """Help text as reStructuredText paragraphs, every markup character escaped."""
+    import re
+
+    paragraphs = [" ".join(line.strip() for line in block.splitlines() if line.strip())
+                  for block in re.split(r"\n\s*\n", text.replace("\b", ""))]
+    return "\n\n".join(re.sub(r"([\\*`|_\[\]<>])", r"\\\1", p) for p in paragraphs if p)
+
+
+def _indented(help_text: str) -> str:
+    return "   " + (_rst_text(help_text) or "(no help text)").replace("\n", "\n   ")
+
+
+def command_page(name: str, command) -> str:
+    """The reStructuredText of ``luxkit NAME``'s page: its usage, help text, arguments and
+    every option with its help (from the typer app, as ``luxkit NAME --help`` prints
+    them); each option is a ``.. option::`` of the program ``luxkit NAME``."""
+    from typer import _click as click
+
+    ctx = click.Context(command, info_name=f"luxkit {name}")
+    title = f"``luxkit {name}``"
+    lines = [title, "=" * len(title), "", ".. code-block:: text", "",
+             "   " + command.get_usage(ctx), "", _rst_text(command.help or ""), "",
+             f".. program:: luxkit {name}", ""]
+    arguments = [p for p in command.params if not getattr(p, "opts", [""])[0].startswith("-")]
+    options = [p for p in command.params if p not in arguments and not getattr(p, "hidden",
+                                                                              False)]
+    if arguments:
+        lines += ["Arguments", "---------", ""]
+        for param in arguments:
+            record = param.get_help_record(ctx)
+            head, help_text = record if record else (param.name.upper(), "")
+            lines += [f"``{head}``", _indented(help_text), ""]
+    if options:
+        lines += ["Options", "-------", ""]
+        for param in options:
+            head, help_text = param.get_help_record(ctx)
+            lines += [f".. option:: {head}", "", _indented(help_text), ""]
+    return "\n".join(lines) + "\n"
 
 
 def write_cli(out: Path) -> list[str]:
     out.mkdir(parents=True, exist_ok=True)
-    names = sorted(cli_commands())
+    commands = cli_commands()
+    names = sorted(commands)
     for name in names:
-        title = f"``luxkit {name}``"
-        text = [title, "=" * len(title), "", f".. click:: luxkit_docs:cmd_{name}",
-                "   :prog: luxkit " + name, ""]
-        _write(out / f"{name}.rst", "\n".join(text) + "\n")
+        _write(out / f"{name}.rst", command_page(name, commands[name]))
     group = cli_group()
     index = ["Command line", "============", "",
              "Every command and option of ``luxkit``, generated from the typer app (the "
@@ -284,11 +328,41 @@ def write_cli(out: Path) -> list[str]:
              "(``-q``, ``--json``, exit codes, ``-`` for standard input and output) are in "
              ":doc:`/guides/cli-conventions`; the keys of each command's ``--json`` document "
              "are in :doc:`/reference/json`.", "",
-             "``luxkit`` " + (group.help or "").strip(), "",
+             "``luxkit``: " + _rst_text((group.help or "").strip()), "",
              ".. toctree::", "   :maxdepth: 1", ""]
     index += [f"   {name}" for name in names]
     _write(out / "index.rst", "\n".join(index) + "\n")
     return names
+
+
+def missing_cli_options(pages: Path) -> list[str]:
+    """Every option and argument of every ``luxkit`` command that the CLI reference pages
+    in ``pages`` (as :func:`write_cli` writes them) do not show: what ``tests/test_docs.py``
+    refuses."""
+    missing = []
+    for name, command in sorted(cli_commands().items()):
+        page = pages / f"{name}.rst"
+        text = page.read_text(encoding="utf-8") if page.exists() else ""
+        if not text:
+            missing.append(f"luxkit {name} (no page)")
+            continue
+        shown = {line.split("::", 1)[1].strip() for line in text.splitlines()
+                 if line.startswith(".. option::")}
+        shown_opts = {word for head in shown for word in head.replace(",", " ").split()
+                      if word.startswith("-")}
+        for param in command.params:
+            opts = list(getattr(param, "opts", [])) + list(getattr(param, "secondary_opts", []))
+            if getattr(param, "hidden", False):
+                continue
+            if opts and opts[0].startswith("-"):
+                missing += [f"luxkit {name} {o}" for o in opts if o not in shown_opts]
+            else:
+                from typer import _click as click
+
+                record = param.get_help_record(click.Context(command, info_name=name))
+                if f"``{record[0] if record else param.name.upper()}``" not in text:
+                    missing.append(f"luxkit {name} {param.name.upper()} (argument)")
+    return missing
 
 
 # -- writing ---------------------------------------------------------------------------------
@@ -314,6 +388,188 @@ def generate(app=None) -> None:
     json_schema.write_pages(DOCS / "reference", _write)
 
 
+# -- docstrings and cross-references ----------------------------------------------------------
+
+_CONSTANT_DOCS: dict[int, list[str]] = {}
+
+
+def constant_docs() -> dict[int, list[str]]:
+    """The ``#:`` comment of every module-level constant of luxkit (private modules too), by
+    the object's identity: a constant re-exported by a package (``luxkit.FLUX_METHODS``) keeps
+    the comment written where it is defined."""
+    if _CONSTANT_DOCS:
+        return _CONSTANT_DOCS
+    import luxkit
+    from sphinx.pycode import ModuleAnalyzer
+
+    names = ["luxkit"] + [i.name for i in pkgutil.walk_packages(luxkit.__path__, "luxkit.")]
+    for modname in names:
+        module = importlib.import_module(modname)
+        try:
+            docs = ModuleAnalyzer.for_module(modname).find_attr_docs()
+        except Exception:  # noqa: BLE001 - a module without source has no comments
+            continue
+        for (scope, name), lines in docs.items():
+            obj = getattr(module, name, None)
+            if scope == "" and _identity(obj) is not None:
+                _CONSTANT_DOCS.setdefault(id(obj), list(lines))
+    return _CONSTANT_DOCS
+
+
+_BEFORE_NAPOLEON: dict[int, list[str]] = {}
+
+
+def _constant_docstring(app, what, name, obj, options, lines) -> None:
+    """Before napoleon: a constant documented away from its ``#:`` comment gets that
+    comment, not the docstring of its type (``dict``'s, ``tuple``'s); the lines are kept
+    for :func:`_undo_inline_type`."""
+    if what not in ("data", "attribute", "property"):
+        return
+    type_doc = (inspect.getdoc(type(obj)) or "").strip()
+    if what != "property" and lines and "\n".join(lines).strip() == type_doc:
+        lines[:] = constant_docs().get(id(obj), [])
+    _BEFORE_NAPOLEON[id(lines)] = list(lines)
+
+
+def _undo_inline_type(app, what, name, obj, options, lines) -> None:
+    """After napoleon: a constant's or property's docstring whose first line reads ``text:
+    more`` was taken as ``type: description``; such docstrings are prose, so they are kept
+    as written."""
+    before = _BEFORE_NAPOLEON.pop(id(lines), None)
+    if not before:
+        return
+    head = next((line for line in before if line.strip()), "")
+    typed = [line[len(":type: "):] for line in lines if line.startswith(":type: ")]
+    if typed and head.strip().startswith(typed[-1].strip()):
+        lines[:] = before
+
+
+def _py_objects(env) -> dict[str, tuple[str, str]]:
+    """Every documented Python object and module: full name -> (document, anchor)."""
+    domain = env.get_domain("py")
+    found = {name: (entry.docname, entry.node_id) for name, entry in domain.objects.items()}
+    for name, entry in domain.modules.items():
+        found.setdefault(name, (entry.docname, entry.node_id))
+    return found
+
+
+def _module_page(target: str) -> str | None:
+    """The API page of a public luxkit module (for a module documented without an index
+    entry because a function of the same full name has it: ``luxkit.catalog``)."""
+    if target in public_modules():
+        return f"reference/api/{page_of(target)}"
+    return None
+
+
+def _candidates(objects, target: str) -> list[str]:
+    """The documented names ``target`` may mean: those ending with it, else with its
+    shorter tails (``luxkit.scene.Scene.compute`` documented as ``luxkit.Scene.compute``)."""
+    parts = target.split(".")
+    shortest = 2 if len(parts) > 1 and parts[-2][:1].isupper() else 1  # Class.attr
+    for k in range(len(parts) - shortest + 1):
+        tail = ".".join(parts[k:])
+        found = [n for n in objects if n == tail or n.endswith("." + tail)]
+        if found:
+            return found
+    return []
+
+
+def _documented_holder(objects, target: str, bases: list[str]) -> tuple[str | None, bool]:
+    """For a name the reference does not list (a dataclass field, an undocumented constant
+    or helper), ``(holder, private)``: the nearest documented class or module that holds
+    it, and whether its full name has a private part. The name is looked up as Python does,
+    from each of ``bases`` (the referring module and class) or as a full name."""
+    for base in [b for b in bases if b] + [""]:
+        full = f"{base}.{target}" if base else target
+        parts = full.split(".")
+        if not _exists(parts):
+            continue
+        private = any(part.startswith("_") for part in parts)
+        for k in range(len(parts) - 1, 0, -1):
+            parent = ".".join(parts[:k])
+            if parent in objects:
+                return parent, private
+            if parts[k - 1][:1].isupper():  # a class documented under a shorter path
+                found = _candidates(objects, parts[k - 1])
+                if found:
+                    return min(found, key=len), private
+        return None, private
+    return None, False
+
+
+def _source_object(node) -> str:
+    """The full name of the object whose docstring holds the reference (from the node's
+    source, ``.../parse.py:docstring of luxkit.scene.parse.parse_scene``), else ""."""
+    source = node.source or ""
+    return source.rpartition("docstring of ")[2] if "docstring of " in source else ""
+
+
+def _exists(parts: list[str]) -> bool:
+    """Whether ``a.b.c`` names something importable (a module, then attributes; a
+    dataclass field counts through the class's annotations)."""
+    for k in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:k]))
+        except ImportError:
+            continue
+        for name in parts[k:]:
+            fields = getattr(obj, "__dataclass_fields__", {})
+            if name in fields and not hasattr(obj, name):
+                obj = None
+                continue
+            if obj is None or not hasattr(obj, name):
+                return False
+            obj = getattr(obj, name)
+        return True
+    return False
+
+
+def _resolve_short_name(app, env, node, contnode):
+    """Resolve a docstring's short or relative name (``:func:`light_profile``` in
+    :mod:`luxkit.texture`) to the documented luxkit object it names: the one whose full name
+    ends with it, nearest the referring module; unresolved names stay warnings."""
+    from sphinx.util.nodes import make_refnode
+
+    if node.get("refdomain") != "py":
+        return None
+    target = node["reftarget"].lstrip("~.")
+    type_text = node.get("refspecific") and isinstance(contnode, nodes.emphasis)
+    private = any(part.startswith("_") for part in target.split("."))
+    objects = _py_objects(env)
+    module = node.get("py:module") or ""
+    cls = node.get("py:class") or ""
+    context = f"{module}.{cls}" if cls else module
+    candidates = _candidates(objects, target)
+    if not candidates:
+        page = _module_page(target)
+        if page is not None:
+            return make_refnode(app.builder, node["refdoc"], page, "", contnode, target)
+        owner = _source_object(node)
+        bases = [context, module, owner, owner.rpartition(".")[0]]
+        holder, private_holder = _documented_holder(objects, target, bases)
+        if holder is not None and not type_text:
+            docname, anchor = objects[holder]
+            return make_refnode(app.builder, node["refdoc"], docname, anchor, contnode, holder)
+        # a word of a numpydoc type ("(n, 3) float") or a private name (which the API
+        # reference leaves out by design) is shown as written, without a link
+        return contnode if type_text or private or private_holder else None
+
+    def nearness(full: str) -> tuple[int, int]:
+        shared = 0
+        for a, b in zip(full.split("."), context.split(".")):
+            if a != b:
+                break
+            shared += 1
+        return shared, -len(full)
+
+    best = max(candidates, key=nearness)
+    docname, anchor = objects[best]
+    return make_refnode(app.builder, node["refdoc"], docname, anchor, contnode, best)
+
+
 def setup(app):
     app.connect("builder-inited", generate)
+    app.connect("autodoc-process-docstring", _constant_docstring, priority=400)
+    app.connect("autodoc-process-docstring", _undo_inline_type, priority=600)
+    app.connect("missing-reference", _resolve_short_name)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -1,13 +1,21 @@
 """The scene guide's key tables: every key the scene parser accepts, described.
 
-The keys come from the parser (:data:`luxkit.scene.parse.SCENE_KEYS`, the sets it checks
-each table against); their unit, default, meaning and example come from
+The keys come from the parser (:func:`luxkit.scene.parse.scene_keys` with the hooks of
+:data:`HOOKS`: the sets it checks each table against, the emergency tables included); their unit, default, meaning and example come from
 :data:`DESCRIPTIONS` below. :func:`tables_markdown` refuses a key the parser accepts that
 has no description here (and a description of a key the parser does not accept), so the
 guide cannot fall behind the parser.
 """
 
 from __future__ import annotations
+
+def parser_keys() -> dict:
+    """Every key the scene parser accepts, by table, with the domain packages' hooks."""
+    from luxkit.emergency import EMERGENCY_HOOK
+    from luxkit.scene.parse import scene_keys
+
+    return scene_keys((EMERGENCY_HOOK,))
+
 
 #: Where each table is written in a file, and what it is.
 TABLES = {
@@ -33,6 +41,16 @@ TABLES = {
                                "room, or a part of a room"),
     "surface.grid": ("[[surface]] grid = {...}", "a rectangular grid of calculation points"),
     "observer": ("[[observer]]", "an eye at which the report gives UGR (CIE 117)"),
+    "emergency": ("[emergency]", "emergency lighting: the rule sets checked and the duration "
+                                 "(`luxkit emergency`)"),
+    "escape_route": ("[[escape_route]]", "an escape route: its centre line on the floor and "
+                                         "its width (`luxkit emergency`)"),
+    "open_area": ("[[open_area]]", "an open (anti-panic) area: a polygon on the floor "
+                                   "(`luxkit emergency`)"),
+    "high_risk_area": ("[[high_risk_area]]", "a high-risk task area and its normal "
+                                             "illuminance (`luxkit emergency`)"),
+    "safety_point": ("[[safety_point]]", "safety equipment or a first-aid point whose face "
+                                         "needs vertical illuminance (`luxkit emergency`)"),
 }
 
 # (type and unit, default, meaning, example): "required" as the default marks a key the
@@ -63,6 +81,16 @@ DESCRIPTIONS: dict[str, dict[str, tuple[str, str, str, str]]] = {
         "luminaire": ("array of tables", "none", "the luminaires", "`[[luminaire]]`"),
         "surface": ("array of tables", "none", "the calculation surfaces", "`[[surface]]`"),
         "observer": ("array of tables", "none", "the eyes for UGR", "`[[observer]]`"),
+        "emergency": ("table", "both EN 1838 editions", "emergency settings (read by "
+                      "`luxkit emergency` only)", "`[emergency]`"),
+        "escape_route": ("array of tables", "none", "escape routes (`luxkit emergency`)",
+                         "`[[escape_route]]`"),
+        "open_area": ("array of tables", "none", "open areas (`luxkit emergency`)",
+                      "`[[open_area]]`"),
+        "high_risk_area": ("array of tables", "none", "high-risk task areas "
+                           "(`luxkit emergency`)", "`[[high_risk_area]]`"),
+        "safety_point": ("array of tables", "none", "safety equipment points "
+                         "(`luxkit emergency`)", "`[[safety_point]]`"),
     },
     "maintenance": {
         "llmf": ("number in (0, 1]", "required", "lamp lumen maintenance factor (the light "
@@ -208,6 +236,21 @@ DESCRIPTIONS: dict[str, dict[str, tuple[str, str, str, str]]] = {
                      "the report adds melanopic EDI", '"3000K"'),
         "ra": ("number 0..100", "the file's lamp data, when a number", "colour rendering "
                "index, checked against a requirement's Ra", "80"),
+        "emergency": ("true / false", "false (true for a .gldf with emergency emitters)",
+                      "`luxkit emergency`: the file itself is the emergency photometry",
+                      "true"),
+        "emergency_file": ("path", "none", "`luxkit emergency`: the emergency-mode "
+                           "photometry, placed in the same pose (a .gldf gives its emergency "
+                           "emitters)", '"em.ldt"'),
+        "emergency_factor": ("number in (0, 1]", "none", "`luxkit emergency`: the emergency "
+                             "ballast lumen factor on the normal file (give this or "
+                             "emergency_file)", "0.1"),
+        "rated_duration_h": ("h", "none", "`luxkit emergency`: the rated duration "
+                             "(EN 60598-2-22 marking), checked against the duration asked",
+                             "3"),
+        "end_of_duration_factor": ("number in (0, 1]", "1 (with a warning under NFPA 101)",
+                                   "`luxkit emergency`: light at the end of the rated "
+                                   "duration over light at its start", "0.9"),
     },
     "surface": {
         "name": ("text", "required", "the surface's name in the report", '"work plane"'),
@@ -269,14 +312,58 @@ DESCRIPTIONS: dict[str, dict[str, tuple[str, str, str, str]]] = {
                                  "luminance L_b of the UGR formula; without it the scene "
                                  "needs reflectances", "40.0"),
     },
+    "emergency": {
+        "rules": ("rule set or list", '["en1838-2013", "en1838-2024"]', "the rule sets "
+                  "checked (`luxkit.emergency.RULE_SETS`: EN 1838:2013, EN 1838:2024, "
+                  "NFPA 101)", '["en1838-2013", "nfpa101"]'),
+        "duration_h": ("h", "the rule set's own (EN 1838: 1 h, NFPA 101: 1.5 h)", "the "
+                       "duration the building's rules ask", "3"),
+    },
+    "escape_route": {
+        "name": ("text", "route k", "the route's name in the report", '"corridor"'),
+        "points": ("[[x, y], ...] m", "required", "the centre line on the floor through its "
+                   "bends (at least 2 points)", "[[0.5, 1.0], [20.0, 1.0]]"),
+        "width": ("m", "required", "the route's width", "2.0"),
+        "z": ("m", "0", "the floor level", "0.0"),
+        "level": ("true / false", "true", "false for stairs and ramps", "true"),
+        "step": ("m", "0.1", "the spacing of the calculation points along the route", "0.1"),
+    },
+    "open_area": {
+        "name": ("text", "open area k", "the area's name in the report", '"hall"'),
+        "polygon": ("[[x, y], ...] m", "required", "the floor outline (at least 3 points)",
+                    "[[0, 0], [12, 0], [12, 8], [0, 8]]"),
+        "z": ("m", "0", "the floor level", "0.0"),
+        "border": ("m", "0.5", "the band along the outline left out (EN 1838:2013 4.3.1)",
+                   "0.5"),
+        "spacing": ("m", "0.25", "the grid spacing", "0.25"),
+    },
+    "high_risk_area": {
+        "name": ("text", "high-risk area k", "the area's name in the report", '"lathe"'),
+        "polygon": ("[[x, y], ...] m", "required", "the task area's outline",
+                    "[[2, 2], [4, 2], [4, 3], [2, 3]]"),
+        "task_illuminance": ("lx", "required", "the task's normal maintained illuminance "
+                             "(the emergency level must reach 10 % of it)", "500"),
+        "z": ("m", "0", "the reference plane's height", "0.85"),
+        "border": ("m", "0", "a band along the outline left out", "0.0"),
+        "spacing": ("m", "0.25", "the grid spacing", "0.25"),
+    },
+    "safety_point": {
+        "name": ("text", "safety point k", "the point's name in the report",
+                 '"extinguisher 1"'),
+        "position": ("[x, y, z] m", "required", "a point on the equipment's face",
+                     "[6.0, 0.0, 1.2]"),
+        "facing": ("[x, y, z]", "required", "the horizontal direction its face looks",
+                   "[0, 1, 0]"),
+        "kind": ("text", '"safety equipment"', "a label: \"fire-fighting\", \"first aid\", "
+                 "\"call point\", ...", '"fire-fighting"'),
+    },
 }
 
 
 def check_complete() -> None:
     """Raise when the parser accepts a key :data:`DESCRIPTIONS` lacks, or the other way."""
-    from luxkit.scene.parse import SCENE_KEYS
-
     problems = []
+    SCENE_KEYS = parser_keys()
     for table, keys in SCENE_KEYS.items():
         described = set(DESCRIPTIONS.get(table, {}))
         for key in sorted(keys - described):
@@ -298,8 +385,7 @@ def _cell(text: str) -> str:
 
 def table_markdown(table: str) -> str:
     """One table's keys as a Markdown table (required keys first, then by name)."""
-    from luxkit.scene.parse import SCENE_KEYS
-
+    SCENE_KEYS = parser_keys()
     rows = DESCRIPTIONS[table]
     order = sorted(SCENE_KEYS[table], key=lambda k: (rows[k][1] != "required", k))
     lines = ["| key | unit / type | default | meaning | example |",

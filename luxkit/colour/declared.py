@@ -22,7 +22,7 @@ CIE 29.2 / EN 12464-1 groups 1A (Ra >= 90), 1B (80-89), 2A (70-79), 2B (60-69),
 checked. Declared values are never recomputed or replaced.
 
 A declared value that disagrees with the computed one is a warning:
-|computed CCT - declared| > :data:`CCT_TOLERANCE` x declared CCT (a nominal
+abs(computed CCT - declared) > :data:`CCT_TOLERANCE` x declared CCT (a nominal
 3000 K names a bin, ANSI C78.377); Ra, R9, Rf, Rg more than
 :data:`INDEX_TOLERANCE` points off (or outside a declared range by more than
 that); Duv more than :data:`DUV_TOLERANCE` off; an S/P ratio more than

@@ -77,7 +77,7 @@ class ColourMetrics:
         and hue shift (radians).
     cvg_reference, cvg_test : (16, 2) float or None
         The colour vector graphic: the reference on the unit circle at each bin's
-        mean hue, the test at reference + (test - reference) / |reference|.
+        mean hue, the test at reference + (test - reference) / abs(reference).
     sp_ratio : float or None
         Scotopic / photopic ratio.
     melanopic_elr_mw_per_lm, melanopic_der : float or None

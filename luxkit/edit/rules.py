@@ -24,6 +24,7 @@ SEVERITIES = ("error", "warning", "info")
 
 @dataclass(frozen=True)
 class Rule:
+    """One lint rule: its code, severity, the formats it applies to, its title, the citation it rests on, the check that runs it and the ``--fix`` repair (None: none)."""
     code: str
     severity: str
     formats: tuple[str, ...]

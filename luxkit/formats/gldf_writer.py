@@ -86,6 +86,7 @@ class EmitterSpec:
 
 @dataclass
 class VariantSpec:
+    """One product variant to write: its id and name, its emitters, and optional product number and description."""
     id: str
     name: str
     emitters: list[EmitterSpec]

@@ -182,6 +182,7 @@ def _keywords_from_ies(dist: Distribution, version: str, report) -> list[tuple[s
 
 
 def keywords_from_ldt(dist: Distribution, report) -> list[tuple[str, str]]:
+    """The IES keywords for a distribution read from EULUMDAT (the four required ones first, from the file's report number, date and company); what cannot be carried is noted on ``report``."""
     meta = dist.meta
     kw = [("TEST", meta.measurement_report or ""), ("TESTLAB", ""),
           ("ISSUEDATE", meta.date_user or ""), ("MANUFAC", meta.company or "")]

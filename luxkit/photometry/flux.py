@@ -145,6 +145,7 @@ _ZONAL_KEYS = tuple(
 
 
 def zonal_from_table(table) -> dict[str, float]:
+    """The zonal lumens by zone label (lm) from a zone table's per-zone flux (rows: C, columns: gamma zones)."""
     per = table.sum(axis=0).tolist()
     return {label: float(sum(per[i:j])) for label, i, j in _ZONAL_KEYS}
 

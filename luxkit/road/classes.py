@@ -166,6 +166,7 @@ def criteria(name: str, *, pavement: str = "R3") -> tuple[Criterion, ...]:
 
 @dataclass(frozen=True)
 class CriterionResult:
+    """One criterion checked: the criterion, the value achieved (None: not computable) and whether it holds."""
     criterion: Criterion
     achieved: float | None
     holds: bool

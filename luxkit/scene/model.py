@@ -163,6 +163,7 @@ class Scene:
 
     @property
     def n_points(self) -> int:
+        """The calculation points of all the scene's surfaces."""
         return sum(_surface_points(s.surface) for s in self.surfaces)
 
     def estimate(self) -> ResourceEstimate:
@@ -337,6 +338,7 @@ class Scene:
 
     @property
     def has_requirements(self) -> bool:
+        """Whether the scene or any of its surfaces has a ``requirement`` to check."""
         return self.requirement is not None or any(s.requirement is not None
                                                    for s in self.surfaces)
 

@@ -108,8 +108,10 @@ class ScheduleRow:
 
     Attributes
     ----------
-    name, file : str
-        The entry's name and luminaire file (as written in the scene file).
+    name : str
+        The entry's name (as written in the scene file).
+    file : str
+        The entry's luminaire file (as written in the scene file).
     count : int
         Luminaires placed by the entry.
     positions : tuple of (x, y, z)
@@ -165,6 +167,7 @@ class ScheduleRow:
 
 
 def schedule_row(name: str, file: str, lums) -> ScheduleRow:
+    """The schedule row of one ``[[luminaire]]`` entry from its placed luminaires ``lums`` (all of one file)."""
     first = lums[0]
     watts = input_watts(first.dist)
     positions = tuple(tuple(float(x) for x in lum.position) for lum in lums)
