@@ -647,8 +647,9 @@ def write_points_csv(path, blocks, *, value_name: str = "lux", surface_column: b
     Parameters
     ----------
     path : str or Path
-    blocks : iterable of (name, points (n, 3), normals (n, 3) or (3,), values)
-        One block per surface; ``name`` fills the surface column (quoted, ``"``
+    blocks : iterable of tuple
+        One ``(name, points, normals, values)`` per surface: points (n, 3) in m,
+        normals (n, 3) or (3,); ``name`` fills the surface column (quoted, ``"``
         replaced by ``'``). ``values`` is (n,), or (k, n) for k value columns.
     value_name : str or sequence of str
         Header of the value column(s) (``lux`` or ``fc``; e.g. ``("lux",

@@ -431,6 +431,38 @@ def _constant_docstring(app, what, name, obj, options, lines) -> None:
     _BEFORE_NAPOLEON[id(lines)] = list(lines)
 
 
+def _split_attribute_groups(app, what, name, obj, options, lines) -> None:
+    """Before napoleon: an ``Attributes`` entry naming several attributes (``normals,
+    centroids : (n, 3) float``) becomes one entry per attribute with the same type and
+    description (napoleon reads such a line as one odd name)."""
+    import re
+
+    if what != "class" or "Attributes" not in lines:
+        return
+    out, in_section, k = [], False, 0
+    while k < len(lines):
+        line = lines[k]
+        if line.strip() and not line[:1].isspace() and k + 1 < len(lines) and \
+                set(lines[k + 1].strip()) == {"-"}:
+            in_section = line.strip() == "Attributes"
+        group = re.match(r"^(\s*)([A-Za-z_]\w*(?:, [A-Za-z_]\w*)+) : (.*)$", line)
+        if not (in_section and group):
+            out.append(line)
+            k += 1
+            continue
+        indent, names, kind = group.groups()
+        k += 1
+        body = []
+        while k < len(lines) and (not lines[k].strip() and k + 1 < len(lines) and
+                                  lines[k + 1].startswith(indent + " ") or
+                                  lines[k].startswith(indent + " ")):
+            body.append(lines[k])
+            k += 1
+        for one in names.split(", "):
+            out += [f"{indent}{one} : {kind}"] + body
+    lines[:] = out
+
+
 def _undo_inline_type(app, what, name, obj, options, lines) -> None:
     """After napoleon: a constant's or property's docstring whose first line reads ``text:
     more`` was taken as ``type: description``; such docstrings are prose, so they are kept
@@ -544,8 +576,8 @@ def _resolve_short_name(app, env, node, contnode):
         page = _module_page(target)
         if page is not None:
             return make_refnode(app.builder, node["refdoc"], page, "", contnode, target)
-        owner = _source_object(node)
-        bases = [context, module, owner, owner.rpartition(".")[0]]
+        owner = _source_object(node).split(".")
+        bases = [context, module] + [".".join(owner[:k]) for k in range(len(owner), 0, -1)]
         holder, private_holder = _documented_holder(objects, target, bases)
         if holder is not None and not type_text:
             docname, anchor = objects[holder]
@@ -570,6 +602,7 @@ def _resolve_short_name(app, env, node, contnode):
 def setup(app):
     app.connect("builder-inited", generate)
     app.connect("autodoc-process-docstring", _constant_docstring, priority=400)
+    app.connect("autodoc-process-docstring", _split_attribute_groups, priority=400)
     app.connect("autodoc-process-docstring", _undo_inline_type, priority=600)
     app.connect("missing-reference", _resolve_short_name)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
