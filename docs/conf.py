@@ -42,6 +42,7 @@ extensions = [
 
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
 root_doc = "index"
+smartquotes = False  # "--json" stays two hyphens, quotes stay straight
 exclude_patterns = ["_build", "_generated/*.md", "make_*.py", "conftest.py",
                     "**/sg_execution_times.rst"]
 templates_path: list[str] = []

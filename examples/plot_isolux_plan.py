@@ -9,13 +9,16 @@ the inverse-square law E = I(0, 0) / h²; luxkit's value there is checked agains
 
 from pathlib import Path
 
+import matplotlib.pyplot as plt
+
 import luxkit
 from luxkit import viz
 
 DATA = Path(luxkit.__file__).resolve().parents[1] / "data"
 dist = luxkit.read(DATA / "ies_samples/streetlight.ies")
 height_m = 8.0
-fig = viz.isolux_diagram(dist, height_m=height_m)
+fig = viz.isolux_diagram(dist, height_m=height_m,
+                         into=plt.figure(figsize=(8, 7), layout="constrained"))
 
 lum = luxkit.Luminaire(dist, position=(0.0, 0.0, height_m))
 e_nadir_lx = float(luxkit.illuminance([[0.0, 0.0, 0.0]], [[0.0, 0.0, 1.0]], [lum])[0])

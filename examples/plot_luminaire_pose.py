@@ -18,8 +18,8 @@ down = np.array([0.0, 0.0, -1.0])
 fig, (left, right) = plt.subplots(1, 2, figsize=(9, 4.3))
 for ax in (left, right):
     ax.set_aspect("equal")
-    ax.set_xlim(-1.4, 1.4)
-    ax.set_ylim(-1.4, 1.4)
+    ax.set_xlim(-1.6, 1.6)
+    ax.set_ylim(-1.6, 1.6)
     ax.axhline(0, color="0.85", lw=0.8)
     ax.axvline(0, color="0.85", lw=0.8)
     ax.set_xlabel("world x (m)")
@@ -43,11 +43,12 @@ for spin_deg, style in ((0.0, "-"), (90.0, "--")):
     for d, name, colour in ((c0, "C0", "C0"), (c90, "C90", "C1")):
         right.annotate("", xy=d[:2], xytext=(0, 0),
                        arrowprops=dict(arrowstyle="->", color=colour, linestyle=style))
-        right.text(*(1.2 * d[:2]), f"{name}\nspin {spin_deg:g}", ha="center", va="center",
-                   color=colour, fontsize=8)
-    print(f"spin_deg = {spin_deg:+.0f}: C0 -> {np.round(c0, 6).tolist()}, "
-          f"C90 -> {np.round(c90, 6).tolist()}")
-right.set_title("downlight aimed down, spin 0 and +90")
+        side = np.array([-d[1], d[0]]) * (0.22 if spin_deg == 0 else -0.22)
+        right.text(*(1.1 * d[:2] + side), f"{name} (spin {spin_deg:g})", ha="center",
+                   va="center", color=colour, fontsize=8)
+    print(f"spin_deg = {spin_deg:+.0f}: C0 -> {(np.round(c0, 6) + 0.0).tolist()}, "
+          f"C90 -> {(np.round(c90, 6) + 0.0).tolist()}")
+right.set_title("aimed down: spin 0 solid, +90 dashed")
 fig.tight_layout()
 
 rot = aim_rotation(down, 90.0)
@@ -57,5 +58,5 @@ assert np.allclose(aim_rotation(down, -90.0) @ [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
 local = rot.T @ (np.array([0.0, -1.0, 0.0]) - [0.0, 0.0, 3.0])
 c_deg = np.degrees(np.arctan2(local[1], local[0]))  # in (-180, 180]
 gamma_deg = np.degrees(np.arccos(-local[2] / np.linalg.norm(local)))
-print(f"(0, -1, 0) seen at C = {c_deg:.2f} deg, gamma = {gamma_deg:.2f} deg")
+print(f"(0, -1, 0) seen at C = {round(c_deg, 6) + 0.0:.2f} deg, gamma = {gamma_deg:.2f} deg")
 assert abs(c_deg) < 1e-9 and abs(gamma_deg - 18.43) < 0.01

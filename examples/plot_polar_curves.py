@@ -11,12 +11,16 @@ and 10 % of the peak) are 2 acos(0.5^(1/3)) = 74.93° and 2 acos(0.1^(1/3)) = 12
 import math
 from pathlib import Path
 
+import matplotlib.pyplot as plt
+
 import luxkit
 from luxkit import viz
 
 DATA = Path(luxkit.__file__).resolve().parents[1] / "data"  # the checkout's data/
 dist = luxkit.read(DATA / "ies_samples/downlight.ies")
-fig = viz.polar_curve(dist, unit="cd/klm")
+# drawn into a pyplot figure so that the gallery picks it up
+fig = viz.polar_curve(dist, unit="cd/klm",
+                      into=plt.figure(figsize=(7, 8), layout="constrained"))
 
 i0_cd = float(dist.intensity(0.0, 0.0))
 flux_lm = luxkit.luminous_flux(dist)

@@ -118,3 +118,16 @@ def test_every_command_has_a_json_sample():
     import json_schema
 
     assert json_schema.missing_samples() == []
+
+
+def test_the_scene_guides_example_file_parses_and_computes():
+    """The TOML example at the top of the scene guide is a valid scene (its luminaire file
+    is the one the sample scenes use), and the placed array is where the guide says."""
+    from luxkit.scene import parse_scene
+
+    guide = (REPO / "docs" / "guides" / "scenes.md").read_text()
+    example = guide.split("```toml\n", 1)[1].split("```", 1)[0]
+    scene = parse_scene(example, base_dir=REPO / "data" / "scenes")
+    assert [lum.name for lum in scene.luminaires] == [f"downlights[{k}]" for k in range(4)]
+    assert scene.luminaires[3].position.tolist() == [4.5, 3.0, 2.8]
+    assert scene.maintenance_factor == 0.8

@@ -275,12 +275,15 @@ def cli_commands() -> dict:
 
 
 def _rst_text(text: str) -> str:
-    """Help text as reStructuredText paragraphs, every markup character escaped."""
+    """Help text as reStructuredText paragraphs: markup characters escaped, ````code````
+    kept as code."""
     import re
 
     paragraphs = [" ".join(line.strip() for line in block.splitlines() if line.strip())
                   for block in re.split(r"\n\s*\n", text.replace("\b", ""))]
-    return "\n\n".join(re.sub(r"([\\*`|_\[\]<>])", r"\\\1", p) for p in paragraphs if p)
+    # markup characters escaped, but ``literal`` pairs (the help texts' own code) kept
+    return "\n\n".join(re.sub(r"(?<!`)`(?!`)|([\\*|_\[\]<>])",
+                               lambda m: "\\" + m.group(0), p) for p in paragraphs if p)
 
 
 def _indented(help_text: str) -> str:
