@@ -1,6 +1,6 @@
 """luxkit: goniometric luminaire toolkit and photometric converter.
 
-Public API (see README.md for a tour):
+Public API (the documentation in docs/ has a how-to guide for each task):
 
 - ``read(path)``, ``parse(text)`` -> :class:`Distribution` (IES LM-63, EULUMDAT)
 - :class:`Distribution` -- intensity I(direction) in candela plus metadata

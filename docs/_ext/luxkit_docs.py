@@ -582,7 +582,7 @@ def _resolve_short_name(app, env, node, contnode):
         owner = _source_object(node).split(".")
         bases = [context, module] + [".".join(owner[:k]) for k in range(len(owner), 0, -1)]
         holder, private_holder = _documented_holder(objects, target, bases)
-        if holder is not None and not type_text:
+        if holder is not None and not type_text and not private_holder and not private:
             docname, anchor = objects[holder]
             return make_refnode(app.builder, node["refdoc"], docname, anchor, contnode, holder)
         # a word of a numpydoc type ("(n, 3) float") or a private name (which the API
