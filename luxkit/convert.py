@@ -434,6 +434,7 @@ class BatchResult:
 
     @property
     def ok(self) -> bool:
+        """Whether no file of the batch failed."""
         return not self.failed
 
 

@@ -794,6 +794,8 @@ class ObserverGlare:
     hidden: int = 0
 
     def as_dict(self) -> dict:
+        """The observer's UGR as a JSON-ready dict (UGR as reported: never negative, ``< 10``
+        below the scale)."""
         return {"ugr": None if self.ugr is None else reported_ugr(self.ugr, 2),
                 "background_luminance_cd_m2": self.background_luminance_cd_m2,
                 "counted": self.counted, "skipped": self.skipped, "hidden": self.hidden}

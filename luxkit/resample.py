@@ -65,6 +65,7 @@ class Resampled:
 
     @property
     def grid_text(self) -> str:
+        """The grid resampled onto, in words (degrees)."""
         return f"C every {self.c_step_deg:g} deg, gamma every {self.gamma_step_deg:g} deg"
 
 

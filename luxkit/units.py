@@ -129,6 +129,7 @@ class Unit:
 
     @property
     def si_unit(self) -> str:
+        """The SI unit of the unit's kind."""
         return KINDS[self.kind][0]
 
 
@@ -420,6 +421,7 @@ class Quantity:
 
     @property
     def kind(self) -> str:
+        """The quantity kind of the value's unit."""
         return UNITS[self.unit].kind
 
     def to(self, to_unit: str, **links) -> "Conversion":

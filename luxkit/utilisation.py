@@ -320,6 +320,7 @@ class DirectRatios:
     stored: np.ndarray | None
 
     def as_dict(self) -> dict:
+        """The direct ratios as a JSON-ready dict, computed and stored, by room index."""
         return {"room_index": list(ROOM_INDICES),
                 "computed": [round(x, 4) for x in self.computed.tolist()],
                 "stored": None if self.stored is None else self.stored.tolist()}

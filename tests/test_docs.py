@@ -25,9 +25,9 @@ import scene_keys  # noqa: E402
 
 def test_every_public_name_and_luxkit_class_member_has_a_docstring():
     """Every public module, function and class of luxkit (the names of ``__all__`` and of
-    the public subpackages), and every public method and property of the classes in the
-    ``luxkit`` namespace, has a docstring of its own."""
-    assert luxkit_docs.undocumented_public_names(methods="top") == []
+    the public subpackages), and every public method and property of those classes, has a
+    docstring of its own."""
+    assert luxkit_docs.undocumented_public_names(methods="all") == []
 
 
 def test_a_missing_docstring_is_found(monkeypatch):

@@ -91,6 +91,7 @@ class DeclaredColour:
 
     @property
     def empty(self) -> bool:
+        """Whether the file declares no colour value at all."""
         return not self.text and all(v is None for v in (
             self.cct_k, self.cct_range_k, self.ra, self.ra_range, self.r9, self.rf, self.rg,
             self.duv, self.sp_ratio, self.melanopic_der))

@@ -56,6 +56,7 @@ class SpectrumGroup:
     luminaires: tuple
 
     def as_dict(self) -> dict:
+        """The group as a JSON-ready dict: spectrum, source, melanopic DER, luminaires."""
         return {"spectrum": self.spectrum.spectrum.description,
                 "source": self.spectrum.source, "melanopic_der": self.der,
                 "luminaires": [lum.name for lum in self.luminaires]}
@@ -72,6 +73,7 @@ class ObserverEDI:
     melanopic_edi_lx: float
 
     def as_dict(self) -> dict:
+        """The observer's melanopic figures as a JSON-ready dict (lx, positions in m)."""
         ratio = (self.melanopic_edi_lx / self.illuminance_lx if self.illuminance_lx > 0
                  else None)
         return {"name": self.name, "position": [float(x) for x in self.position_m],

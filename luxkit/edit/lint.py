@@ -45,9 +45,11 @@ class Finding:
 
     @property
     def rule(self) -> Rule:
+        """The :class:`~luxkit.edit.rules.Rule` that fired."""
         return RULES_BY_CODE[self.code]
 
     def as_dict(self) -> dict:
+        """The finding as a JSON-ready dict: code, severity, message, line, fix."""
         return {"code": self.code, "severity": self.severity, "message": self.message,
                 "line": self.line, "fix": self.rule.fix}
 
@@ -63,13 +65,16 @@ class LintResult:
     dist: Distribution | None = field(default=None, repr=False)
 
     def count(self, severity: str) -> int:
+        """The number of findings of ``severity`` (error, warning or info)."""
         return sum(f.severity == severity for f in self.findings)
 
     @property
     def fixable(self) -> list[str]:
+        """The ``--fix`` repair of each finding that has one."""
         return [f.rule.fix for f in self.findings if f.rule.fix]
 
     def as_dict(self) -> dict:
+        """The result as a JSON-ready dict (what ``luxkit lint --json`` prints per file)."""
         return {"file": self.source, "format": self.format,
                 "ok": self.error is None and not self.count("error"), "error": self.error,
                 "findings": [f.as_dict() for f in self.findings],

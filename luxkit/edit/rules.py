@@ -34,6 +34,7 @@ class Rule:
     fix: str | None = None
 
     def as_dict(self) -> dict:
+        """The rule as a JSON-ready dict (``luxkit lint --rules --json``)."""
         return {"code": self.code, "severity": self.severity, "formats": list(self.formats),
                 "title": self.title, "citation": self.citation, "fix": self.fix}
 

@@ -69,9 +69,11 @@ class TargetResult:
 
     @property
     def name(self) -> str:
+        """The target's name."""
         return self.target.name  # type: ignore[attr-defined]
 
     def as_dict(self) -> dict:
+        """The result as a JSON-ready dict: kind, name, figures and point counts."""
         return {"kind": self.kind, "name": self.name, "figures": dict(self.figures),
                 "points": {k: len(v[0]) for k, v in self.points.items()}}
 

@@ -59,6 +59,7 @@ class GlareCheck:
 
     @property
     def passed(self) -> bool:
+        """Whether the largest intensity in the glare zone is within the limit."""
         return self.max_cd <= self.limit_cd
 
     @property
@@ -67,6 +68,7 @@ class GlareCheck:
         return self.mounting_height_m < MIN_MOUNTING_HEIGHT_M
 
     def as_dict(self) -> dict:
+        """The check as a JSON-ready dict (cd, m, degrees)."""
         return {"luminaire": self.luminaire, "target": self.target,
                 "target_kind": self.target_kind, "mounting_height_m": self.mounting_height_m,
                 "zone_deg": list(self.zone_deg), "max_cd": self.max_cd,

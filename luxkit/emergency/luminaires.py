@@ -59,6 +59,7 @@ class EmergencyLuminaire:
 
     @property
     def name(self) -> str:
+        """The placed luminaire's name."""
         return self.luminaire.name
 
     @property
@@ -68,6 +69,8 @@ class EmergencyLuminaire:
         return self.luminaire.scale / self.luminaire.maintenance_factor
 
     def as_dict(self) -> dict:
+        """The luminaire as a JSON-ready dict: name, entry, source of its photometry, position
+        (m)."""
         lum = self.luminaire
         return {"name": self.name, "entry": self.entry, "source": self.source,
                 "position_m": np.asarray(lum.position).tolist(),

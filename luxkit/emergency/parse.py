@@ -79,9 +79,12 @@ class EmergencyPlan:
 
     @property
     def targets(self) -> tuple:
+        """Every target: the routes, open areas, high-risk areas and safety points, in that
+        order."""
         return (*self.routes, *self.open_areas, *self.high_risk_areas, *self.safety_points)
 
     def as_dict(self) -> dict:
+        """The plan as a JSON-ready dict: source, rule sets, duration, luminaires, targets."""
         return {"source": self.scene.source, "rules": list(self.rules),
                 "duration_h": self.duration_h,
                 "luminaires": [e.as_dict() for e in self.luminaires],

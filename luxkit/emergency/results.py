@@ -37,6 +37,8 @@ class Check:
     task_lx: float | None = None
 
     def as_dict(self) -> dict:
+        """The check as a JSON-ready dict: target, criterion, required and achieved values,
+        verdict."""
         c = self.criterion
         return {"target": self.target, "kind": self.kind, "criterion": c.label,
                 "figure": c.figure, "op": c.op, "required": self.required,
@@ -55,9 +57,11 @@ class DurationCheck:
 
     @property
     def passed(self) -> bool | None:
+        """Whether the rated duration reaches the one required (None: no rated duration given)."""
         return None if self.rated_h is None else self.rated_h >= self.required_h
 
     def as_dict(self) -> dict:
+        """The check as a JSON-ready dict (hours)."""
         return {"luminaire": self.luminaire, "rated_h": self.rated_h,
                 "required_h": self.required_h, "clause": self.clause, "passed": self.passed}
 
@@ -73,6 +77,7 @@ class Assessment:
 
     @property
     def passed(self) -> bool:
+        """Whether every check, glare limit and (stated) duration of this rule set holds."""
         return (all(c.passed for c in self.checks) and all(g.passed for g in self.glare)
                 and all(d.passed is not False for d in self.durations))
 
@@ -88,10 +93,12 @@ class Assessment:
         return out
 
     def summary(self) -> str:
+        """One line: the rule set's name and PASS, or FAIL with the number of failing checks."""
         n = len(self.failures())
         return f"{self.rules.name}: " + ("PASS" if self.passed else f"FAIL ({n} failing)")
 
     def as_dict(self) -> dict:
+        """The assessment as a JSON-ready dict: rule set, verdict, checks, glare, durations."""
         return {"rules": self.rules.key, "edition": self.rules.name, "passed": self.passed,
                 "checks": [c.as_dict() for c in self.checks],
                 "glare": [g.as_dict() for g in self.glare],
@@ -109,14 +116,17 @@ class EmergencyResult:
 
     @property
     def plan(self) -> EmergencyPlan:
+        """The :class:`EmergencyPlan` checked."""
         return self.calculation.plan
 
     @property
     def targets(self) -> list[TargetResult]:
+        """The computed figures of every target."""
         return self.calculation.targets
 
     @property
     def passed(self) -> bool:
+        """Whether every rule set's assessment passes."""
         return all(a.passed for a in self.assessments)
 
     def target_passed(self, name: str, kind: str, assessment: Assessment) -> bool | None:
@@ -125,6 +135,7 @@ class EmergencyResult:
         return None if not mine else all(c.passed for c in mine)
 
     def as_dict(self) -> dict:
+        """The result as a JSON-ready dict (what ``luxkit emergency --json`` prints)."""
         return json_ready({
             "source": self.plan.scene.source, "passed": self.passed,
             "rules": [a.rules.key for a in self.assessments],

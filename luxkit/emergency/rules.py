@@ -99,6 +99,8 @@ class Criterion:
         return self.limit
 
     def holds(self, value: float, task_lx: float | None = None) -> bool:
+        """Whether ``value`` meets the criterion (``task_lx``: the task illuminance a relative
+        limit needs)."""
         need = self.required(task_lx)
         return bool(value >= need) if self.op == ">=" else bool(value <= need)
 
@@ -129,6 +131,7 @@ class RuleSet:
     notes: tuple[str, ...] = ()
 
     def for_target(self, kind: str) -> tuple[Criterion, ...]:
+        """The criteria of this rule set for one kind of target."""
         return tuple(c for c in self.criteria if c.target == kind)
 
 

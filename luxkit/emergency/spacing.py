@@ -84,6 +84,7 @@ class SpacingRow:
     note: str = ""
 
     def as_dict(self) -> dict:
+        """The row as a JSON-ready dict (m, lx)."""
         return {"height_m": self.height_m, "case": self.case, "spacing_m": self.spacing_m,
                 "figures": self.figures, "next_spacing_m": self.next_spacing_m,
                 "next_failure": self.next_failure, "note": self.note}
@@ -105,12 +106,14 @@ class SpacingTable:
     engine_calls: int = 0
 
     def row(self, height_m: float, case: str) -> SpacingRow:
+        """The row for a mounting height (m) and case."""
         for r in self.rows:
             if r.case == case and abs(r.height_m - height_m) < 1e-9:
                 return r
         raise InputError(f"no row for height {height_m:g} m, case {case!r}")
 
     def as_dict(self) -> dict:
+        """The table as a JSON-ready dict (what ``luxkit emergency-spacing --json`` prints)."""
         return {"file": self.file, "rules": self.rules, "width_m": self.width_m,
                 "c_along_deg": self.c_along_deg, "maintenance_factor": self.maintenance_factor,
                 "flux_lm": self.flux_lm, "resolution_m": self.resolution_m,

@@ -145,6 +145,7 @@ class EscapeRoute:
 
     @property
     def length_m(self) -> float:
+        """The length of the route's centre line (m)."""
         return float(self._lengths.sum())
 
     def line(self, offset_m: float = 0.0) -> np.ndarray:
@@ -204,6 +205,7 @@ class EscapeRoute:
         return distance_to_polyline_m(np.asarray(xy, dtype=float)[:2], self.points_m)
 
     def as_dict(self) -> dict:
+        """The route as a JSON-ready dict (m)."""
         return {"name": self.name, "points_m": self.points_m.tolist(), "width_m": self.width_m,
                 "z_m": self.z_m, "level": self.level, "step_m": self.step_m,
                 "length_m": self.length_m}
@@ -328,6 +330,7 @@ class HighRiskArea(_Area):
                              f"{self.task_lx!r}")
 
     def as_dict(self) -> dict:
+        """The area as a JSON-ready dict, with its task illuminance (lx)."""
         return {**super().as_dict(), "task_illuminance_lx": self.task_lx}
 
 
@@ -361,11 +364,14 @@ class SafetyPoint:
 
     @property
     def z_m(self) -> float:
+        """The height of the point (m)."""
         return float(self.position_m[2])
 
     def distance_m(self, xy) -> float:
+        """The horizontal distance (m) from a plan point ``xy`` to the safety point."""
         return float(np.linalg.norm(np.asarray(xy, dtype=float)[:2] - self.position_m[:2]))
 
     def as_dict(self) -> dict:
+        """The point as a JSON-ready dict (m)."""
         return {"name": self.name, "position_m": self.position_m.tolist(),
                 "facing": self.facing.tolist(), "kind": self.kind}

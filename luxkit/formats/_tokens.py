@@ -239,6 +239,7 @@ class TextReader:
     # -- positional access -------------------------------------------------
     @property
     def at_end(self) -> bool:
+        """Whether every line has been read."""
         return self.pos >= len(self.lines)
 
     def next_line(self, what: str) -> str:
@@ -302,6 +303,7 @@ class TextReader:
         return "\n".join(self.lines[index:])
 
     def number(self, what: str) -> float:
+        """The next number of the file (``what`` names it in an error)."""
         return float(self.numbers(1, what)[0])
 
     def trailing_tokens(self) -> list[str]:

@@ -383,6 +383,7 @@ class GldfContainer:
         self._archive, self.product = _open(path, strict=strict, data=data)
 
     def close(self) -> None:
+        """Close the container's zip archive."""
         self._archive.close()
 
     def __enter__(self) -> "GldfContainer":

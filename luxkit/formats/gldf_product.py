@@ -129,6 +129,7 @@ class GldfVariant:
 
     @property
     def photometric_emitters(self) -> tuple[GldfEmitter, ...]:
+        """The variant's emitters that have photometry."""
         return tuple(e for e in self.emitters if e.photometric)
 
 

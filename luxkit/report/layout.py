@@ -99,5 +99,6 @@ class Sheet:
 
     @property
     def footer(self) -> str:
+        """The footer every page carries: the file name, its SHA-256 and the luxkit version."""
         digest = f"sha256 {self.sha256}" if self.sha256 else "sha256 - (not read from a file)"
         return f"{self.file_name}  \u00b7  {digest}  \u00b7  luxkit {self.version}"

@@ -213,6 +213,7 @@ class Plan:
 
     @property
     def aspect(self) -> float:
+        """Height over width of the plan's extent."""
         x0, x1, y0, y1 = self.extent
         return (y1 - y0) / (x1 - x0)
 

@@ -103,6 +103,7 @@ class SurfaceReport:
 
     @property
     def name(self) -> str:
+        """The surface's name."""
         return str(self.surface.name)
 
 
@@ -130,6 +131,7 @@ class ProjectReport:
 
     @property
     def title(self) -> str:
+        """The report's title: the scene's title, else the scene file's name."""
         return self.scene.title or Path(self.scene.source).name
 
     @classmethod

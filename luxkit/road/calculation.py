@@ -72,6 +72,7 @@ class LaneResult:
     lv_max_cd_m2: float
 
     def as_dict(self) -> dict:
+        """The lane's figures as a JSON-ready dict (cd/m², %)."""
         return {"lane": self.name, "observer_m": list(self.observer_m), "Lavg": self.l_avg,
                 "Lmin": self.l_min, "Lmax": self.l_max, "Uo": self.uo, "Ul": self.ul,
                 "Lavg_initial": self.l_avg_initial, "TI_percent": self.ti_pct,
@@ -90,6 +91,7 @@ class AreaResult:
     horizontal_lx: np.ndarray
 
     def as_dict(self) -> dict:
+        """The area's figures as a JSON-ready dict (lx)."""
         return {"area": self.name, "kind": self.kind, "class": self.lighting_class,
                 **self.figures, "points": int(self.horizontal_lx.size)}
 
@@ -114,6 +116,7 @@ class RoadResult:
     pole_rows: tuple[dict, ...] = ()
 
     def as_dict(self) -> dict:
+        """The result as a JSON-ready dict (what ``luxkit road --json`` prints)."""
         return {"method": self.method, "title": self.road.title, "pole_rows": list(self.pole_rows),
                 "field": {"start_m": self.field_start_m, "spacing_m": self.spacing_m,
                           "points_along": int(len(self.grid.x_m)),
@@ -335,6 +338,7 @@ class RP8Result:
     method: str = "ANSI/IES RP-8-18"
 
     def as_dict(self) -> dict:
+        """The RP-8 result as a JSON-ready dict."""
         return {"method": self.method, "figures": self.figures,
                 "points": int(self.luminance_cd_m2.size),
                 "luminaires_counted": self.luminaires_counted,

@@ -121,13 +121,16 @@ class Criterion:
 
     @property
     def unit(self) -> str:
+        """The unit of the criterion's figure."""
         return FIGURES[self.figure][0]
 
     @property
     def sense(self) -> str:
+        """``"min"`` (the figure must reach the limit) or ``"max"`` (it must not exceed it)."""
         return FIGURES[self.figure][1]
 
     def holds(self, value: float | None) -> bool:
+        """Whether ``value`` meets the limit (None or NaN: not computable, does not hold)."""
         if value is None or value != value:
             return False
         return value >= self.limit - 1e-12 if self.sense == "min" else value <= self.limit + 1e-12
@@ -172,6 +175,7 @@ class CriterionResult:
     holds: bool
 
     def as_dict(self) -> dict:
+        """The result as a JSON-ready dict: figure, limit, sense, unit, achieved, verdict."""
         return {"figure": self.criterion.figure, "required": self.criterion.limit,
                 "sense": self.criterion.sense, "unit": self.criterion.unit,
                 "achieved": self.achieved, "holds": self.holds}
@@ -189,10 +193,12 @@ class Compliance:
 
     @property
     def meets(self) -> bool:
+        """Whether every criterion of the class holds."""
         return all(r.holds for r in self.results)
 
     @property
     def first_failure(self) -> CriterionResult | None:
+        """The first criterion that fails (None: all hold)."""
         return next((r for r in self.results if not r.holds), None)
 
     def summary(self) -> str:
@@ -209,6 +215,7 @@ class Compliance:
         return text
 
     def as_dict(self) -> dict:
+        """The verdict as a JSON-ready dict: class, area, whether it is met, the first failure."""
         f = self.first_failure
         return {"class": self.target, "area": self.area, "meets": self.meets,
                 "first_failure": None if f is None else f.criterion.figure,

@@ -149,11 +149,13 @@ class FieldGrid:
 
     @property
     def points(self) -> np.ndarray:
+        """The grid's points (n, 3) in m, x fastest."""
         xx, yy = np.meshgrid(self.x_m, self.y_m)
         return np.column_stack([xx.ravel(), yy.ravel(), np.full(xx.size, self.z_m)])
 
     @property
     def shape(self) -> tuple[int, int]:
+        """(points across, points along) the road."""
         return len(self.y_m), len(self.x_m)
 
 

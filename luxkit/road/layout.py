@@ -233,6 +233,7 @@ class Road:
         return np.concatenate([[0.0], np.cumsum([s.width_m for s in self.strips])])
 
     def lane_indices(self) -> list[int]:
+        """The indices of the strips that are lanes."""
         return [k for k, s in enumerate(self.strips) if s.kind == "lane"]
 
     def lane_name(self, k: int) -> str:
@@ -271,6 +272,7 @@ class Road:
         return float(self.rows[0].height_m)
 
     def mf(self, row: PoleRow) -> float:
+        """The maintenance factor of a pole row (its own, else the road's)."""
         return self.maintenance_factor if row.maintenance_factor is None else row.maintenance_factor
 
     def with_row(self, k: int = 0, **changes) -> "Road":

@@ -60,6 +60,7 @@ class Pairs:
 
     @property
     def height_m(self) -> np.ndarray:
+        """The height of each luminaire above each point (m)."""
         return -self.v[..., 2]
 
 

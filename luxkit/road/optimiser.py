@@ -49,6 +49,7 @@ class SpacingRow:
     next_failure: str | None
 
     def as_dict(self) -> dict:
+        """The row as a JSON-ready dict (m, degrees)."""
         return {"height_m": self.height_m, "overhang_m": self.overhang_m,
                 "tilt_deg": self.tilt_deg, "spacing_m": self.spacing_m,
                 "figures": self.figures, "next_spacing_m": self.next_spacing_m,
@@ -65,6 +66,7 @@ class SpacingTable:
 
     @property
     def best(self) -> SpacingRow | None:
+        """The row with the largest spacing that meets the classes (None: none does)."""
         ok = [r for r in self.rows if r.spacing_m is not None]
         if not ok:
             return None
@@ -72,6 +74,7 @@ class SpacingTable:
                                       r.tilt_deg))
 
     def as_dict(self) -> dict:
+        """The table as a JSON-ready dict (m)."""
         best = self.best
         return {"classes": list(self.classes), "spacings_m": list(self.spacings_m),
                 "rows": [r.as_dict() for r in self.rows],

@@ -184,6 +184,7 @@ class TableReader:
         return self._files.check_files
 
     def error(self, where: str, message: str) -> InputError:
+        """An InputError naming the scene file and the table ``where``."""
         return self._ctx.error(where, message)
 
     def number(self, where: str, key: str, value, **bounds) -> float:
@@ -191,12 +192,15 @@ class TableReader:
         return read_number(self._ctx, where, key, value, **bounds)
 
     def numbers(self, where: str, key: str, value, count: int | None = 3):
+        """A list of ``count`` finite numbers (any length when None)."""
         return read_numbers(self._ctx, where, key, value, count)
 
     def string(self, where: str, key: str, value) -> str:
+        """A non-empty string."""
         return read_string(self._ctx, where, key, value)
 
     def keys(self, where: str, table, allowed: set, required: tuple = ()) -> None:
+        """Refuse a key of ``table`` not in ``allowed`` and a missing ``required`` one."""
         check_keys(self._ctx, where, table, allowed, required)
 
     def tables(self, doc: dict, key: str) -> list:

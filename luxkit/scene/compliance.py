@@ -60,6 +60,7 @@ class ComplianceCheck:
     note: str = ""
 
     def as_dict(self) -> dict:
+        """The check as a JSON-ready dict (UGR as reported: never negative)."""
         computed: float | str | None = self.computed
         if self.quantity == "UGR" and self.computed is not None:
             computed = reported_ugr(self.computed, 2)  # "< 10" below the scale, never negative

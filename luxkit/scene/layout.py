@@ -125,6 +125,7 @@ class MeshSolid(NamedTuple):
     auto: bool = True
 
     def contains(self, points) -> np.ndarray:
+        """Whether each point lies inside the solid, (n,) bool."""
         return mesh_contains(self.mesh, points)
 
 

@@ -48,9 +48,11 @@ class MaintenanceFactors:
 
     @property
     def mf(self) -> float:
+        """The maintenance factor LLMF x LSF x LMF x RSMF."""
         return self.llmf * self.lsf * self.lmf * self.rsmf
 
     def as_dict(self) -> dict:
+        """The factors, their product and their sources as a JSON-ready dict."""
         return {"method": "CIE 97:2005: MF = LLMF x LSF x LMF x RSMF",
                 **{k: getattr(self, k) for k in FACTORS}, "maintenance_factor": self.mf,
                 "sources": dict(self.sources)}

@@ -61,6 +61,7 @@ class ObserverUGR:
     luminaires_hidden: int = 0
 
     def as_dict(self) -> dict:
+        """The observer's UGR as a JSON-ready dict (UGR as reported, positions in m)."""
         return {"name": self.name, "position": [float(x) for x in self.position_m],
                 "view": [float(x) for x in self.view],
                 "ugr": None if self.ugr is None else reported_ugr(self.ugr, 2),

@@ -99,6 +99,7 @@ class LuminaireEntry:
 
     @property
     def count(self) -> int:
+        """The number of luminaires the entry placed."""
         return len(self.luminaires)
 
 
@@ -155,6 +156,7 @@ class ScheduleRow:
     ballast_factor: float = 1.0
 
     def as_dict(self) -> dict:
+        """The row as a JSON-ready dict (m, lm, W)."""
         return {"name": self.name, "file": self.file, "count": self.count,
                 "position": list(self.positions[0]),
                 "positions": [list(p) for p in self.positions],

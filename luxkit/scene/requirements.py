@@ -71,6 +71,7 @@ class TaskRow:
 
     @property
     def citation(self) -> str:
+        """The EN 12464-1:2021 table and reference number the row comes from."""
         return f"EN 12464-1:2021 {self.table.split(' (')[0]}, ref. no. {self.ref}"
 
 

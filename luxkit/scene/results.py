@@ -47,6 +47,7 @@ class SceneResult:
 
     @property
     def interreflections(self) -> bool:
+        """Whether the result includes interreflected light."""
         return self.solution is not None
 
     def mesh_summary(self) -> list[dict]:

@@ -210,6 +210,7 @@ class Room:
 
     @property
     def n_walls(self) -> int:
+        """The number of walls (one per corner)."""
         return len(self.corners)
 
     def wall_ends(self, wall: int) -> tuple[np.ndarray, np.ndarray]:
@@ -217,6 +218,7 @@ class Room:
         return self.corners[wall - 1], self.corners[wall % self.n_walls]
 
     def wall_length_m(self, wall: int) -> float:
+        """The length of wall ``wall`` (from 1) in m."""
         a, b = self.wall_ends(wall)
         return float(np.linalg.norm(b - a))
 
@@ -238,6 +240,7 @@ class Room:
 
     @property
     def floor_area_m2(self) -> float:
+        """The floor area (m²)."""
         return signed_area_m2(self.corners)
 
     @property
