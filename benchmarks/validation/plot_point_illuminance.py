@@ -4,8 +4,10 @@ Illuminance from a point source
 
 A luminaire I(γ) = I0 cos³γ at height h lights a point of the floor at horizontal
 distance r with E = I0 cos³γ · cosγ / d², d² = h² + r², cosγ = h / d (inverse-square and
-cosine laws). luxkit's illuminance on a line of floor points is compared with it; the
-error left is the file's: linear interpolation between its stored angles (2.5° here) and candela values rounded to 2 decimals, which weigh most far out where the intensity is small.
+cosine laws). luxkit's illuminance on a line of floor points is compared with it;
+the error left is the file's: linear interpolation between its stored angles (2.5°
+here) and candela values rounded to 2 decimals, which weigh most far out where the
+intensity is small.
 """
 
 import math
@@ -28,8 +30,8 @@ e_lx = luxkit.illuminance(points, normals, [lum])
 cos_g = h_m / np.hypot(h_m, r_m)
 closed_lx = i0_cd * cos_g ** 4 / (h_m ** 2 + r_m ** 2)
 rel = e_lx / closed_lx - 1
-print(f"E(0) = {e_lx[0]:.2f} lx (closed form {closed_lx[0]:.2f}); largest relative "
-      f"difference {np.abs(rel).max():.2e} at r = {r_m[np.argmax(np.abs(rel))]:.1f} m")
+print(f"E(0) = {e_lx[0]:.2f} lx (closed form {closed_lx[0]:.2f})")
+print(f"largest relative difference {np.abs(rel).max():.2e} at r = {r_m[np.argmax(np.abs(rel))]:.1f} m")
 
 fig, (a, b) = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
 a.plot(r_m, closed_lx, "k-", label="closed form")
