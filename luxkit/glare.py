@@ -221,7 +221,7 @@ def guth_position_index(h_over_r, t_over_r) -> np.ndarray:
     Returns
     -------
     ndarray
-        p (>= 1); NaN outside the table (H/R > 1.9, |T/R| > 3, H/R < 0), in
+        p (>= 1); NaN outside the table (H/R > 1.9, abs(T/R) > 3, H/R < 0), in
         or next to a blank cell, or for NaN input. A grid value is returned
         exactly on the table's own points.
 
@@ -794,6 +794,8 @@ class ObserverGlare:
     hidden: int = 0
 
     def as_dict(self) -> dict:
+        """The observer's UGR as a JSON-ready dict (UGR as reported: never negative, ``< 10``
+        below the scale)."""
         return {"ugr": None if self.ugr is None else reported_ugr(self.ugr, 2),
                 "background_luminance_cd_m2": self.background_luminance_cd_m2,
                 "counted": self.counted, "skipped": self.skipped, "hidden": self.hidden}

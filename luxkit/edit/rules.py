@@ -24,6 +24,7 @@ SEVERITIES = ("error", "warning", "info")
 
 @dataclass(frozen=True)
 class Rule:
+    """One lint rule: its code, severity, the formats it applies to, its title, the citation it rests on, the check that runs it and the ``--fix`` repair (None: none)."""
     code: str
     severity: str
     formats: tuple[str, ...]
@@ -33,6 +34,7 @@ class Rule:
     fix: str | None = None
 
     def as_dict(self) -> dict:
+        """The rule as a JSON-ready dict (``luxkit lint --rules --json``)."""
         return {"code": self.code, "severity": self.severity, "formats": list(self.formats),
                 "title": self.title, "citation": self.citation, "fix": self.fix}
 

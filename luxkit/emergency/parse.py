@@ -79,9 +79,12 @@ class EmergencyPlan:
 
     @property
     def targets(self) -> tuple:
+        """Every target: the routes, open areas, high-risk areas and safety points, in that
+        order."""
         return (*self.routes, *self.open_areas, *self.high_risk_areas, *self.safety_points)
 
     def as_dict(self) -> dict:
+        """The plan as a JSON-ready dict: source, rule sets, duration, luminaires, targets."""
         return {"source": self.scene.source, "rules": list(self.rules),
                 "duration_h": self.duration_h,
                 "luminaires": [e.as_dict() for e in self.luminaires],
@@ -194,7 +197,12 @@ def _read(reader, values: dict, luminaires: list, scene: Scene) -> None:
 #: The scene parser's hook for the emergency tables.
 EMERGENCY_HOOK = ParseHook("emergency", ("emergency", "escape_route", "open_area",
                                          "high_risk_area", "safety_point"),
-                           LUMINAIRE_KEYS, _read)
+                           LUMINAIRE_KEYS, _read,
+                           {"emergency": frozenset(_SETTINGS_KEYS),
+                            "escape_route": frozenset(_ROUTE_KEYS),
+                            "open_area": frozenset(_AREA_KEYS),
+                            "high_risk_area": frozenset(_RISK_KEYS),
+                            "safety_point": frozenset(_POINT_KEYS)})
 
 
 def _plan_of(scene: Scene) -> EmergencyPlan:

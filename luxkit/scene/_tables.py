@@ -7,7 +7,7 @@ Every reader takes a :class:`Ctx` (the scene's source name) and the table's plac
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
 from typing import Any, Callable
@@ -184,6 +184,7 @@ class TableReader:
         return self._files.check_files
 
     def error(self, where: str, message: str) -> InputError:
+        """An InputError naming the scene file and the table ``where``."""
         return self._ctx.error(where, message)
 
     def number(self, where: str, key: str, value, **bounds) -> float:
@@ -191,12 +192,15 @@ class TableReader:
         return read_number(self._ctx, where, key, value, **bounds)
 
     def numbers(self, where: str, key: str, value, count: int | None = 3):
+        """A list of ``count`` finite numbers (any length when None)."""
         return read_numbers(self._ctx, where, key, value, count)
 
     def string(self, where: str, key: str, value) -> str:
+        """A non-empty string."""
         return read_string(self._ctx, where, key, value)
 
     def keys(self, where: str, table, allowed: set, required: tuple = ()) -> None:
+        """Refuse a key of ``table`` not in ``allowed`` and a missing ``required`` one."""
         check_keys(self._ctx, where, table, allowed, required)
 
     def tables(self, doc: dict, key: str) -> list:
@@ -226,10 +230,12 @@ class ParseHook:
     scene)`` runs after the scene is parsed, with a :class:`TableReader`, the values of
     its top-level keys that are present (by key), and ``(where, table, entry)`` for every
     ``[[luminaire]]`` table (its :class:`~luxkit.scene.LuminaireEntry`); it keeps what it
-    reads in ``scene.extensions``.
+    reads in ``scene.extensions``. ``table_keys``: the keys each of its tables accepts, by
+    table (as :data:`luxkit.scene.parse.SCENE_KEYS`), for the documentation's key tables.
     """
 
     name: str
     tables: tuple[str, ...]
     luminaire_keys: frozenset[str]
     read: Callable[[TableReader, dict[str, Any], list, Any], None]
+    table_keys: dict[str, frozenset[str]] = field(default_factory=dict)

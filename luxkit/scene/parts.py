@@ -99,6 +99,7 @@ class LuminaireEntry:
 
     @property
     def count(self) -> int:
+        """The number of luminaires the entry placed."""
         return len(self.luminaires)
 
 
@@ -108,8 +109,10 @@ class ScheduleRow:
 
     Attributes
     ----------
-    name, file : str
-        The entry's name and luminaire file (as written in the scene file).
+    name : str
+        The entry's name (as written in the scene file).
+    file : str
+        The entry's luminaire file (as written in the scene file).
     count : int
         Luminaires placed by the entry.
     positions : tuple of (x, y, z)
@@ -153,6 +156,7 @@ class ScheduleRow:
     ballast_factor: float = 1.0
 
     def as_dict(self) -> dict:
+        """The row as a JSON-ready dict (m, lm, W)."""
         return {"name": self.name, "file": self.file, "count": self.count,
                 "position": list(self.positions[0]),
                 "positions": [list(p) for p in self.positions],
@@ -165,6 +169,7 @@ class ScheduleRow:
 
 
 def schedule_row(name: str, file: str, lums) -> ScheduleRow:
+    """The schedule row of one ``[[luminaire]]`` entry from its placed luminaires ``lums`` (all of one file)."""
     first = lums[0]
     watts = input_watts(first.dist)
     positions = tuple(tuple(float(x) for x in lum.position) for lum in lums)
