@@ -28,10 +28,10 @@ from . import _jit
 from ._io import atomic_output
 from .convert import batch_inputs, one_line
 from .errors import InputError, LuxkitError, printable
-from .formats import detect_format, read
+from .formats import detect_format, read, read_bytes, read_data
 from .formats.gldf import GldfContainer, GldfVariant
-from .glare import ugr_table
-from .photometry import describe
+from .glare import catalogue_ugr_values, reported_ugr
+from .photometry import CATALOGUE_SUMMARY_KEYS, describe
 
 __all__ = ["COLUMNS", "catalog", "file_rows", "info_row", "read_catalog", "write_catalog"]
 
@@ -93,10 +93,10 @@ def _ugr_4h8h(dist) -> tuple[float | None, float | None]:
     """UGR crosswise and endwise, room 4H x 8H, 0.7/0.5/0.2 (:meth:`UGRTable.value`); None
     without a luminous area, below the UGR scale (``< 10``) or without light to the eye."""
     try:
-        table = ugr_table(dist)
+        pair = catalogue_ugr_values(dist)  # that room's cells of ugr_table(dist)
     except InputError:
         return None, None
-    cross, end = (table.value(4, 8, view=view) for view in ("crosswise", "endwise"))
+    cross, end = (reported_ugr(x) for x in pair)
     return (cross if isinstance(cross, float) else None), (end if isinstance(end, float) else None)
 
 
@@ -117,14 +117,20 @@ def info_row(info: dict[str, Any]) -> dict[str, Any]:
 
 
 def _variant_row(path: Path, variant: GldfVariant | None = None, *, strict: bool,
-                 ballast: bool, box: GldfContainer | None = None) -> dict[str, Any]:
-    """The catalogue figures of one file, or of one variant of the open container ``box``."""
+                 ballast: bool, box: GldfContainer | None = None,
+                 data: bytes | None = None) -> dict[str, Any]:
+    """The catalogue figures of one file (its bytes ``data`` if read already), or of one
+    variant of the open container ``box``."""
     try:
-        dist = (box.read(variant, strict=strict) if box is not None
-                else read(path, strict=strict))
+        if box is not None:
+            dist = box.read(variant, strict=strict)
+        elif data is not None:  # what read(path) does with the bytes it reads
+            dist = read_data(data, source=str(path), strict=strict, base_dir=path.parent)
+        else:
+            dist = read(path, strict=strict)
         declared = dist.meta.ballast_factor * dist.meta.ballast_lamp_factor
         dist = dist.with_ballast(ballast)
-        row = info_row(describe(dist))
+        row = info_row(describe(dist, keys=CATALOGUE_SUMMARY_KEYS))
         row["ballast_factor"], row["ballast_factor_applied"] = declared, dist.operating_factor
         row["ugr_4h8h_crosswise"], row["ugr_4h8h_endwise"] = _ugr_4h8h(dist)
     except Exception as exc:  # noqa: BLE001  (an error is a row; one_line marks luxkit bugs)
@@ -132,18 +138,31 @@ def _variant_row(path: Path, variant: GldfVariant | None = None, *, strict: bool
     return row
 
 
-def _variant_rows(path: Path, *, strict: bool, ballast: bool) -> list[dict[str, Any]]:
+def _variant_rows(path: Path, *, strict: bool, ballast: bool,
+                  data: bytes | None = None) -> list[dict[str, Any]]:
     """``variant`` and the figures of each variant of a GLDF container (product.xml parsed
-    once for all of them), or of the one model of any other file."""
-    with open(path, "rb") as fh:
-        head = fh.read(4096)
+    once for all of them), or of the one model of any other file (``data``: its bytes)."""
+    if data is not None:
+        head = data[:4096]
+    else:
+        with open(path, "rb") as fh:
+            head = fh.read(4096)
     if detect_format(head, str(path)) == "gldf":
         with GldfContainer(path, strict=strict) as box:
             if box.product.variants:
                 return [{"variant": v.id, **_variant_row(path, v, strict=strict, ballast=ballast,
                                                              box=box)}
                         for v in box.product.variants]
-    return [{"variant": None, **_variant_row(path, strict=strict, ballast=ballast)}]
+    return [{"variant": None, **_variant_row(path, strict=strict, ballast=ballast, data=data)}]
+
+
+def _file_bytes(path: Path) -> bytes | None:
+    """The bytes of ``path`` as :func:`luxkit.read` reads them, or None where it would refuse
+    (too large, not a regular file: the slow path then says why, as before)."""
+    try:
+        return read_bytes(path)
+    except InputError:
+        return None
 
 
 def file_rows(path: str | os.PathLike, rel: str | os.PathLike | None = None, *,
@@ -182,8 +201,12 @@ def file_rows(path: str | os.PathLike, rel: str | os.PathLike | None = None, *,
     p = Path(path)
     base: dict[str, Any] = {"path": printable(str(rel if rel is not None else path))}
     try:
-        base["size_bytes"], base["sha256"] = _sha256(p)
-        rows = _variant_rows(p, strict=strict, ballast=ballast)
+        data = _file_bytes(p)  # read once: hashed, told by its head and parsed
+        if data is None:
+            base["size_bytes"], base["sha256"] = _sha256(p)
+        else:
+            base["size_bytes"], base["sha256"] = len(data), hashlib.sha256(data).hexdigest()
+        rows = _variant_rows(p, strict=strict, ballast=ballast, data=data)
     except (OSError, LuxkitError) as exc:
         return [{**base, "error": printable(one_line(exc))}]
     return [{**base, **row} for row in rows]

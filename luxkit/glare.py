@@ -143,6 +143,7 @@ __all__ = [
     "UGR_SCALE_MIN",
     "UGR_BELOW_SCALE",
     "reported_ugr",
+    "catalogue_ugr_values",
     "UGR_NOT_APPLICABLE",
     "UGR_CELL_NOTES",
     "ugr_text",
@@ -446,13 +447,13 @@ def _zone_share(lo_deg: float, hi_deg: float, cut_deg: float) -> float:
     return float((c[0] - c[1]) / (c[0] - c[2]))
 
 
-def _cumulative_down_flux_lm(dist: Distribution) -> np.ndarray:
+def _cumulative_down_flux_lm(z: dict[str, float]) -> np.ndarray:
     """Phi_zL1..4: downward flux (lm) within 41.4, 60, 75.5 and 90 degrees of nadir.
 
-    From the exact 10-degree zonal lumens; the zone cut by a cone counts by its
-    solid-angle share (0.130 for 40-50, 0.547 for 70-80, CIE 190 section 4.2).
+    From the exact 10-degree zonal lumens ``z`` (:func:`zonal_lumens`); the zone cut by a
+    cone counts by its solid-angle share (0.130 for 40-50, 0.547 for 70-80, CIE 190
+    section 4.2).
     """
-    z = zonal_lumens(dist)
     zones = np.array([z[f"{a}-{a + 10}"] for a in range(0, 90, 10)])
     cum = np.concatenate([[0.0], np.cumsum(zones)])
     out = []
@@ -535,8 +536,8 @@ def _standard_transfer_factors() -> np.ndarray:
 def _background_luminance(dist: Distribution, shr: float) -> np.ndarray:
     """L_b (cd/m^2) for the 19 rooms x 5 reflectances, CIE 190 flux transfer."""
     h = UGR_ROOM_HEIGHT_M
-    phi_zl = _cumulative_down_flux_lm(dist)
     z = zonal_lumens(dist)
+    phi_zl = _cumulative_down_flux_lm(z)
     down, up = z["0-90"], z["90-180"]
     rooms = np.array(UGR_ROOMS, dtype=float)
     count = np.array([_grid_count(x, shr, "room side") * _grid_count(y, shr, "room side")
@@ -732,10 +733,69 @@ def ugr_table(dist: Distribution, *, shr: float = 0.25) -> UGRTable:
     return UGRTable(table, s, flux, lb)
 
 
+#: The catalogue room of :func:`catalogue_ugr_values`: 4H x 8H (its row in :data:`UGR_ROOMS`),
+#: reflectances 70/50/20 (column 0), SHR 0.25.
+_CATALOGUE_ROOM = UGR_ROOMS.index((4, 8))
+_CATALOGUE_SHR = 0.25
+
+
+@lru_cache(maxsize=1)
+def _catalogue_room_geometry():
+    """:func:`_room_geometry` of SHR 0.25 for the luminaires of the catalogue room only, in
+    the same order (a room's glare sum adds its terms in that order)."""
+    room, views, gamma, distance, p = _room_geometry(_CATALOGUE_SHR)
+    keep = room == _CATALOGUE_ROOM
+    out = (tuple(c[keep] for c in views), gamma[keep], distance[keep], p[keep])
+    for a in (*out[0], *out[1:]):
+        a.setflags(write=False)
+    return out
+
+
+def catalogue_ugr_values(dist: Distribution) -> tuple[float, float]:
+    """The formula's UGR (crosswise, endwise) at 4H x 8H, 70/50/20, SHR 0.25.
+
+    The cells of ``ugr_table(dist)`` (:meth:`UGRTable.value` reports them), bit
+    for bit, from the 512 luminaires of that room instead of the whole table's
+    thousands: what a catalogue row or ``luxkit info`` needs.
+
+    Raises
+    ------
+    InputError
+        As :func:`ugr_table`: no luminous area or no flux.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from luxkit.distribution import Distribution, LuminousOpening, Metadata
+    >>> g = np.arange(0.0, 181.0, 5.0)
+    >>> cd = np.where(g <= 90, 3000 / np.pi * np.cos(np.radians(g)), 0.0)
+    >>> meta = Metadata("ies", "LM-63-2002", opening=LuminousOpening("rectangular", 0.6, 0.6, 0.0))
+    >>> d = Distribution.from_arrays([0.0], g, [cd], meta=meta)
+    >>> row = UGR_ROOMS.index((4, 8))
+    >>> catalogue_ugr_values(d) == tuple(ugr_table(d).table[row, [0, 5]])
+    True
+    """
+    _require_area(dist)
+    if not luminous_flux(dist) > 0:
+        raise InputError(f"{dist.meta.source}: the distribution emits no light; no UGR")
+    lb = _background_luminance(dist, _CATALOGUE_SHR)
+    views, gamma, distance, p = _catalogue_room_geometry()
+    sums = np.zeros((len(UGR_ROOMS), 1))  # the table's shape: each cell computed alike
+    out = []
+    for c in views:
+        term, _ = _glare_terms(dist, c, gamma, distance, p)
+        sums[_CATALOGUE_ROOM, 0] = np.bincount(np.zeros(len(term), dtype=np.intp),
+                                               weights=term, minlength=1)[0]
+        with np.errstate(divide="ignore"):
+            out.append(float(_ugr_from_sum(sums, lb)[_CATALOGUE_ROOM, 0]))
+    return out[0], out[1]
+
+
 def catalogue_ugr(dist: Distribution) -> dict[str, float | str | None] | None:
     """The catalogue pair GLDF stores, or None when no UGR can be computed.
 
-    ``ugr_table(dist).ugr_4h8h_70_50_20`` (4H x 8H, 70/50/20, SHR 0.25), each
+    ``ugr_table(dist).ugr_4h8h_70_50_20`` (4H x 8H, 70/50/20, SHR 0.25; computed for that
+    room alone, :func:`catalogue_ugr_values`), each
     value as :meth:`UGRTable.as_dict` reports it: rounded to 0.01, ``"< 10"``
     below the scale, None where no luminaire in view sends light towards the
     eye; the whole result is None when the file has no luminous area or emits
@@ -754,10 +814,11 @@ def catalogue_ugr(dist: Distribution) -> dict[str, float | str | None] | None:
     True
     """
     try:
-        pair = ugr_table(dist).ugr_4h8h_70_50_20
+        pair = catalogue_ugr_values(dist)
     except InputError:
         return None
-    return {view: round(x, 2) if isinstance(x, float) else x for view, x in pair.items()}
+    shown = (reported_ugr(x) for x in pair)
+    return {view: round(x, 2) if isinstance(x, float) else x for view, x in zip(UGR_VIEWS, shown)}
 
 
 # ---------------------------------------------------------------------------

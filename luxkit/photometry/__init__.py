@@ -41,7 +41,7 @@ from .flux import (FLUX_METHODS, OutputRatios, efficacy_lm_per_w, input_watts,
 from .luminance import LuminanceTable, luminance_table, projected_area_m2
 from .roadway import (LATERAL_LIMITS_MH, THROW_LIMITS_MH, HalfMaxTrace, IESClassification,
                       half_maximum_trace, ies_classification)
-from .report import Summary, describe, summary
+from .report import CATALOGUE_SUMMARY_KEYS, SUMMARY_KEYS, Summary, describe, summary
 from .scaling import rescale, tilted
 from .spacing import SpacingCriterion, spacing_criterion
 
@@ -64,6 +64,8 @@ __all__ = [
     "tilted",
     "Summary",
     "summary",
+    "SUMMARY_KEYS",
+    "CATALOGUE_SUMMARY_KEYS",
     "describe",
     "CIEFluxCode",
     "cie_flux_code",

@@ -9,7 +9,8 @@ metadata, angles and warnings): it is the JSON object of ``luxkit info --json``.
 
 from __future__ import annotations
 
-from typing import Any
+from functools import cached_property
+from typing import Any, Callable
 
 from ..jsonable import finite_or_none
 from ..distribution import Distribution, require_distribution
@@ -22,7 +23,7 @@ from .luminance import luminance_table
 from .roadway import ies_classification
 from .spacing import spacing_criterion
 
-__all__ = ["SUMMARY_KEYS", "Summary", "summary", "describe", "plausibility_warnings",
+__all__ = ["SUMMARY_KEYS", "CATALOGUE_SUMMARY_KEYS", "Summary", "summary", "describe", "plausibility_warnings",
            "MAX_EFFICACY_LM_PER_W", "MAX_LUMINOUS_EFFICACY_LM_PER_W", "LOR_TOLERANCE"]
 
 #: Luminaire efficacy above which ``luxkit info`` warns (lm/W). The luminous efficacy of
@@ -108,8 +109,21 @@ class Summary(dict[str, Any]):
             raise AttributeError(name) from None
 
 
-def summary(dist: Distribution) -> Summary:
-    """Every photometric quantity of a distribution (see :class:`Summary`).
+#: The :func:`summary` keys a catalogue row takes, with those :func:`plausibility_warnings`
+#: reads (:func:`luxkit.catalog.catalog`): no luminance table, spacing criterion or CIE beam.
+CATALOGUE_SUMMARY_KEYS = (
+    "total_flux_lm", "lamp_flux_lm", "lor", "dlor", "ulor", "dff", "max_intensity_cd",
+    "beam_angle_deg", "field_angle_deg", "beam_plane", "beam_angles", "cie_flux_code",
+    "bug_rating", "bug_zone_lumens", "zonal_lumens", "efficacy_lm_per_w", "cutoff_class",
+)
+
+
+def summary(dist: Distribution, *, keys: tuple[str, ...] = SUMMARY_KEYS) -> Summary:
+    """Every photometric quantity of a distribution (see :class:`Summary`), or those of ``keys``.
+
+    Each quantity is computed only when a key asks for it, from the shared parts
+    (zone table, output ratios, beam profiles, roadway classification) computed
+    once; a key's value is the same whichever others are asked for.
 
     Examples
     --------
@@ -119,39 +133,86 @@ def summary(dist: Distribution) -> Summary:
     >>> s = summary(Distribution.from_arrays([0.0], g, [1000 * np.cos(np.radians(g))]))
     >>> round(s["total_flux_lm"] / np.pi, 1), s.bug_rating, s.lor
     (1000.0, 'B1 U0 G1', None)
+    >>> list(summary(Distribution.from_arrays([0.0], g, [np.cos(np.radians(g))]),
+    ...              keys=("lor", "cutoff_class")))
+    ['lor', 'cutoff_class']
     """
     require_distribution(dist)
-    table = zone_table(dist)
-    ratios = ratios_from_flux(dist, *exact_down_up(dist))
-    ies, cie = beam_from_profiles(plane_profiles(dist), ("IES", "CIE"))
-    road = ies_classification(dist)
-    bug = bug_from_table(dist, table, classification=road)
-    watts = input_watts(dist)
-    main = 0
-    return Summary(
-        total_flux_lm=ratios.flux_lm,
-        lamp_flux_lm=ratios.lamp_flux_lm,
-        lor=ratios.lor,
-        dlor=ratios.dlor,
-        ulor=ratios.ulor,
-        dff=ratios.dff,
-        max_intensity_cd=float(dist.intensity_cd.max()) if dist.intensity_cd.size else 0.0,
-        beam_angle_deg=finite_or_none(ies.beam_deg[main]),
-        field_angle_deg=finite_or_none(ies.field_deg[main]),
-        beam_plane=ies.planes[main],
-        beam_angles=ies.as_dict(),
-        beam_angles_cie=cie.as_dict(),
-        cie_flux_code=str(flux_code_from_table(table, ratios)),
-        bug_rating=str(bug),
-        bug_zone_lumens=dict(bug.zone_lumens),
-        zonal_lumens=zonal_from_table(table),
-        efficacy_lm_per_w=None if watts is None else ratios.flux_lm / watts,
-        cutoff_class=cutoff_class(dist, flux_lm=ratios.flux_lm),
-        spacing_criterion=_spacing_dict(dist),
-        luminance_cd_m2=_luminance_dict(dist),
-        ies_type=None if road is None else road.ies_type,
-        ies_throw=None if road is None else road.throw,
-    )
+    unknown = [k for k in keys if k not in _SUMMARY_VALUES]
+    if unknown:
+        raise InputError(f"summary keys must be among {', '.join(SUMMARY_KEYS)}; found "
+                         f"{', '.join(map(repr, unknown))}")
+    parts = _Parts(dist, cie_beams="beam_angles_cie" in keys)
+    return Summary((k, _SUMMARY_VALUES[k](parts)) for k in keys)
+
+
+class _Parts:
+    """What several summary quantities share, each computed on first use."""
+
+    def __init__(self, dist: Distribution, *, cie_beams: bool):
+        self.dist = dist
+        self._cie = cie_beams
+
+    @cached_property
+    def table(self):
+        return zone_table(self.dist)
+
+    @cached_property
+    def ratios(self):
+        return ratios_from_flux(self.dist, *exact_down_up(self.dist))
+
+    @cached_property
+    def beams(self):
+        """IES (and, when asked, CIE) beam angles from one set of plane profiles."""
+        return beam_from_profiles(plane_profiles(self.dist),
+                                  ("IES", "CIE") if self._cie else ("IES",))
+
+    @cached_property
+    def road(self):
+        return ies_classification(self.dist)
+
+    @cached_property
+    def bug(self):
+        """The BUG rating; the roadway classification (which says whether the luminaire is
+        quadrilateral, and so which BH glare limits apply) only where the answer matters."""
+        if "road" not in self.__dict__:
+            ratings = [bug_from_table(self.dist, self.table, quadrilateral=q)
+                       for q in (False, True)]
+            if ratings[0] == ratings[1]:
+                return ratings[0]
+        return bug_from_table(self.dist, self.table, classification=self.road)
+
+    @cached_property
+    def watts(self):
+        return input_watts(self.dist)
+
+
+_MAIN_PLANE = 0
+_SUMMARY_VALUES: dict[str, Callable[[_Parts], Any]] = {
+    "total_flux_lm": lambda p: p.ratios.flux_lm,
+    "lamp_flux_lm": lambda p: p.ratios.lamp_flux_lm,
+    "lor": lambda p: p.ratios.lor,
+    "dlor": lambda p: p.ratios.dlor,
+    "ulor": lambda p: p.ratios.ulor,
+    "dff": lambda p: p.ratios.dff,
+    "max_intensity_cd": lambda p: (float(p.dist.intensity_cd.max()) if p.dist.intensity_cd.size
+                                   else 0.0),
+    "beam_angle_deg": lambda p: finite_or_none(p.beams[0].beam_deg[_MAIN_PLANE]),
+    "field_angle_deg": lambda p: finite_or_none(p.beams[0].field_deg[_MAIN_PLANE]),
+    "beam_plane": lambda p: p.beams[0].planes[_MAIN_PLANE],
+    "beam_angles": lambda p: p.beams[0].as_dict(),
+    "beam_angles_cie": lambda p: p.beams[1].as_dict(),
+    "cie_flux_code": lambda p: str(flux_code_from_table(p.table, p.ratios)),
+    "bug_rating": lambda p: str(p.bug),
+    "bug_zone_lumens": lambda p: dict(p.bug.zone_lumens),
+    "zonal_lumens": lambda p: zonal_from_table(p.table),
+    "efficacy_lm_per_w": lambda p: None if p.watts is None else p.ratios.flux_lm / p.watts,
+    "cutoff_class": lambda p: cutoff_class(p.dist, flux_lm=p.ratios.flux_lm),
+    "spacing_criterion": lambda p: _spacing_dict(p.dist),
+    "luminance_cd_m2": lambda p: _luminance_dict(p.dist),
+    "ies_type": lambda p: None if p.road is None else p.road.ies_type,
+    "ies_throw": lambda p: None if p.road is None else p.road.throw,
+}
 
 
 def _spacing_dict(dist: Distribution) -> dict[str, float | None] | None:
@@ -170,14 +231,15 @@ def _luminance_dict(dist: Distribution) -> dict[str, dict[str, float | None]] | 
         return None
 
 
-def describe(dist: Distribution) -> dict[str, Any]:
+def describe(dist: Distribution, *, keys: tuple[str, ...] = SUMMARY_KEYS) -> dict[str, Any]:
     """What a distribution's file holds and what it implies: the ``luxkit info --json`` object.
 
     The file's facts (format, version, names, lamps, angle ranges, factors,
     luminous opening, TILT, declared LOR/DFF, keywords, warnings; for
     EULUMDAT its own fields under ``"ldt"``) followed by
-    ``summary(dist).as_dict()``. ``input_watts`` is :func:`input_watts`, the
-    power that the efficacy divides by.
+    ``summary(dist, keys=keys).as_dict()``. ``input_watts`` is :func:`input_watts`, the
+    power that the efficacy divides by. The plausibility warnings read
+    :data:`CATALOGUE_SUMMARY_KEYS`; ``keys`` should hold them.
 
     >>> from luxkit.distribution import Distribution, LampSet, Metadata
     >>> d = Distribution.from_arrays([0.0], [0.0, 180.0], [[10.0, 10.0]],
@@ -190,7 +252,7 @@ def describe(dist: Distribution) -> dict[str, Any]:
     out = _file_facts(dist)
     if dist.meta.format == "ldt":
         out["ldt"] = _ldt_fields(dist)
-    out.update(summary(dist).as_dict())
+    out.update(summary(dist, keys=keys).as_dict())
     out["warnings"] = out["warnings"] + plausibility_warnings(out)
     return out
 
