@@ -3,7 +3,9 @@
 Two forms:
 
 - ``luxkit illuminance SCENE.toml [--json] [--csv FILE] [--out FILE.vtk|.ply]
-  [--imperial] [--shadows/--no-shadows] [--direct-only]``: when a mesh has a
+  [--report FILE.pdf|.html] [--imperial] [--shadows/--no-shadows] [--direct-only]``:
+  ``--report`` writes the project report (:mod:`luxkit.report.project`, SI units);
+  when a mesh has a
   ``reflectance``, every figure is total light (direct + diffuse
   interreflections, :meth:`luxkit.scene.Scene.compute`), the surface table adds
   the direct and indirect Eavg beside it, and a table of the reflecting meshes
@@ -82,6 +84,7 @@ from luxkit._dask import client as dask_client, usage_problem as dask_usage_prob
 from luxkit._input import read_input_bytes
 from luxkit._io import check_outputs
 from luxkit.errors import InputError, LuxkitWarning, quote
+from luxkit.glare import ugr_text
 from luxkit.illuminance import Luminaire, illuminance, kernels_compiled
 from luxkit.scene import ResourceLimits, load_scene, tilt_files
 from luxkit.surfaces import write_points_csv, write_surfaces
@@ -183,6 +186,10 @@ def illuminance_command(
     view: Annotated[Optional[Path], typer.Option(
         "--view", help="Write the scene in 3-D as an HTML page (surfaces in false colour, "
                        "the value on hover; opens offline).")] = None,
+    report_out: Annotated[Optional[Path], typer.Option(
+        "--report", help="Write the project report (.pdf or .html, SI units): summary "
+                         "against the requirements, luminaire schedule, a plan with "
+                         "isolux lines and values per surface, 3-D view, method.")] = None,
     imperial: Annotated[bool, typer.Option(
         "--imperial", help="Foot-candles and square feet instead of lux and m^2.")] = False,
     shadows: Annotated[bool, typer.Option(
@@ -241,7 +248,11 @@ def illuminance_command(
                     limits=ResourceLimits.from_strings(limit))
     # no output may be the scene, a mesh, a luminaire or TILT file, or the other output;
     # checked before the (possibly long) computation
-    check_outputs([p for p in (csv_out, out, view) if p is not None], [scene, *sc.input_files])
+    written = [p for p in (csv_out, out, view, report_out) if p is not None]
+    if report_out is not None and report_out.suffix.lower() not in (".pdf", ".html", ".htm"):
+        raise InputError(f"--report {report_out}: the report is written as .pdf or .html; "
+                         f"found {report_out.suffix or 'no suffix'}")
+    check_outputs(written, [scene, *sc.input_files])
     sc.check_resources(csv=csv_out is not None, mesh=out is not None)
     with dask_client(workers, scheduler) as client:  # a missing dask is said first
         compile_notice(sc.reflects and not direct_only)
@@ -276,7 +287,9 @@ def illuminance_command(
         doc["melanopic"] = result.melanopic.as_dict()
     doc["compliance"] = [c.as_dict() for c in result.compliance]
     doc["maintenance"] = None if sc.maintenance is None else sc.maintenance.as_dict()
-    doc["outputs"] = outputs(p for p in (csv_out, out, view) if p is not None)
+    if report_out is not None:
+        _write_report(report_out, sc, result, shadows, glare)
+    doc["outputs"] = outputs(written)
     doc["warnings"] = list(result.warnings)
 
     def report() -> None:
@@ -292,6 +305,19 @@ def illuminance_command(
             warn(note)
 
 
+def _write_report(path: Path, sc, result, shadows: bool, glare) -> None:
+    """The project report (:mod:`luxkit.report.project`); its warnings on stderr."""
+    from luxkit.report import ProjectReport, project_report
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", LuxkitWarning)
+        project_report(ProjectReport.build(sc, result, shadows=shadows, observers=glare),
+                       path)
+    for w in caught:
+        if issubclass(w.category, LuxkitWarning):
+            warn(str(w.message))
+
+
 def _print_observers(glare) -> None:
     """UGR per ``[[observer]]`` (CIE 117): position, view, L_b and its source, luminaires seen."""
     if not glare:
@@ -305,7 +331,7 @@ def _print_observers(glare) -> None:
     for g in glare:
         table.add_row(plain(g.name), ",".join(f"{x:.2f}" for x in g.position_m),
                       ",".join(f"{x + 0.0:.2f}" for x in g.view),
-                      "-" if g.ugr is None else f"{g.ugr:.1f}",
+                      "-" if g.ugr is None else ugr_text(g.ugr),
                       f"{g.background_luminance_cd_m2:.1f}", plain(g.background_source),
                       str(g.luminaires_seen))
     Console(width=100).print(table)
@@ -357,7 +383,8 @@ def _print_compliance(checks) -> None:
     for c in checks:
         sign = ">=" if c.limit == "min" else "<="
         digits = ".2f" if c.quantity.startswith("U0") else ".1f" if c.quantity == "UGR" else ".0f"
-        value = "-" if c.computed is None else format(c.computed, digits)
+        value = ("-" if c.computed is None else ugr_text(c.computed) if c.quantity == "UGR"
+                 else format(c.computed, digits))
         verdict = "open" if c.passed is None else "pass" if c.passed else "FAIL"
         table.add_row(plain(c.subject), c.quantity, f"{sign} {c.required:g}", value,
                       verdict + (f" ({plain(c.note)})" if c.passed is None else ""),
@@ -501,16 +528,20 @@ def _print_tables(rows, imperial, sc, scene, schedule, total_w, result) -> None:
         console.print(plain(f"{sc.title} ({scene.name})"), style="bold")
     lums = Table(title=plain(f"{scene.name}: {len(sc.luminaires)} luminaires, total power "
                              f"{power}"))
+    ballast = any(r.ballast_factor != 1.0 for r in schedule)  # a column only when it counts
     for col in ("luminaire", "file", "count", "lm each", "W each", "W", f"z {h}", "aim",
-                "tilt°", "MF"):
+                "tilt°", "MF", *(["BF"] if ballast else [])):
         lums.add_column(col, justify="left" if col in ("luminaire", "file", "aim") else "right")
     for r in schedule:
         aim = ",".join(f"{x + 0.0:.3g}" for x in np.round(r.aim_direction, 3) + 0.0)
         lums.add_row(plain(r.name), plain(Path(r.file).name), str(r.count), f"{r.flux_lm:.0f}",
                      _num(r.input_watts, "g"), _num(r.power_w, "g"),
                      f"{r.mounting_height_m * to_len:.2f}", aim, f"{r.tilt_deg:.0f}",
-                     f"{r.maintenance_factor:g}")
+                     f"{r.maintenance_factor:g}", *([f"{r.ballast_factor:g}"] if ballast else []))
     console.print(lums)
+    if ballast:
+        typer.echo("BF: the file's ballast factor, included in the flux and the illuminance "
+                   "(as LM-63 applies it)")
 
     u = "fc" if imperial else "lx"
     a = "ft²" if imperial else "m²"

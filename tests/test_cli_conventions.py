@@ -42,12 +42,29 @@ def test_usage_errors_are_one_line_like_data_errors(args, needle):
 
 
 def test_parse_errors_suggest_lenient_unless_given(tmp_path):
+    # a stray token that lenient reading skips: the strict error suggests --lenient
     bad = tmp_path / "bad.ies"
-    bad.write_text("IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 3 1 1 2 0 0 0\n1 1 10\n0 45 x\n0\n1 2 3\n")
+    bad.write_text("IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 3 1 1 2 0 0 0\n1 1 10\n0 45 x 90\n"
+                   "0\n1 2 3\n")
     res = run("info", bad)
     assert res.exit_code == 1 and "--lenient" in res.output
     res = run("info", bad, "--lenient")
-    assert "--lenient reads" not in res.output
+    assert res.exit_code == 0 and "--lenient reads" not in res.output
+
+
+@pytest.mark.parametrize("command", ["info", "plot", "report"])
+def test_no_lenient_hint_where_lenient_reading_fails_too(tmp_path, command):
+    # issue 23 item 19: the hint on an error that --lenient cannot get past (a file that
+    # ends before its data) sent the user to an option that fails the same way
+    bad = tmp_path / "short.ies"
+    bad.write_text("IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 3 1 1 2 0 0 0\n1 1 10\n0 45 x\n"
+                   "0\n1 2 3\n")
+    extra = {"plot": ["-o", str(tmp_path / "p.png")], "report": ["-o", str(tmp_path / "s.html")]
+             }.get(command, [])
+    res = run(command, bad, *extra)
+    assert res.exit_code == 1 and "expected" in res.output
+    assert "--lenient" not in res.output
+    assert run(command, bad, "--lenient", *extra).exit_code == 1  # it fails leniently too
 
 
 def test_cli_messages_name_options_not_python_arguments(tmp_path):
@@ -89,3 +106,35 @@ def test_planes_outside_0_360_are_refused(tmp_path):
 def test_render_without_output_names_only_what_it_writes():
     res = run("render", "data/scenes/office.toml")
     assert res.exit_code == 1 and "-o OUT.png" in res.output and ".svg" not in res.output
+
+
+def test_a_numpy_runtime_warning_is_not_a_luxkit_warning(monkeypatch):
+    # issue 23 item 19: a RuntimeWarning (numpy overflow) raised while a command runs was
+    # printed as "luxkit: warning: ..." and listed in --json's warnings, as if luxkit had
+    # found something in the file; a luxkit warning still is one
+    import json
+    import warnings
+
+    import luxkit
+    from luxkit.errors import LuxkitWarning
+
+    real = luxkit.efficacy_lm_per_w
+
+    def noisy(dist):
+        warnings.warn("overflow encountered in multiply", RuntimeWarning)
+        warnings.warn("a luxkit finding", LuxkitWarning)
+        return real(dist)
+
+    monkeypatch.setattr(luxkit, "efficacy_lm_per_w", noisy)
+    runner = CliRunner()
+    res = runner.invoke(app, ["info", str(SAMPLES / "downlight.ies"), "--lumens", "1000"])
+    assert res.exit_code == 0, res.output
+    lines = res.stderr.splitlines()
+    assert "luxkit: warning: a luxkit finding" in lines
+    assert not any(x.startswith("luxkit: warning:") and "overflow" in x for x in lines)
+    assert any(x.startswith("luxkit: RuntimeWarning from ") and "overflow" in x for x in lines)
+    res = runner.invoke(app, ["info", str(SAMPLES / "downlight.ies"), "--lumens", "1000",
+                              "--json"])
+    doc = json.loads(res.stdout)
+    assert "a luxkit finding" in doc["warnings"]
+    assert not any("overflow" in w for w in doc["warnings"]) and res.stderr == ""

@@ -7,8 +7,8 @@ text-to-path metrics before it is placed, so nothing is drawn past the margins:
 long values wrap, wide tables shrink (to 6 pt) and then split into column
 groups, long tables and notes continue on the next page with their header.
 Pictures are drawn by their own functions into subfigures at the places the
-flow gives them, laid out until constrained layout settles and pulled inside
-their box (:func:`settle_layout`). Each page ends with the footer (file name,
+flow gives them (a picture's note under it), laid out until constrained layout
+settles and pulled inside their box (:func:`settle_layout`). Each page ends with the footer (file name,
 sha256, luxkit version, page number).
 """
 
@@ -53,15 +53,20 @@ def wrap(text: str, width_pt: float, size: float, bold: bool = False) -> list[st
     """``text`` broken into lines no wider than ``width_pt`` (words, then characters).
 
     A word too long for a line is cut where :func:`fitting_prefix` says, so a
-    word of n characters costs O(n log n) measured characters, not O(n^2).
+    word of n characters costs O(n log n) measured characters, not O(n^2). A line
+    whose summed character advances stay :data:`SURE_FIT` inside the width is taken
+    without measuring it (kerning moves a line by far less); only the last words
+    before a break are measured.
     """
     lines: list[str] = []
+    sure = SURE_FIT * width_pt
     for para in text.split("\n"):
-        line = ""
+        line, estimate = "", 0.0
         for word in para.split(" "):
             trial = f"{line} {word}" if line else word
-            if fitting_prefix(trial, width_pt, size, bold) == len(trial):
-                line = trial
+            grown = estimate + _estimate_pt(trial[len(line):], size, bold)
+            if grown <= sure or fitting_prefix(trial, width_pt, size, bold) == len(trial):
+                line, estimate = trial, grown
                 continue
             if line:
                 lines.append(line)
@@ -70,11 +75,22 @@ def wrap(text: str, width_pt: float, size: float, bold: bool = False) -> list[st
                 lines.append(word[:k])
                 word = word[k:]
                 k = fitting_prefix(word, width_pt, size, bold)
-            line = word
+            line, estimate = word, _estimate_pt(word, size, bold)
         lines.append(line)
     return lines
 
 
+#: :func:`wrap` takes a line without measuring it when its estimated width is below
+#: this fraction of the width.
+SURE_FIT = 0.96
+
+
+def _estimate_pt(text: str, size: float, bold: bool) -> float:
+    """Width of ``text`` from its characters' advances (points; kerning left out)."""
+    return sum(_advance_pt(c, size, bold) for c in text)
+
+
+@lru_cache(maxsize=4096)
 def _advance_pt(char: str, size: float, bold: bool) -> float:
     """How far one more ``char`` moves the end of a text, points (an estimate)."""
     return text_width_pt(char * 2, size, bold) - text_width_pt(char, size, bold)
@@ -193,11 +209,19 @@ class _Page:
         gs = self.fig.add_gridspec(len(ys) - 1, len(xs) - 1, width_ratios=np.diff(xs),
                                    height_ratios=np.diff(ys), wspace=0, hspace=0,
                                    left=0, right=1, top=1, bottom=0)
+        # the page's own text and rules do not move the pictures: hidden while the
+        # layout settles, the passes draw only the pictures
+        page = [a for a in (*self.fig.texts, *self.fig.artists, *self.fig.lines,
+                            *self.fig.patches) if a.get_visible()]
+        for a in page:
+            a.set_visible(False)
         for pic, (x, t, w, h) in self.pictures:
             sub = self.fig.add_subfigure(gs[ys.index(t):ys.index(t + h),
                                             xs.index(x):xs.index(x + w)])
             pic.draw(sub)
         settle_layout(self.fig)
+        for a in page:
+            a.set_visible(True)
 
 
 def settle_layout(fig, passes: int = 6) -> None:
@@ -207,10 +231,14 @@ def settle_layout(fig, passes: int = 6) -> None:
     Constrained layout needs a few passes when tick labels, colour bars and fixed
     aspects depend on each other, and even then an axis label of an equal-aspect
     axes can stick out of its panel by a few points; :func:`_pull_in` fixes that.
+    A panel whose axes were all placed by hand (``add_axes``: a project report's
+    plans) is left as its drawing function placed it.
     """
     import matplotlib
     import numpy as np
 
+    if not any(_managed(ax) for ax in fig.get_axes()):
+        passes = 0  # every axes placed by hand (add_axes): nothing for the engine to do
     before = None
     for _ in range(passes):
         fig.draw_without_rendering()
@@ -219,10 +247,20 @@ def settle_layout(fig, passes: int = 6) -> None:
                 np.abs(now - before).max() < 1e-4:
             break
         before = now
-    fig.set_layout_engine("none")
+    # no engine at all (not the "none" placeholder): savefig then draws the page once,
+    # not a second time to lay out what is already laid out
+    with matplotlib.rc_context({"figure.autolayout": False,
+                                "figure.constrained_layout.use": False}):
+        fig.set_layout_engine(None)
     with matplotlib.rc_context({"text.hinting": "none"}):  # measure text as the PDF has it
         for panel in fig.subfigs or [fig]:
-            _pull_in(fig, panel)
+            if any(_managed(ax) for ax in panel.axes):  # hand-placed panels keep their
+                _pull_in(fig, panel)                      # own margins
+
+
+def _managed(ax) -> bool:
+    """True for axes that constrained layout places (those of a grid spec)."""
+    return ax.get_subplotspec() is not None
 
 
 def _drawn_extent(panel, renderer):
@@ -326,6 +364,15 @@ def _draw_facts(page: _Page, block: Facts, x: float, width: float) -> None:
         for i, s in enumerate(value):
             page.text(x + lay.label_w, y + (i + 0.75) * pitch, s, BODY_PT)
         y += n * pitch
+
+
+def _picture_note(block: Picture, width: float) -> list[str]:
+    return wrap(block.note, width, NOTE_PT) if block.note else []
+
+
+def _picture_note_height(block: Picture, width: float) -> float:
+    lines = _picture_note(block, width)
+    return len(lines) * NOTE_PT * LINE + 2.0 if lines else 0.0
 
 
 def _header_cells(row) -> list[tuple[str, int]]:
@@ -633,7 +680,7 @@ class _Flow:
         if isinstance(b, Facts):
             return _facts_height(b, w)
         if isinstance(b, Picture):
-            return _title_height(b.title) + w * b.aspect
+            return _title_height(b.title) + w * b.aspect + _picture_note_height(b, w)
         if isinstance(b, Notes):
             return _title_height(b.title) + len(_notes_lines(b, w)) * BODY_PT * LINE
         return sum(lay.height(len(lay.table.rows)) for lay in table_layouts(b, w)) + \
@@ -683,7 +730,12 @@ class _Flow:
             _draw_facts(p, b, x, w)
         elif isinstance(b, Picture):
             _draw_title(p, x, b.title)
-            p.pictures.append((b, (x, p.top + _title_height(b.title), w, w * b.aspect)))
+            top = p.top + _title_height(b.title)
+            p.pictures.append((b, (x, top, w, w * b.aspect)))
+            y = top + w * b.aspect + 2.0
+            for line in _picture_note(b, w):
+                p.text(x, y + NOTE_PT * 1.1, line, NOTE_PT, color=_GREY, italic=True)
+                y += NOTE_PT * LINE
         elif isinstance(b, Notes):
             _draw_notes(p, b.title, _notes_lines(b, w), x)
         else:
@@ -759,7 +811,7 @@ def write_pdf(doc: Sheet, path: Path, *, paper: str = "a4", force: bool = False)
     import matplotlib
     from matplotlib.backends.backend_pdf import PdfPages
 
-    meta = {"Title": doc.title, "Subject": "Photometric datasheet",
+    meta = {"Title": doc.title, "Subject": doc.kind[:1].upper() + doc.kind[1:],
             "Creator": f"luxkit {doc.version}", "CreationDate": None}
     with matplotlib.rc_context({"pdf.fonttype": 42, "font.family": "DejaVu Sans"}):
         figures = pages(doc, paper)

@@ -43,11 +43,11 @@ from typing import Any, Callable
 
 from ..distribution import Distribution
 from ..errors import InputError
-from ._common import INTENSITY_UNITS, intensity_unit_factor
+from ._common import INTENSITY_UNITS, intensity_unit_factor, new_figure
 from .curves import cartesian_curve, polar_curve
 from .isolux import IsoluxGrid, isolux_diagram, isolux_grid
 from .output import check_output_path, save, show
-from .render import scene_render
+from .render import result_render, scene_render
 from .solid import SOLID_THREE_VIEWS, SOLID_VIEW, photometric_solid, silhouette_area, solid_view
 
 __all__ = [
@@ -65,7 +65,9 @@ __all__ = [
     "silhouette_area",
     "solid_view",
     "scene_render",
+    "result_render",
     "plot",
+    "new_figure",
     "save",
     "show",
     "check_output_path",
