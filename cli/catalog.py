@@ -2,8 +2,10 @@
 
 The rows are :func:`luxkit.catalog.catalog`'s (the figures of ``luxkit info
 --json``); a file that does not read is a row with its error, never a stopped
-run. ``--workers N`` reads on a local dask cluster of N processes,
-``--scheduler`` on an existing one (the extra ``luxkit[dask]``). It prints one
+run. ``--workers N`` reads on N processes forked from this one (fewer than
+:data:`luxkit.catalog.PARALLEL_MIN_FILES` files: in this one, with a note on
+stderr), ``--scheduler`` on an existing dask cluster (the extra
+``luxkit[dask]``). It prints one
 summary line (``--json``: ``outputs``, ``rows``, ``errors``, ``files_read``,
 ``warnings``; ``-q``: nothing).
 """
@@ -25,12 +27,16 @@ from luxkit.catalog import catalog as build_catalog, write_catalog
 
 @contextlib.contextmanager
 def _client(workers: int | None, scheduler: str | None) -> Iterator[object | None]:
-    """A dask client for the options (None for neither), closed afterwards."""
+    """The dask client of ``--scheduler`` (None without it), closed afterwards."""
     problem = dask_usage_problem(workers, scheduler)
     if problem is not None:
         raise fail(problem, code=2)
-    with dask_client(workers, scheduler) as client:
+    with dask_client(None, scheduler) as client:
         yield client
+
+
+def _note(text: str) -> None:
+    typer.echo(f"luxkit catalog: {text}", err=True)
 
 
 @command("catalog")
@@ -46,7 +52,8 @@ def catalog(
         "--strict/--lenient", help="Refuse malformed files (an error row), or read what "
                                    "can be read and count the repairs.")] = True,
     workers: Annotated[Optional[int], typer.Option(
-        "--workers", help="Read on a local dask cluster of N processes.")] = None,
+        "--workers", help="Read on N processes (a run of fewer files than pay off for "
+                          "it stays in one, and says so).")] = None,
     scheduler: Annotated[Optional[str], typer.Option(
         "--scheduler", help="Read on an existing dask cluster (tcp://HOST:PORT).")] = None,
     force: Annotated[bool, typer.Option("--force", help="Allow replacing a read-only output.")]
@@ -62,8 +69,9 @@ def catalog(
     with _client(workers, scheduler) as client, Progress() as bar:
         files = bar.counter("cataloguing")
         df = build_catalog(sources, strict=strict, ballast=not no_ballast, previous=previous,
-                           client=client, progress=lambda n: files.step(n=n),
-                           start=files.start)
+                           workers=workers, client=client,
+                           progress=lambda n: files.step(n=n), start=files.start,
+                           note=None if quiet else _note)
     write_catalog(df, output, force=force)
     errors = int(df["error"].notna().sum())
     doc = {"outputs": outputs([output]), "rows": len(df), "errors": errors,

@@ -8,9 +8,11 @@ two cannot differ. A file that does not read is a row too, with the one-line
 error in ``error`` and the figures missing; a run never stops on a bad file.
 
 ``previous=`` (a catalogue table, or the path of one written earlier) makes an
-update: a file whose path and SHA-256 are in it keeps its rows unread. With a
-``dask.distributed`` ``client=``, the files are read as a dask bag on the
-cluster; the table is the same as from one process.
+update: a file whose path and SHA-256 are in it keeps its rows unread. With
+``workers=N`` the files are read in batches by N processes forked from this one
+(a run of fewer than :data:`PARALLEL_MIN_FILES` files stays in this process, and
+``note`` says so); with a ``dask.distributed`` ``client=``, as a dask bag on the
+cluster. The table is the same as from one process.
 
 pandas (and pyarrow for Parquet) are the optional extra ``catalog``, dask the
 extra ``dask``; they are imported only when used, and a missing one is named
@@ -20,6 +22,8 @@ extra ``dask``; they are imported only when used, and a missing one is named
 from __future__ import annotations
 
 import hashlib
+import math
+import multiprocessing
 import os
 from pathlib import Path
 from typing import Any, Callable, Iterable
@@ -33,7 +37,15 @@ from .formats.gldf import GldfContainer, GldfVariant
 from .glare import catalogue_ugr_values, reported_ugr
 from .photometry import CATALOGUE_SUMMARY_KEYS, describe
 
-__all__ = ["COLUMNS", "catalog", "file_rows", "info_row", "read_catalog", "write_catalog"]
+__all__ = ["COLUMNS", "PARALLEL_MIN_FILES", "catalog", "file_rows", "info_row", "read_catalog",
+           "write_catalog"]
+
+#: ``catalog(workers=N)`` reads in this process when fewer files than this are to be read:
+#: below it, starting the worker processes and sending them the work costs more than the
+#: second core saves (measured with benchmarks/bench_catalog.py).
+PARALLEL_MIN_FILES = 1000
+#: At most this many files a worker task (a batch: one message each way per batch).
+_BATCH_FILES = 64
 
 _STR, _INT, _FLOAT = "string", "Int64", "float64"
 
@@ -290,6 +302,18 @@ def _kept_rows(previous, ballast: bool) -> dict[tuple[str, str], list[dict[str, 
             if all(_ballast_as_asked(row, ballast) for row in rows)}
 
 
+def _kept_for(kept: dict[tuple[str, str], list[dict[str, Any]]], path: Path,
+              rel) -> list[dict[str, Any]] | None:
+    """The earlier rows of ``path`` if its relative path and SHA-256 are in ``kept``."""
+    if not kept:
+        return None
+    try:
+        _, digest = _sha256(path)
+    except OSError:
+        return None
+    return kept.get((printable(str(rel)), digest))
+
+
 def _ballast_as_asked(row: dict[str, Any], ballast: bool) -> bool:
     """An error row, or one whose figures include the ballast factor as ``ballast`` asks."""
     if isinstance(row["error"], str):
@@ -304,6 +328,35 @@ def _read_serial(items, progress) -> list[list[dict[str, Any]]]:
         out.append(_rows_of(item))
         if progress is not None:
             progress(1)
+    return out
+
+
+def _rows_of_batch(batch: list[tuple[str, str, bool, bool]]) -> list[list[dict[str, Any]]]:
+    """:func:`_rows_of` of each item of a batch (one task of a worker process)."""
+    return [_rows_of(item) for item in batch]
+
+
+def _batches(items: list, workers: int) -> list[list]:
+    """``items`` in order, cut into batches of at most :data:`_BATCH_FILES`, at least
+    eight a worker (so that a slow batch at the end does not leave the others idle)."""
+    size = max(1, min(_BATCH_FILES, math.ceil(len(items) / (8 * workers))))
+    return [items[i:i + size] for i in range(0, len(items), size)]
+
+
+def _read_forked(items, workers: int, progress) -> list[list[dict[str, Any]]]:
+    """:func:`_rows_of` over the items on ``workers`` processes, in batches, in order.
+
+    The processes are forked from this one where the platform can (luxkit, numpy and
+    the compiled kernels are then loaded already: a pool starts in tens of
+    milliseconds), else spawned.
+    """
+    method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
+    out: list[list[dict[str, Any]]] = []
+    with multiprocessing.get_context(method).Pool(workers) as pool:
+        for rows in pool.imap(_rows_of_batch, _batches(items, workers)):
+            out.extend(rows)
+            if progress is not None:
+                progress(len(rows))
     return out
 
 
@@ -327,9 +380,10 @@ def _read_dask(items, client, progress) -> list[list[dict[str, Any]]]:
     return [rows for part in client.gather(futures) for rows in part]
 
 
-def catalog(paths, *, strict: bool = True, ballast: bool = True, previous=None, client=None,
+def catalog(paths, *, strict: bool = True, ballast: bool = True, previous=None,
+            workers: int | None = None, client=None,
             progress: Callable[[int], None] | None = None, start: Callable[[int], None]
-            | None = None):
+            | None = None, note: Callable[[str], None] | None = None):
     """The catalogue table of the photometric files under ``paths``.
 
     Parameters
@@ -348,12 +402,19 @@ def catalog(paths, *, strict: bool = True, ballast: bool = True, previous=None, 
         An earlier catalogue: a file with the same path and SHA-256 keeps its
         rows without being read again (unless its ballast factor was applied
         otherwise than ``ballast`` asks).
+    workers : int, optional
+        Read the files on this many processes, in batches. With fewer than
+        :data:`PARALLEL_MIN_FILES` files to read the run stays in this process,
+        where it is faster, and ``note`` is told so.
     client : dask.distributed.Client, optional
-        Read the files as a dask bag on this cluster.
+        Read the files as a dask bag on this cluster (not with ``workers``).
     progress : callable, optional
         Called with the number of files done after each file (or chunk).
     start : callable, optional
         Called once with the number of files to read.
+    note : callable, optional
+        Called with a one-line text about how the run was done (the CLI prints
+        it on stderr): that ``workers`` was not used, and why.
 
     Returns
     -------
@@ -369,29 +430,37 @@ def catalog(paths, *, strict: bool = True, ballast: bool = True, previous=None, 
     >>> list(df["path"]), bool(df["error"].notna().all())
     (['bad.ldt'], True)
     """
+    if workers is not None and (workers < 1 or client is not None):
+        raise InputError(f"workers must be at least 1 and not given with a client, found "
+                         f"workers={workers!r}, client={client!r}")
     kept = _kept_rows(previous, ballast)
     inputs = batch_inputs(paths)
     found: list[list[dict[str, Any]] | None] = []
     todo: list[tuple[int, tuple[str, str, bool, bool]]] = []
     for f, rel in inputs:
-        try:
-            _, digest = _sha256(f)
-        except OSError:
-            digest = ""
-        rows = kept.get((printable(str(rel)), digest))
+        rows = _kept_for(kept, f, rel)  # a file is hashed here only for an update
         found.append(rows)
         if rows is None:
             todo.append((len(found) - 1, (str(f), str(rel), strict, ballast)))
     if start is not None:
         start(len(todo))
     items = [item for _, item in todo]
+    if workers is not None and workers > 1 and len(items) < PARALLEL_MIN_FILES:
+        if note is not None:
+            note(f"{len(items)} files to read: read in this process, not on {workers} workers "
+                 f"(they pay off from {PARALLEL_MIN_FILES} files)")
+        workers = None
     if len(items) >= _jit.BULK_FILES:  # the compiled reader and beam walk pay off
         if client is None:
-            _jit.load_numba()
+            _jit.load_numba()  # before the workers fork: they have it too
         else:
             client.run(_jit.load_numba)
-    done = _read_serial(items, progress) if client is None else _read_dask(items, client,
-                                                                           progress)
+    if client is not None:
+        done = _read_dask(items, client, progress)
+    elif workers is not None and workers > 1:
+        done = _read_forked(items, workers, progress)
+    else:
+        done = _read_serial(items, progress)
     for (i, _), rows in zip(todo, done):
         found[i] = rows
     return _frame(row for rows in found for row in rows or ())

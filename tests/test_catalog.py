@@ -219,3 +219,82 @@ def test_a_bulk_run_imports_numba_first_and_a_small_one_does_not(tmp_path):
         out = subprocess.run([sys.executable, "-c", code, *given], capture_output=True,
                              text=True, env=env, cwd=repo, check=True).stdout.split()
         assert out == [str(len(given)), "True", loaded]
+
+
+def test_workers_on_a_short_run_stay_in_this_process_and_say_so(tmp_path, monkeypatch):
+    """Below PARALLEL_MIN_FILES files a run with workers is read serially (no process is
+    started: the forked reader would fail here) and the note says so; the CLI prints it on
+    stderr, -q keeps it quiet."""
+    for f in SAMPLES.glob("*.ldt"):
+        shutil.copy(f, tmp_path / f.name)
+
+    def no_pool(*args, **kwargs):
+        raise AssertionError("a worker pool was started for a short run")
+
+    monkeypatch.setattr(CATALOG, "_read_forked", no_pool)
+    notes: list[str] = []
+    table = catalog(tmp_path, workers=2, note=notes.append)
+    pd.testing.assert_frame_equal(table, catalog(tmp_path))
+    assert len(notes) == 1 and "read in this process, not on 2 workers" in notes[0]
+    assert f"from {CATALOG.PARALLEL_MIN_FILES} files" in notes[0]
+    out = tmp_path / "c.csv"
+    result = runner.invoke(app, ["catalog", str(tmp_path), "-o", str(out), "--workers", "2"])
+    assert result.exit_code == 0, result.output
+    assert "luxkit catalog: " in result.stderr and "read in this process" in result.stderr
+    quiet = runner.invoke(app, ["catalog", str(tmp_path), "-o", str(out), "--workers", "2",
+                                "-q"])
+    assert quiet.exit_code == 0 and quiet.stderr == ""
+
+
+def test_workers_on_a_long_run_read_in_batches_and_give_the_serial_table(tree, table,
+                                                                         monkeypatch):
+    """Above the threshold (lowered to 1 here) the files go to 2 forked processes in batches
+    of at most _BATCH_FILES (3 here): progress comes a batch at a time, the table is the
+    serial one cell for cell."""
+    monkeypatch.setattr(CATALOG, "PARALLEL_MIN_FILES", 1)
+    monkeypatch.setattr(CATALOG, "_BATCH_FILES", 3)
+    steps: list[int] = []
+    notes: list[str] = []
+    parallel = catalog(tree, workers=2, progress=steps.append, note=notes.append)
+    pd.testing.assert_frame_equal(parallel, table)
+    assert notes == [] and sum(steps) == len(batch_inputs(tree)) and max(steps) <= 3
+    assert CATALOG._batches(list(range(10)), 2) == [[0], [1], [2], [3], [4], [5], [6], [7],
+                                                    [8], [9]]
+
+
+def test_summary_of_the_catalogue_keys_and_its_ugr_equal_the_full_ones():
+    """The catalogue's row computes only CATALOGUE_SUMMARY_KEYS and the one UGR room it
+    shows: each value is the full summary's and the full UGR table's, bit for bit, on every
+    corpus file that reads (and the sample files)."""
+    import warnings
+
+    import numpy as np
+
+    from luxkit import read
+    from luxkit.glare import UGR_ROOMS, catalogue_ugr_values, ugr_table
+    from luxkit.photometry import CATALOGUE_SUMMARY_KEYS, summary
+
+    files = [f for f, _ in batch_inputs(CORPUS)] if CORPUS.is_dir() else []
+    files += [f for f, _ in batch_inputs(SAMPLES)]
+    row = UGR_ROOMS.index((4, 8))
+    compared = with_ugr = 0
+    for f in files:
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                dist = read(f, strict=False)
+        except Exception:  # noqa: BLE001  (the broken files are error rows elsewhere)
+            continue
+        full = summary(dist)
+        part = summary(dist, keys=CATALOGUE_SUMMARY_KEYS)
+        assert list(part) == list(CATALOGUE_SUMMARY_KEYS)
+        assert {k: full[k] for k in CATALOGUE_SUMMARY_KEYS} == dict(part), f
+        compared += 1
+        try:
+            table = ugr_table(dist).table
+        except InputError:
+            continue
+        pair = catalogue_ugr_values(dist)
+        np.testing.assert_array_equal(pair, table[row, [0, 5]], err_msg=str(f))
+        with_ugr += 1
+    assert compared >= 10 and with_ugr >= 3
