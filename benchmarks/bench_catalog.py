@@ -1,68 +1,102 @@
-"""The catalogue of the corpus copied 50 times: files/s in one process and on dask workers.
+"""The catalogue of a generated manufacturer library: files/s per core, and 2 workers vs serial.
 
-Builds a temporary tree of ``--copies`` copies of /work/shared/photometry/corpus
-(a few thousand files), then prints rows, error rows and files/s for the serial
-run and for a LocalCluster of ``--workers`` processes (one thread each), the
-ratio, and whether the tables are identical; then the ``--update`` pass on the
-unchanged tree (no file is read).
+For each size (300, 3,000 and 30,000 files by default) a tree of real-sized IES
+and EULUMDAT files is written by benchmarks/manufacturer_tree.py (kept under
+``--trees DIR`` and reused when it is there). Then, alternately for ``--rounds``
+rounds, ``catalog(tree)`` in this process and ``catalog(tree, workers=2)`` (what
+``luxkit catalog --workers 2`` runs: forked processes, or serial below
+PARALLEL_MIN_FILES with a note). Printed per size: files/s of the serial run by
+the wall clock and per second of this process's CPU time (files/s per core,
+whatever else the machine runs), the workers' files/s, the ratio of the best
+times, the note, the load average, and whether the tables are identical; then
+the ``previous=`` (``--update``) pass on the unchanged tree.
 
-    PYTHONPATH=$PWD python3 benchmarks/bench_catalog.py [--copies 50] [--workers 2]
+    PYTHONPATH=$PWD nice -n 10 python3 benchmarks/bench_catalog.py [--sizes 300 3000 30000]
+        [--trees /tmp/catalog_trees] [--rounds 2] [--workers 2]
 """
 
 from __future__ import annotations
 
 import argparse
-import shutil
-import tempfile
+import os
+import sys
 import time
 from pathlib import Path
 
-CORPUS = Path("/work/shared/photometry/corpus")
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from manufacturer_tree import write_tree  # noqa: E402
 
 
-def _tree(root: Path, copies: int) -> int:
-    from luxkit.convert import batch_inputs
+def _tree(root: Path, n_files: int) -> Path:
+    """The generated tree of ``n_files`` under ``root`` (written once, then reused)."""
+    folder = root / f"tree{n_files}"
+    done = folder / ".complete"
+    if not done.exists():
+        t0 = time.perf_counter()
+        write_tree(folder, n_files)
+        done.write_text("")
+        print(f"wrote {n_files} files in {time.perf_counter() - t0:.0f} s", flush=True)
+    return folder
 
-    files = [f for f, _ in batch_inputs(CORPUS)]
-    for i in range(copies):
-        for f in files:
-            target = root / f"copy{i:02d}" / f.relative_to(CORPUS)
-            target.parent.mkdir(parents=True, exist_ok=True)
-            shutil.copyfile(f, target)
-    return copies * len(files)
+
+def _load() -> str:
+    return "load %.1f %.1f %.1f" % os.getloadavg()
+
+
+def _timed(func):
+    """(result, wall s, CPU s of this process) of ``func()``."""
+    w0, c0 = time.perf_counter(), time.process_time()
+    out = func()
+    return out, time.perf_counter() - w0, time.process_time() - c0
+
+
+def _bench(tree: Path, n: int, rounds: int, workers: int) -> None:
+    import pandas.testing as pdt
+
+    from luxkit.catalog import catalog
+
+    serial_s, cpu_s, par_s, notes = [], [], [], []
+    for _ in range(rounds):
+        serial, wall, cpu = _timed(lambda: catalog(tree))
+        serial_s.append(wall)
+        cpu_s.append(cpu)
+        print(f"  {n:6d} files serial:    {wall:7.2f} s {n / wall:6.0f} files/s, "
+              f"{n / cpu:6.0f} files/s per CPU-second  ({_load()})", flush=True)
+        parallel, wall, _ = _timed(lambda: catalog(tree, workers=workers, note=notes.append))
+        par_s.append(wall)
+        print(f"  {n:6d} files {workers} workers: {wall:7.2f} s {n / wall:6.0f} files/s  "
+              f"({_load()})", flush=True)
+        pdt.assert_frame_equal(serial, parallel)
+    errors = int(serial["error"].notna().sum())
+    print(f"{n} files ({len(serial)} rows, {errors} error rows): serial {n / min(serial_s):.0f} "
+          f"files/s, {n / min(cpu_s):.0f} files/s per core (CPU time); {workers} workers "
+          f"{n / min(par_s):.0f} files/s: {min(serial_s) / min(par_s):.2f}x serial (best of "
+          f"{rounds}; each round {', '.join(f'{s / p:.2f}' for s, p in zip(serial_s, par_s))})"
+          f"; tables identical: yes; {_load()}")
+    for note in sorted(set(notes)):
+        print(f"  note: {note}")
+    again, wall, _ = _timed(lambda: catalog(tree, previous=serial))
+    pdt.assert_frame_equal(serial, again)
+    print(f"  previous= (--update) on the unchanged tree: {wall:.2f} s (hashing only)")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--copies", type=int, default=50)
+    parser.add_argument("--sizes", type=int, nargs="+", default=[300, 3000, 30000])
+    parser.add_argument("--trees", type=Path, default=Path("/tmp/luxkit_catalog_trees"))
+    parser.add_argument("--rounds", type=int, default=2)
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
-    import pandas.testing as pdt
+    from luxkit import _jit
+    from luxkit.catalog import PARALLEL_MIN_FILES, catalog
 
-    from luxkit._dask import client as dask_client
-    from luxkit.catalog import catalog
-
-    with tempfile.TemporaryDirectory() as tmp:
-        n = _tree(Path(tmp), args.copies)
-        catalog(CORPUS)  # warm caches (kernels, imports) outside the timing
-        t0 = time.perf_counter()
-        serial = catalog(tmp)
-        t_serial = time.perf_counter() - t0
-        print(f"{n} files, {len(serial)} rows, {int(serial['error'].notna().sum())} error rows")
-        print(f"serial:     {t_serial:7.2f} s  {n / t_serial:7.0f} files/s")
-        with dask_client(workers=args.workers) as client:  # what --workers N starts
-            catalog(CORPUS, client=client)  # warm the workers
-            t0 = time.perf_counter()
-            parallel = catalog(tmp, client=client)
-            t_par = time.perf_counter() - t0
-        print(f"{args.workers} workers:  {t_par:7.2f} s  {n / t_par:7.0f} files/s  "
-              f"ratio {t_serial / t_par:.2f}x")
-        pdt.assert_frame_equal(serial, parallel)
-        print("tables identical: yes")
-        t0 = time.perf_counter()
-        again = catalog(tmp, previous=serial)
-        print(f"--update, unchanged tree: {time.perf_counter() - t0:.2f} s (hashing only)")
-        pdt.assert_frame_equal(serial, again)
+    trees = {n: _tree(args.trees, n) for n in args.sizes}
+    _jit.load_numba()
+    catalog(trees[min(args.sizes)])  # the kernels compiled or loaded outside the timing
+    print(f"{os.cpu_count()} cores; PARALLEL_MIN_FILES = {PARALLEL_MIN_FILES}; {_load()}")
+    for n in args.sizes:
+        _bench(trees[n], n, args.rounds, args.workers)
 
 
 if __name__ == "__main__":

@@ -101,11 +101,12 @@ def _catalogue_number(info: dict[str, Any]) -> str | None:
     return number or (info.get("ldt") or {}).get("luminaire_number") or None
 
 
-def _ugr_4h8h(dist) -> tuple[float | None, float | None]:
+def _ugr_4h8h(dist, zonal_lm: dict[str, float]) -> tuple[float | None, float | None]:
     """UGR crosswise and endwise, room 4H x 8H, 0.7/0.5/0.2 (:meth:`UGRTable.value`); None
-    without a luminous area, below the UGR scale (``< 10``) or without light to the eye."""
+    without a luminous area, below the UGR scale (``< 10``) or without light to the eye.
+    ``zonal_lm``: the zonal lumens of ``dist`` (its summary's)."""
     try:
-        pair = catalogue_ugr_values(dist)  # that room's cells of ugr_table(dist)
+        pair = catalogue_ugr_values(dist, zonal_lm=zonal_lm)  # cells of ugr_table(dist)
     except InputError:
         return None, None
     cross, end = (reported_ugr(x) for x in pair)
@@ -142,9 +143,11 @@ def _variant_row(path: Path, variant: GldfVariant | None = None, *, strict: bool
             dist = read(path, strict=strict)
         declared = dist.meta.ballast_factor * dist.meta.ballast_lamp_factor
         dist = dist.with_ballast(ballast)
-        row = info_row(describe(dist, keys=CATALOGUE_SUMMARY_KEYS))
+        info = describe(dist, keys=CATALOGUE_SUMMARY_KEYS)
+        row = info_row(info)
         row["ballast_factor"], row["ballast_factor_applied"] = declared, dist.operating_factor
-        row["ugr_4h8h_crosswise"], row["ugr_4h8h_endwise"] = _ugr_4h8h(dist)
+        row["ugr_4h8h_crosswise"], row["ugr_4h8h_endwise"] = _ugr_4h8h(dist,
+                                                                       info["zonal_lumens"])
     except Exception as exc:  # noqa: BLE001  (an error is a row; one_line marks luxkit bugs)
         return {"error": printable(one_line(exc))}
     return row

@@ -533,20 +533,24 @@ def _standard_transfer_factors() -> np.ndarray:
     return out
 
 
-def _background_luminance(dist: Distribution, shr: float) -> np.ndarray:
-    """L_b (cd/m^2) for the 19 rooms x 5 reflectances, CIE 190 flux transfer."""
+def _background_luminance(dist: Distribution, shr: float, rows: slice = slice(None),
+                          z: dict[str, float] | None = None) -> np.ndarray:
+    """L_b (cd/m^2) for the 19 rooms (or the ``rows`` of :data:`UGR_ROOMS`) x 5 reflectances,
+    CIE 190 flux transfer; ``z``: :func:`zonal_lumens` of ``dist`` if known already."""
     h = UGR_ROOM_HEIGHT_M
-    z = zonal_lumens(dist)
+    if z is None:
+        z = zonal_lumens(dist)
     phi_zl = _cumulative_down_flux_lm(z)
     down, up = z["0-90"], z["90-180"]
-    rooms = np.array(UGR_ROOMS, dtype=float)
+    sides = UGR_ROOMS[rows]
+    rooms = np.array(sides, dtype=float)
     count = np.array([_grid_count(x, shr, "room side") * _grid_count(y, shr, "room side")
-                      for x, y in UGR_ROOMS])
-    direct_floor = np.array([np.dot(_f_gl(x, y), phi_zl) for x, y in UGR_ROOMS])
-    direct = np.stack([direct_floor, down - direct_floor, np.full(len(UGR_ROOMS), up)], axis=1)
+                      for x, y in sides])
+    direct_floor = np.array([np.dot(_f_gl(x, y), phi_zl) for x, y in sides])
+    direct = np.stack([direct_floor, down - direct_floor, np.full(len(sides), up)], axis=1)
     wall_area = 2.0 * h * h * rooms.sum(axis=1)
     e_wid = (count / wall_area)[:, None] * np.einsum("rcf,rf->rc",
-                                                      _standard_transfer_factors(), direct)
+                                                      _standard_transfer_factors()[rows], direct)
     return e_wid / math.pi
 
 
@@ -742,21 +746,27 @@ _CATALOGUE_SHR = 0.25
 @lru_cache(maxsize=1)
 def _catalogue_room_geometry():
     """:func:`_room_geometry` of SHR 0.25 for the luminaires of the catalogue room only, in
-    the same order (a room's glare sum adds its terms in that order)."""
+    the same order (a room's glare sum adds its terms in that order), the crosswise view's
+    luminaires followed by the endwise view's: C, gamma, distance, p and the count of one
+    view."""
     room, views, gamma, distance, p = _room_geometry(_CATALOGUE_SHR)
     keep = room == _CATALOGUE_ROOM
-    out = (tuple(c[keep] for c in views), gamma[keep], distance[keep], p[keep])
-    for a in (*out[0], *out[1:]):
+    out = (np.concatenate([c[keep] for c in views]), np.tile(gamma[keep], 2),
+           np.tile(distance[keep], 2), np.tile(p[keep], 2))
+    for a in out:
         a.setflags(write=False)
-    return out
+    return (*out, int(keep.sum()))
 
 
-def catalogue_ugr_values(dist: Distribution) -> tuple[float, float]:
+def catalogue_ugr_values(dist: Distribution, *,
+                         zonal_lm: dict[str, float] | None = None) -> tuple[float, float]:
     """The formula's UGR (crosswise, endwise) at 4H x 8H, 70/50/20, SHR 0.25.
 
     The cells of ``ugr_table(dist)`` (:meth:`UGRTable.value` reports them), bit
-    for bit, from the 512 luminaires of that room instead of the whole table's
-    thousands: what a catalogue row or ``luxkit info`` needs.
+    for bit, from the 512 luminaires of that room in both views at once instead
+    of the whole table's thousands: what a catalogue row or ``luxkit info``
+    needs. ``zonal_lm``: :func:`zonal_lumens` of ``dist`` where it is known
+    already (a catalogue row has it from the summary).
 
     Raises
     ------
@@ -778,16 +788,18 @@ def catalogue_ugr_values(dist: Distribution) -> tuple[float, float]:
     _require_area(dist)
     if not luminous_flux(dist) > 0:
         raise InputError(f"{dist.meta.source}: the distribution emits no light; no UGR")
-    lb = _background_luminance(dist, _CATALOGUE_SHR)
-    views, gamma, distance, p = _catalogue_room_geometry()
-    sums = np.zeros((len(UGR_ROOMS), 1))  # the table's shape: each cell computed alike
+    room = slice(_CATALOGUE_ROOM, _CATALOGUE_ROOM + 1)
+    # the table's layout (19 x 5), so that the logarithm meets the cell where ugr_table's
+    # does (a vectorised log10 may treat an array's tail otherwise than its body)
+    lb = np.ones((len(UGR_ROOMS), len(UGR_REFLECTANCES)))
+    lb[room] = _background_luminance(dist, _CATALOGUE_SHR, room, zonal_lm)
+    c, gamma, distance, p, n = _catalogue_room_geometry()
+    term, _ = _glare_terms(dist, c, gamma, distance, p)
+    sums = np.zeros((len(UGR_ROOMS), 1))
     out = []
-    for c in views:
-        term, _ = _glare_terms(dist, c, gamma, distance, p)
-        sums[_CATALOGUE_ROOM, 0] = np.bincount(np.zeros(len(term), dtype=np.intp),
-                                               weights=term, minlength=1)[0]
-        with np.errstate(divide="ignore"):
-            out.append(float(_ugr_from_sum(sums, lb)[_CATALOGUE_ROOM, 0]))
+    for view in (term[:n], term[n:]):  # each view's sum as _view_sums adds it
+        sums[room, 0] = np.bincount(np.zeros(n, dtype=np.intp), weights=view, minlength=1)
+        out.append(float(_ugr_from_sum(sums, lb)[_CATALOGUE_ROOM, 0]))
     return out[0], out[1]
 
 
