@@ -40,9 +40,10 @@ from .photometry import CATALOGUE_SUMMARY_KEYS, describe
 __all__ = ["COLUMNS", "PARALLEL_MIN_FILES", "catalog", "file_rows", "info_row", "read_catalog",
            "write_catalog"]
 
-#: ``catalog(workers=N)`` reads in this process when fewer files than this are to be read:
-#: below it, starting the worker processes and sending them the work costs more than the
-#: second core saves (measured with benchmarks/bench_catalog.py).
+#: ``catalog(workers=N)`` reads in this process when fewer files than this are to be read.
+#: Forking two workers and closing them takes 30-60 ms and a row about 1.6 ms of CPU, so
+#: they break even near 100 files on a quiet machine; the margin is for a busy one, where
+#: the second core is not free (benchmarks/bench_catalog.py).
 PARALLEL_MIN_FILES = 1000
 #: At most this many files a worker task (a batch: one message each way per batch).
 _BATCH_FILES = 64
