@@ -90,10 +90,12 @@ def main() -> None:
     args = parser.parse_args()
     from luxkit import _jit
     from luxkit.catalog import PARALLEL_MIN_FILES, catalog
+    from luxkit.convert import batch_inputs
 
     trees = {n: _tree(args.trees, n) for n in args.sizes}
     _jit.load_numba()
-    catalog(trees[min(args.sizes)])  # the kernels compiled or loaded outside the timing
+    some = [str(f) for f, _ in batch_inputs(trees[min(args.sizes)])[:100]]
+    catalog(some)  # the kernels compiled or loaded outside the timing
     print(f"{os.cpu_count()} cores; PARALLEL_MIN_FILES = {PARALLEL_MIN_FILES}; {_load()}")
     for n in args.sizes:
         _bench(trees[n], n, args.rounds, args.workers)

@@ -344,7 +344,7 @@ UGR_EYE_HEIGHT_M = 1.2
 #: (SHR 0.005: 4 GB). Every room side must also be whole spacings: 1, 1/2, 1/3, 1/4.
 UGR_SHR_MIN, UGR_SHR_MAX = 0.25, 1.0
 #: The 19 standard rooms (X across the line of sight, Y along it) in multiples of H.
-UGR_ROOMS = ((2, 2), (2, 3), (2, 4), (2, 6), (2, 8), (2, 12),
+UGR_ROOMS: tuple[tuple[int, int], ...] = ((2, 2), (2, 3), (2, 4), (2, 6), (2, 8), (2, 12),
              (4, 2), (4, 3), (4, 4), (4, 6), (4, 8), (4, 12),
              (8, 4), (8, 6), (8, 8), (8, 12),
              (12, 4), (12, 6), (12, 8))
