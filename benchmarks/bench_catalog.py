@@ -7,8 +7,9 @@ rounds, ``catalog(tree)`` in this process and ``catalog(tree, workers=2)`` (what
 ``luxkit catalog --workers 2`` runs: forked processes, or serial below
 PARALLEL_MIN_FILES with a note). Printed per size: files/s of the serial run by
 the wall clock and per second of this process's CPU time (files/s per core,
-whatever else the machine runs), the workers' files/s, the ratio of the best
-times, the note, the load average, and whether the tables are identical; then
+whatever else the machine runs), the workers' files/s and CPU time a file (in
+the workers, and here: the batches' overhead), the ratio of the best times, the
+note, the load average, and whether the tables are identical; then
 the ``previous=`` (``--update``) pass on the unchanged tree.
 
     PYTHONPATH=$PWD nice -n 10 python3 benchmarks/bench_catalog.py [--sizes 300 3000 30000]
@@ -44,11 +45,17 @@ def _load() -> str:
     return "load %.1f %.1f %.1f" % os.getloadavg()
 
 
+def _children_cpu_s() -> float:
+    """CPU seconds of the finished child processes (a worker pool's, once it is closed)."""
+    t = os.times()
+    return t.children_user + t.children_system
+
+
 def _timed(func):
-    """(result, wall s, CPU s of this process) of ``func()``."""
-    w0, c0 = time.perf_counter(), time.process_time()
+    """(result, wall s, CPU s of this process, CPU s of its children) of ``func()``."""
+    w0, c0, k0 = time.perf_counter(), time.process_time(), _children_cpu_s()
     out = func()
-    return out, time.perf_counter() - w0, time.process_time() - c0
+    return out, time.perf_counter() - w0, time.process_time() - c0, _children_cpu_s() - k0
 
 
 def _bench(tree: Path, n: int, rounds: int, workers: int) -> None:
@@ -58,15 +65,17 @@ def _bench(tree: Path, n: int, rounds: int, workers: int) -> None:
 
     serial_s, cpu_s, par_s, notes = [], [], [], []
     for _ in range(rounds):
-        serial, wall, cpu = _timed(lambda: catalog(tree))
+        serial, wall, cpu, _ = _timed(lambda: catalog(tree))
         serial_s.append(wall)
         cpu_s.append(cpu)
         print(f"  {n:6d} files serial:    {wall:7.2f} s {n / wall:6.0f} files/s, "
               f"{n / cpu:6.0f} files/s per CPU-second  ({_load()})", flush=True)
-        parallel, wall, _ = _timed(lambda: catalog(tree, workers=workers, note=notes.append))
+        parallel, wall, own, kids = _timed(lambda: catalog(tree, workers=workers,
+                                                          note=notes.append))
         par_s.append(wall)
-        print(f"  {n:6d} files {workers} workers: {wall:7.2f} s {n / wall:6.0f} files/s  "
-              f"({_load()})", flush=True)
+        print(f"  {n:6d} files {workers} workers: {wall:7.2f} s {n / wall:6.0f} files/s; CPU a "
+              f"file: {1e3 * kids / n:.2f} ms in the workers, {1e3 * own / n:.2f} ms here "
+              f"(serial: {1e3 * cpu / n:.2f} ms)  ({_load()})", flush=True)
         pdt.assert_frame_equal(serial, parallel)
     errors = int(serial["error"].notna().sum())
     print(f"{n} files ({len(serial)} rows, {errors} error rows): serial {n / min(serial_s):.0f} "
@@ -76,7 +85,7 @@ def _bench(tree: Path, n: int, rounds: int, workers: int) -> None:
           f"; tables identical: yes; {_load()}")
     for note in sorted(set(notes)):
         print(f"  note: {note}")
-    again, wall, _ = _timed(lambda: catalog(tree, previous=serial))
+    again, wall, _, _ = _timed(lambda: catalog(tree, previous=serial))
     pdt.assert_frame_equal(serial, again)
     print(f"  previous= (--update) on the unchanged tree: {wall:.2f} s (hashing only)")
 
