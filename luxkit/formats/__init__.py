@@ -47,6 +47,8 @@ def _has_ies_mark(head: str, raw: bytes | None = None) -> bool:
 
     ``raw``: the bytes ``head`` was decoded from as Latin-1, if it was.
     """
+    if _IES_MARK.match(head) is not None:  # most IES files say so on their first line
+        return True
     # No line starts so unless the text holds the letters: a fast test that spares most
     # EULUMDAT files the regex, which tries every position. Upper-casing finds every
     # letter the regex matches case-insensitively except U+0130 (dotted I), which

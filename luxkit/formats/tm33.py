@@ -180,7 +180,9 @@ def is_tm33(data: bytes | str) -> bool:
     """
     head = data[:65536]
     if isinstance(head, bytes):
-        return b"<IESTM33" in head or b"<\x00I\x00E\x00S\x00T\x00M\x003\x003" in head
+        # UTF-16 text holds NUL bytes: the second search only where there are any
+        return b"<IESTM33" in head or (b"\x00" in head and
+                                       b"<\x00I\x00E\x00S\x00T\x00M\x003\x003" in head)
     return "<IESTM33" in head
 
 
