@@ -448,8 +448,8 @@ def _check_values(r: TextReader, values: np.ndarray, line: StreamMark) -> np.nda
     if values.size == 0:
         return values
     vmin = float(values.min())
-    scale = max(float(np.abs(values).max()), 1e-30)
     if vmin < 0:
+        scale = max(float(np.abs(values).max()), 1e-30)
         if vmin < -1e-6 * scale:
             r.problem(f"expected candela values >= 0, found {vmin:g}", line,
                       repair="negative values set to 0")
