@@ -8,9 +8,11 @@ two cannot differ. A file that does not read is a row too, with the one-line
 error in ``error`` and the figures missing; a run never stops on a bad file.
 
 ``previous=`` (a catalogue table, or the path of one written earlier) makes an
-update: a file whose path and SHA-256 are in it keeps its rows unread. With a
-``dask.distributed`` ``client=``, the files are read as a dask bag on the
-cluster; the table is the same as from one process.
+update: a file whose path and SHA-256 are in it keeps its rows unread. With
+``workers=N`` the files are read in batches by N processes forked from this one
+(a run of fewer than :data:`PARALLEL_MIN_FILES` files stays in this process, and
+``note`` says so); with a ``dask.distributed`` ``client=``, as a dask bag on the
+cluster. The table is the same as from one process.
 
 pandas (and pyarrow for Parquet) are the optional extra ``catalog``, dask the
 extra ``dask``; they are imported only when used, and a missing one is named
@@ -20,6 +22,8 @@ extra ``dask``; they are imported only when used, and a missing one is named
 from __future__ import annotations
 
 import hashlib
+import math
+import multiprocessing
 import os
 from pathlib import Path
 from typing import Any, Callable, Iterable
@@ -28,12 +32,21 @@ from . import _jit
 from ._io import atomic_output
 from .convert import batch_inputs, one_line
 from .errors import InputError, LuxkitError, printable
-from .formats import detect_format, read
+from .formats import detect_format, read, read_bytes, read_data
 from .formats.gldf import GldfContainer, GldfVariant
-from .glare import ugr_table
-from .photometry import describe
+from .glare import catalogue_ugr_values, reported_ugr
+from .photometry import CATALOGUE_SUMMARY_KEYS, describe
 
-__all__ = ["COLUMNS", "catalog", "file_rows", "info_row", "read_catalog", "write_catalog"]
+__all__ = ["COLUMNS", "PARALLEL_MIN_FILES", "catalog", "file_rows", "info_row", "read_catalog",
+           "write_catalog"]
+
+#: ``catalog(workers=N)`` reads in this process when fewer files than this are to be read.
+#: Forking two workers and closing them takes 30-60 ms and a row about 1.6 ms of CPU, so
+#: they break even near 100 files on a quiet machine; the margin is for a busy one, where
+#: the second core is not free (benchmarks/bench_catalog.py).
+PARALLEL_MIN_FILES = 1000
+#: At most this many files a worker task (a batch: one message each way per batch).
+_BATCH_FILES = 64
 
 _STR, _INT, _FLOAT = "string", "Int64", "float64"
 
@@ -89,14 +102,15 @@ def _catalogue_number(info: dict[str, Any]) -> str | None:
     return number or (info.get("ldt") or {}).get("luminaire_number") or None
 
 
-def _ugr_4h8h(dist) -> tuple[float | None, float | None]:
+def _ugr_4h8h(dist, zonal_lm: dict[str, float]) -> tuple[float | None, float | None]:
     """UGR crosswise and endwise, room 4H x 8H, 0.7/0.5/0.2 (:meth:`UGRTable.value`); None
-    without a luminous area, below the UGR scale (``< 10``) or without light to the eye."""
+    without a luminous area, below the UGR scale (``< 10``) or without light to the eye.
+    ``zonal_lm``: the zonal lumens of ``dist`` (its summary's)."""
     try:
-        table = ugr_table(dist)
+        pair = catalogue_ugr_values(dist, zonal_lm=zonal_lm)  # cells of ugr_table(dist)
     except InputError:
         return None, None
-    cross, end = (table.value(4, 8, view=view) for view in ("crosswise", "endwise"))
+    cross, end = (reported_ugr(x) for x in pair)
     return (cross if isinstance(cross, float) else None), (end if isinstance(end, float) else None)
 
 
@@ -117,33 +131,54 @@ def info_row(info: dict[str, Any]) -> dict[str, Any]:
 
 
 def _variant_row(path: Path, variant: GldfVariant | None = None, *, strict: bool,
-                 ballast: bool, box: GldfContainer | None = None) -> dict[str, Any]:
-    """The catalogue figures of one file, or of one variant of the open container ``box``."""
+                 ballast: bool, box: GldfContainer | None = None,
+                 data: bytes | None = None) -> dict[str, Any]:
+    """The catalogue figures of one file (its bytes ``data`` if read already), or of one
+    variant of the open container ``box``."""
     try:
-        dist = (box.read(variant, strict=strict) if box is not None
-                else read(path, strict=strict))
+        if box is not None:
+            dist = box.read(variant, strict=strict)
+        elif data is not None:  # what read(path) does with the bytes it reads
+            dist = read_data(data, source=str(path), strict=strict, base_dir=path.parent)
+        else:
+            dist = read(path, strict=strict)
         declared = dist.meta.ballast_factor * dist.meta.ballast_lamp_factor
         dist = dist.with_ballast(ballast)
-        row = info_row(describe(dist))
+        info = describe(dist, keys=CATALOGUE_SUMMARY_KEYS)
+        row = info_row(info)
         row["ballast_factor"], row["ballast_factor_applied"] = declared, dist.operating_factor
-        row["ugr_4h8h_crosswise"], row["ugr_4h8h_endwise"] = _ugr_4h8h(dist)
+        row["ugr_4h8h_crosswise"], row["ugr_4h8h_endwise"] = _ugr_4h8h(dist,
+                                                                       info["zonal_lumens"])
     except Exception as exc:  # noqa: BLE001  (an error is a row; one_line marks luxkit bugs)
         return {"error": printable(one_line(exc))}
     return row
 
 
-def _variant_rows(path: Path, *, strict: bool, ballast: bool) -> list[dict[str, Any]]:
+def _variant_rows(path: Path, *, strict: bool, ballast: bool,
+                  data: bytes | None = None) -> list[dict[str, Any]]:
     """``variant`` and the figures of each variant of a GLDF container (product.xml parsed
-    once for all of them), or of the one model of any other file."""
-    with open(path, "rb") as fh:
-        head = fh.read(4096)
+    once for all of them), or of the one model of any other file (``data``: its bytes)."""
+    if data is not None:
+        head = data[:4096]
+    else:
+        with open(path, "rb") as fh:
+            head = fh.read(4096)
     if detect_format(head, str(path)) == "gldf":
         with GldfContainer(path, strict=strict) as box:
             if box.product.variants:
                 return [{"variant": v.id, **_variant_row(path, v, strict=strict, ballast=ballast,
                                                              box=box)}
                         for v in box.product.variants]
-    return [{"variant": None, **_variant_row(path, strict=strict, ballast=ballast)}]
+    return [{"variant": None, **_variant_row(path, strict=strict, ballast=ballast, data=data)}]
+
+
+def _file_bytes(path: Path) -> bytes | None:
+    """The bytes of ``path`` as :func:`luxkit.read` reads them, or None where it would refuse
+    (too large, not a regular file: the slow path then says why, as before)."""
+    try:
+        return read_bytes(path)
+    except InputError:
+        return None
 
 
 def file_rows(path: str | os.PathLike, rel: str | os.PathLike | None = None, *,
@@ -182,8 +217,12 @@ def file_rows(path: str | os.PathLike, rel: str | os.PathLike | None = None, *,
     p = Path(path)
     base: dict[str, Any] = {"path": printable(str(rel if rel is not None else path))}
     try:
-        base["size_bytes"], base["sha256"] = _sha256(p)
-        rows = _variant_rows(p, strict=strict, ballast=ballast)
+        data = _file_bytes(p)  # read once: hashed, told by its head and parsed
+        if data is None:
+            base["size_bytes"], base["sha256"] = _sha256(p)
+        else:
+            base["size_bytes"], base["sha256"] = len(data), hashlib.sha256(data).hexdigest()
+        rows = _variant_rows(p, strict=strict, ballast=ballast, data=data)
     except (OSError, LuxkitError) as exc:
         return [{**base, "error": printable(one_line(exc))}]
     return [{**base, **row} for row in rows]
@@ -267,6 +306,18 @@ def _kept_rows(previous, ballast: bool) -> dict[tuple[str, str], list[dict[str, 
             if all(_ballast_as_asked(row, ballast) for row in rows)}
 
 
+def _kept_for(kept: dict[tuple[str, str], list[dict[str, Any]]], path: Path,
+              rel) -> list[dict[str, Any]] | None:
+    """The earlier rows of ``path`` if its relative path and SHA-256 are in ``kept``."""
+    if not kept:
+        return None
+    try:
+        _, digest = _sha256(path)
+    except OSError:
+        return None
+    return kept.get((printable(str(rel)), digest))
+
+
 def _ballast_as_asked(row: dict[str, Any], ballast: bool) -> bool:
     """An error row, or one whose figures include the ballast factor as ``ballast`` asks."""
     if isinstance(row["error"], str):
@@ -281,6 +332,35 @@ def _read_serial(items, progress) -> list[list[dict[str, Any]]]:
         out.append(_rows_of(item))
         if progress is not None:
             progress(1)
+    return out
+
+
+def _rows_of_batch(batch: list[tuple[str, str, bool, bool]]) -> list[list[dict[str, Any]]]:
+    """:func:`_rows_of` of each item of a batch (one task of a worker process)."""
+    return [_rows_of(item) for item in batch]
+
+
+def _batches(items: list, workers: int) -> list[list]:
+    """``items`` in order, cut into batches of at most :data:`_BATCH_FILES`, at least
+    eight a worker (so that a slow batch at the end does not leave the others idle)."""
+    size = max(1, min(_BATCH_FILES, math.ceil(len(items) / (8 * workers))))
+    return [items[i:i + size] for i in range(0, len(items), size)]
+
+
+def _read_forked(items, workers: int, progress) -> list[list[dict[str, Any]]]:
+    """:func:`_rows_of` over the items on ``workers`` processes, in batches, in order.
+
+    The processes are forked from this one where the platform can (luxkit, numpy and
+    the compiled kernels are then loaded already: a pool starts in tens of
+    milliseconds), else spawned.
+    """
+    method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
+    out: list[list[dict[str, Any]]] = []
+    with multiprocessing.get_context(method).Pool(workers) as pool:
+        for rows in pool.imap(_rows_of_batch, _batches(items, workers)):
+            out.extend(rows)
+            if progress is not None:
+                progress(len(rows))
     return out
 
 
@@ -304,9 +384,10 @@ def _read_dask(items, client, progress) -> list[list[dict[str, Any]]]:
     return [rows for part in client.gather(futures) for rows in part]
 
 
-def catalog(paths, *, strict: bool = True, ballast: bool = True, previous=None, client=None,
+def catalog(paths, *, strict: bool = True, ballast: bool = True, previous=None,
+            workers: int | None = None, client=None,
             progress: Callable[[int], None] | None = None, start: Callable[[int], None]
-            | None = None):
+            | None = None, note: Callable[[str], None] | None = None):
     """The catalogue table of the photometric files under ``paths``.
 
     Parameters
@@ -325,12 +406,19 @@ def catalog(paths, *, strict: bool = True, ballast: bool = True, previous=None, 
         An earlier catalogue: a file with the same path and SHA-256 keeps its
         rows without being read again (unless its ballast factor was applied
         otherwise than ``ballast`` asks).
+    workers : int, optional
+        Read the files on this many processes, in batches. With fewer than
+        :data:`PARALLEL_MIN_FILES` files to read the run stays in this process,
+        where it is faster, and ``note`` is told so.
     client : dask.distributed.Client, optional
-        Read the files as a dask bag on this cluster.
+        Read the files as a dask bag on this cluster (not with ``workers``).
     progress : callable, optional
         Called with the number of files done after each file (or chunk).
     start : callable, optional
         Called once with the number of files to read.
+    note : callable, optional
+        Called with a one-line text about how the run was done (the CLI prints
+        it on stderr): that ``workers`` was not used, and why.
 
     Returns
     -------
@@ -346,29 +434,37 @@ def catalog(paths, *, strict: bool = True, ballast: bool = True, previous=None, 
     >>> list(df["path"]), bool(df["error"].notna().all())
     (['bad.ldt'], True)
     """
+    if workers is not None and (workers < 1 or client is not None):
+        raise InputError(f"workers must be at least 1 and not given with a client, found "
+                         f"workers={workers!r}, client={client!r}")
     kept = _kept_rows(previous, ballast)
     inputs = batch_inputs(paths)
     found: list[list[dict[str, Any]] | None] = []
     todo: list[tuple[int, tuple[str, str, bool, bool]]] = []
     for f, rel in inputs:
-        try:
-            _, digest = _sha256(f)
-        except OSError:
-            digest = ""
-        rows = kept.get((printable(str(rel)), digest))
+        rows = _kept_for(kept, f, rel)  # a file is hashed here only for an update
         found.append(rows)
         if rows is None:
             todo.append((len(found) - 1, (str(f), str(rel), strict, ballast)))
     if start is not None:
         start(len(todo))
     items = [item for _, item in todo]
+    if workers is not None and workers > 1 and len(items) < PARALLEL_MIN_FILES:
+        if note is not None:
+            note(f"{len(items)} files to read: read in this process, not on {workers} workers "
+                 f"(they pay off from {PARALLEL_MIN_FILES} files)")
+        workers = None
     if len(items) >= _jit.BULK_FILES:  # the compiled reader and beam walk pay off
         if client is None:
-            _jit.load_numba()
+            _jit.load_numba()  # before the workers fork: they have it too
         else:
             client.run(_jit.load_numba)
-    done = _read_serial(items, progress) if client is None else _read_dask(items, client,
-                                                                           progress)
+    if client is not None:
+        done = _read_dask(items, client, progress)
+    elif workers is not None and workers > 1:
+        done = _read_forked(items, workers, progress)
+    else:
+        done = _read_serial(items, progress)
     for (i, _), rows in zip(todo, done):
         found[i] = rows
     return _frame(row for rows in found for row in rows or ())

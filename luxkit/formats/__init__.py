@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 
@@ -46,6 +47,8 @@ def _has_ies_mark(head: str, raw: bytes | None = None) -> bool:
 
     ``raw``: the bytes ``head`` was decoded from as Latin-1, if it was.
     """
+    if _IES_MARK.match(head) is not None:  # most IES files say so on their first line
+        return True
     # No line starts so unless the text holds the letters: a fast test that spares most
     # EULUMDAT files the regex, which tries every position. Upper-casing finds every
     # letter the regex matches case-insensitively except U+0130 (dotted I), which
@@ -127,7 +130,7 @@ def detect_format(data: bytes | str, name: str = "") -> str:
     """
     head = data[:65536]
     found = _content_format(head)
-    by_name = _EXTENSIONS.get(Path(name).suffix.lower())
+    by_name = _EXTENSIONS.get(os.path.splitext(name)[1].lower())  # no Path: 10 us a read
     if found in FORMAT_NAMES:
         if found == "ies" and by_name == "ldt" and _looks_like_ldt(_text_head(head)):
             return by_name
@@ -197,18 +200,18 @@ def read(path: str | Path, *, format: str | None = None, strict: bool = True,
     :mod:`luxkit._input`). A ``TILT=<file>`` is read from the IES file's folder;
     ``allow_paths`` (as for :func:`parse`) allows other folders.
 
-    Reading many files: in a process that has imported numba, IES and EULUMDAT
-    numbers are scanned by a compiled kernel (about 2.4x the files per second
-    on the corpus, 4x on large files; the same values bit for bit). luxkit does
-    not import numba for a single read; ``import numba`` before a loop over
-    thousands of files does (:func:`luxkit.catalog` does it for 500 files or more).
+    Reading many files: once a process has read about 16 MB of IES and EULUMDAT
+    numbers (or has numba loaded), they are scanned by a compiled kernel, which
+    luxkit loads then by itself (numba; 0.7-1.4 s once, repaid by then; about 3.5x
+    the files per second on the corpus, 8x on large files; the same values bit for
+    bit). A single read never imports numba.
 
     Examples
     --------
     >>> import luxkit, pathlib
     >>> d = luxkit.read(next(pathlib.Path("data/ies_samples").glob("*.ies")))  # doctest: +SKIP
     """
-    p = Path(path)
+    p = path if isinstance(path, Path) else Path(path)
     data = read_bytes(p)
     fmt = _format_of(data, str(p), format)
     if variant is not None and fmt != "gldf":
