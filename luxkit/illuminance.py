@@ -72,6 +72,8 @@ from ._checks import check_number
 from .distribution import MAX_INTENSITY_CD, Distribution, require_distribution
 from .errors import InputError
 from .geometry import as_point3, as_points, as_vector3, unit_rows, unit_vector
+from .light.area import AreaModel, area_model
+from .light.near_field import NearFieldLog, plan, record
 from .photometry import luminous_flux
 
 __all__ = ["Luminaire", "illuminance", "luminaire_list", "MODES", "Occluder", "check_mesh"]
@@ -129,6 +131,12 @@ class Luminaire:
         Multiplies every intensity, 0 < MF <= 1.
     name : str
         A label for reports.
+    point_source : bool
+        True: always the point-source model, even next to a large luminous
+        opening. False (default): a file with a luminous opening emits from it
+        (:mod:`luxkit.light`: sub-sources over the opening) at points nearer
+        than :func:`luxkit.light.near_field.far_distance_m`, and is a point
+        source beyond; a file without an opening is always a point source.
 
     Attributes
     ----------
@@ -169,6 +177,7 @@ class Luminaire:
     flux_lm: float | None = None
     maintenance_factor: float = 1.0
     name: str = ""
+    point_source: bool = False
     rotation: np.ndarray = field(init=False, repr=False)
     scale: float = field(init=False, repr=False)
     tilt_deg: float = field(init=False, repr=False)
@@ -217,6 +226,15 @@ class Luminaire:
         object.__setattr__(self, "tilt_deg", tilt_deg)
         object.__setattr__(self, "tilt_factor", tilt_factor)
         object.__setattr__(self, "scale", scale * tilt_factor)
+        if not isinstance(self.point_source, (bool, np.bool_)):
+            raise InputError(f"point_source must be True or False, found {self.point_source!r}")
+        object.__setattr__(self, "point_source", bool(self.point_source))
+
+    @property
+    def area(self) -> AreaModel | None:
+        """The luminous opening as an area source (:func:`luxkit.light.area.area_model`),
+        or None: a point source (``point_source=True`` or no opening in the file)."""
+        return None if self.point_source else area_model(self.dist)
 
     @property
     def aim_direction(self) -> np.ndarray:
@@ -265,6 +283,35 @@ class _Packed:
                 index[key] = len(dists)
                 dists.append(lum.dist)
             lum_dist[k] = index[key]
+        self._tables(dists)
+        self.lum_dist = lum_dist
+        self.lum_pos = np.array([lum.position for lum in luminaires], dtype=float).reshape(-1, 3)
+        self.lum_rot = np.array([lum.rotation.ravel() for lum in luminaires],
+                                dtype=float).reshape(-1, 9)
+        self.lum_scale = np.array([lum.scale for lum in luminaires], dtype=float)
+
+    def with_sources(self, positions: np.ndarray, rotation: np.ndarray, dist_index: np.ndarray,
+                     scales: np.ndarray) -> "_Packed":
+        """These tables with other point sources: positions (m, 3), one rotation (3, 3),
+        the index of each one's distribution in the tables, scales (m,)."""
+        new = object.__new__(_Packed)
+        new.__dict__.update(self.__dict__)
+        m = len(positions)
+        new.lum_pos = np.ascontiguousarray(positions, dtype=float).reshape(-1, 3)
+        new.lum_rot = np.ascontiguousarray(np.tile(np.asarray(rotation, dtype=float).ravel(),
+                                                   (m, 1)))
+        new.lum_dist = np.ascontiguousarray(dist_index, dtype=np.int64)
+        new.lum_scale = np.ascontiguousarray(scales, dtype=float)
+        return new
+
+    @classmethod
+    def of_distributions(cls, dists: Sequence[Distribution]) -> "_Packed":
+        """The kernel's tables of ``dists`` (no sources yet: see :meth:`with_sources`)."""
+        new = object.__new__(cls)
+        new._tables(list(dists))
+        return new
+
+    def _tables(self, dists: list[Distribution]) -> None:
         ints = np.zeros((len(dists), 8), dtype=np.int64)
         floats = np.zeros((len(dists), 8), dtype=float)
         hs, vs, cds, hts, vts = [], [], [], [], []
@@ -294,11 +341,6 @@ class _Packed:
         self.cd = np.concatenate(cds)
         self.htab = np.concatenate(hts)
         self.vtab = np.concatenate(vts)
-        self.lum_dist = lum_dist
-        self.lum_pos = np.array([lum.position for lum in luminaires], dtype=float).reshape(-1, 3)
-        self.lum_rot = np.array([lum.rotation.ravel() for lum in luminaires],
-                                dtype=float).reshape(-1, 9)
-        self.lum_scale = np.array([lum.scale for lum in luminaires], dtype=float)
 
     def subset(self, k: int):
         """Luminaire arrays for luminaire k alone."""
@@ -756,6 +798,21 @@ class Occluder:
             raise InputError("this query needs embree ray casting: pip install embreex")
         return self._scene
 
+    def segments_blocked(self, points, targets, normals=None) -> np.ndarray:
+        """(n,) True where a face blocks the segment from each point to its target.
+
+        The shadow rays of :func:`illuminance`: each starts at the point moved by
+        SHADOW_OFFSET_M along its unit ``normal`` (if given, the lit side) and
+        along the segment, and ends SHADOW_OFFSET_M short of the target.
+        """
+        p = np.asarray(points, dtype=float)
+        if normals is not None:
+            p = p + SHADOW_OFFSET_M * np.asarray(normals, dtype=float)
+        w = np.asarray(targets, dtype=float) - p
+        d = np.linalg.norm(w, axis=1)
+        w = w / np.where(d > 0, d, 1.0)[:, None]
+        return self.blocked(p + SHADOW_OFFSET_M * w, w, np.maximum(d - 2 * SHADOW_OFFSET_M, 0.0))
+
     def _shadowed(self, part, lit, p, q, code, lum_pos) -> np.ndarray:
         """``part`` with the occluded entries among ``lit`` set to zero.
 
@@ -815,7 +872,8 @@ def _blocked_numpy(triangles, origins, directions, t_max, *, budget: int = 1 << 
 
 def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "planar",
                 axis=(0.0, 0.0, 1.0), chunk_size: int = _DEFAULT_CHUNK,
-                progress: Callable[[int, int], None] | None = None) -> np.ndarray:
+                progress: Callable[[int, int], None] | None = None,
+                near_field: NearFieldLog | None = None) -> np.ndarray:
     """Direct illuminance in lux at points, summed over luminaires.
 
     Parameters
@@ -840,6 +898,16 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
         the result.
     progress : callable(done, total), optional
         Called after each chunk with the number of point-luminaire pairs done.
+    near_field : NearFieldLog, optional
+        Receives an :class:`~luxkit.light.near_field.AreaSourceRecord` for each
+        luminaire treated as an area source (see below).
+
+    Area sources: a luminaire whose file gives a luminous opening (and not
+    ``point_source=True``) emits from that opening at points nearer than
+    :func:`luxkit.light.near_field.far_distance_m`: the opening is cut into
+    sub-sources, each emitting the file's distribution times its share (by the
+    rule of :mod:`luxkit.light.near_field`), with a shadow ray to each (soft
+    shadows). Farther points get the point source, exactly as before.
 
     Returns
     -------
@@ -875,6 +943,7 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
         if occ.backend == "none":
             occ = None
     _accumulate(out, pts, facing, _Packed(luminaires), occ, max(1, int(chunk_size)), progress)
+    _area_sources(out, pts, facing, luminaires, occ, max(1, int(chunk_size)), near_field)
     if not np.isfinite(out).all():  # the ranges above should make this unreachable
         bad = int(np.flatnonzero(~np.isfinite(out))[0])
         raise InputError(f"illuminance at point {bad} {pts[bad].tolist()} is not finite "
@@ -908,6 +977,14 @@ class _Facing:
             if code == 1:
                 nrm = np.zeros(3)
         self.normals = nrm
+
+    def subset(self, index: np.ndarray) -> "_Facing":
+        """The facing of the points ``index`` only."""
+        new = object.__new__(_Facing)
+        new.__dict__.update(self.__dict__)
+        if self.normals.ndim == 2:
+            new.normals = self.normals[index]
+        return new
 
     def unit(self, start: int, stop: int) -> np.ndarray:
         """(stop - start, 3) unit facing directions of points start..stop."""
@@ -967,3 +1044,89 @@ def _accumulate(out: np.ndarray, pts: np.ndarray, facing: _Facing, packed: _Pack
             done += stop - start
             if progress is not None:
                 progress(done, total)
+
+
+
+
+def _area_sources(out: np.ndarray, pts: np.ndarray, facing: _Facing, luminaires: list[Luminaire],
+                  occ: Occluder | None, chunk: int, log: NearFieldLog | None) -> None:
+    """``out`` += E_area - E_point at the points near each area source (the rule of
+    :func:`luxkit.light.near_field.plan`); the records go to ``log``.
+
+    A sub-source at ``P + R o`` of a luminaire at P lights a point p as a luminaire
+    of the same distribution and rotation at P_ref lights p - (P + R o - P_ref), so
+    every (point, sub-source) pair of the luminaires that share a distribution and
+    a rotation (an array of copies) goes through the kernel in one pass over those
+    shifted points; the point source's own light comes off in the same pass (its
+    pairs weigh -1), and every pair's shadow ray is the true segment.
+    """
+    work, batches, slots = [], _Batches(), 0
+    for k, lum in enumerate(luminaires):
+        model = lum.area
+        if model is None:
+            continue
+        near = plan(model, (pts - lum.position) @ lum.rotation)
+        work.append((k, lum, near, slots))
+        n = len(near.near)
+        if n:
+            for dist, pairs in zip(model.dists, near.pairs):
+                batches.add(lum, dist, slots + pairs.point, near.near[pairs.point],
+                            pairs.offset, pairs.share, 0)
+            batches.add(lum, lum.dist, slots + np.arange(n), near.near, np.zeros((n, 3)),
+                        np.ones(n), 1)
+        slots += n
+    if not work:
+        return
+    area_lx, point_lx = batches.evaluate(pts, facing, occ, chunk, slots)
+    before = out.copy() if log is not None else None
+    for k, lum, near, at in work:
+        stop = at + len(near.near)
+        e_area, e_point = area_lx[at:stop], point_lx[at:stop]
+        np.add.at(out, near.near, e_area - e_point)
+        if log is not None:
+            log.add(record(k, lum.name, near, pts, e_area, e_point, before[near.near]))
+
+
+class _Batches:
+    """(point, sub-source) pairs grouped by the distribution and rotation they share."""
+
+    def __init__(self):
+        self.groups: dict = {}
+
+    def add(self, lum: Luminaire, dist: Distribution, slot, point, offset, share,
+            kind: int) -> None:
+        """Pairs of ``lum``: result ``slot``s, point indices, offsets (luminaire frame),
+        shares of ``dist``; ``kind`` 0 adds to the area light, 1 to the point light."""
+        key = (id(dist), lum.rotation.tobytes())
+        g = self.groups.setdefault(key, {"dist": dist, "lum": lum, "rows": []})
+        ref = g["lum"]
+        shift = (lum.position - ref.position) + offset @ lum.rotation.T
+        g["rows"].append((np.asarray(slot), np.asarray(point), shift, lum.scale * share,
+                          np.full(len(share), kind, dtype=np.int64)))
+
+    def evaluate(self, pts, facing: _Facing, occ: Occluder | None, chunk: int, n_slots: int):
+        """(area lux, point lux) per slot."""
+        out = np.zeros(2 * n_slots)
+        for g in self.groups.values():
+            ref, dist = g["lum"], g["dist"]
+            slot, point, shift, weight, kind = (np.concatenate([r[j] for r in g["rows"]])
+                                                for j in range(5))
+            packed = _Packed.of_distributions([dist]).with_sources(
+                ref.position[None, :], ref.rotation, np.zeros(1, np.int64), np.ones(1))
+            for start in range(0, len(weight), chunk):
+                sl = slice(start, min(len(weight), start + chunk))
+                i = point[sl]
+                q = np.ascontiguousarray(pts[i] - shift[sl])
+                f = facing.subset(i)
+                part = np.zeros(len(i))
+                _accumulate(part, q, f, packed, None, chunk, None)
+                part *= weight[sl]
+                if occ is not None:
+                    lit = np.flatnonzero(part != 0.0)
+                    if len(lit):
+                        nrm = f.subset(lit).unit(0, len(lit)) if facing.code == 0 else None
+                        blocked = occ.segments_blocked(pts[i[lit]],
+                                                       ref.position + shift[sl][lit], nrm)
+                        part[lit[blocked]] = 0.0
+                out += np.bincount(slot[sl] + n_slots * kind[sl], part, minlength=2 * n_slots)
+        return out[:n_slots], out[n_slots:]

@@ -1,0 +1,313 @@
+"""Where an opening must be treated as an area, and how finely: the subdivision rule.
+
+The rule, per calculation point and facet of the luminous surface
+(:mod:`luxkit.light.area`), with r the distance from the point to the facet's
+bounding box and s the facet's extent along one of its two parameters (a disc:
+radius and circumference):
+
+- s <= :data:`POINT_RATIO` r: one point along that parameter (the midpoint);
+- else ceil(s / (:data:`CELL_RATIO` r)) cells (at most :data:`MAX_CELLS`), each
+  with two Gauss-Legendre points.
+
+A point where every facet takes one point along both parameters is **far**: it
+gets the luminaire's own point source (the file's photometric centre), exactly
+as without the area model. So the area model costs nothing beyond
+max(extent) / POINT_RATIO (12.5 times the largest facet extent; the classic
+"five-times rule" is the 1 % version of the same statement), and the number of
+sub-sources grows as (s / r)^2 only where the point comes near the opening.
+
+Why these numbers. For a Lambertian emitter the relative error of one point
+over an extent s seen from distance r is about s^2 / (6 r^2) (the second moment
+of the inverse-square-cosine kernel), and of a two-point Gauss cell of size c
+about (c / r)^4 / 60. POINT_RATIO = 0.08 and CELL_RATIO = 0.6 keep each below
+about 1e-3; measured against the exact integrals (tests/test_area_sources.py:
+the disc on its axis, Howell's parallel and perpendicular rectangles at points
+below, beside and off the corner, 0.02 to 20 m) the largest error of the rule is
+stated in :data:`MEASURED_ERROR`. Far-field points differ from the exact area
+integral by the point-source error itself, below 1e-3 beyond the switch.
+
+Points nearer than the rule can resolve (a cell count above MAX_CELLS: closer
+than extent / (MAX_CELLS CELL_RATIO), 2.6 cm for a 1 m facet) use MAX_CELLS and
+are counted in :attr:`NearFieldPlan.capped`; the integral there is less exact
+(points on the opening's own plane, where a flat opening gives them no light
+whatever the rule, are the usual case).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+import numpy as np
+
+from . import area
+from .area import AreaModel
+
+__all__ = ["POINT_RATIO", "ORDER_RATIOS", "FAR_RATIO", "LEAF_CELLS", "MAX_DEPTH", "PairSet", "MEASURED_ERROR", "NearFieldPlan",
+           "plan", "far_distance_m", "AreaSourceRecord", "NearFieldLog"]
+
+#: Gauss-Legendre points along a facet parameter by extent / distance: g points
+#: (g = 1, 2, ...) up to ORDER_RATIOS[g - 1]; beyond the last, cells of that ratio
+#: with that many points each.
+ORDER_RATIOS = (0.04, 0.25, 0.6, 1.0)
+
+#: A facet extent at most this times the distance gets one point (the midpoint).
+POINT_RATIO = ORDER_RATIOS[0]
+
+#: A point farther from the luminous surface than its size (the diameter of the
+#: sphere about the photometric centre that holds it) over FAR_RATIO gets the point
+#: source: the point-source error there is below 1e-3 (D^2 / (4 r^2) for a
+#: Lambertian disc on its axis, (l^2 + w^2) / (6 r^2) for a rectangle).
+FAR_RATIO = 0.06
+
+#: A node of the quadtree is used whole (its cells) when it needs at most this many
+#: cells along each parameter; else it is split in halves.
+LEAF_CELLS = 2
+
+#: The deepest split (a node 2**-MAX_DEPTH of the facet along a parameter).
+MAX_DEPTH = 12
+
+#: The largest relative error of the rule against the exact area integrals,
+#: measured in tests/test_area_sources.py (Lambertian disc and rectangles, every
+#: distance from 0.02 m to 20 m, receivers facing the opening or perpendicular).
+MEASURED_ERROR = 1e-3
+
+
+def far_distance_m(model: AreaModel) -> float:
+    """The distance from the luminous surface beyond which the luminaire is a point:
+    its size (:attr:`AreaModel.size_m`) over :data:`FAR_RATIO`."""
+    return model.size_m / FAR_RATIO
+
+
+class PairSet(NamedTuple):
+    """Sub-sources of one facet for the near points: one row per (point, sub-source).
+
+    Attributes
+    ----------
+    point : (m,) int
+        Index into :attr:`NearFieldPlan.near`.
+    offset : (m, 3) float
+        Sub-source position in the luminaire frame (m).
+    share : (m,) float
+        Its share of the facet's distribution.
+    """
+
+    point: np.ndarray
+    offset: np.ndarray
+    share: np.ndarray
+
+
+class NearFieldPlan(NamedTuple):
+    """The near points and their sub-sources.
+
+    Attributes
+    ----------
+    near : (k,) int
+        Indices of the near points.
+    pairs : list of PairSet
+        One per facet of the model.
+    capped : int
+        Near points where the rule hit MAX_DEPTH (nearer than it can resolve).
+    most : int
+        The most sub-sources one point got.
+    """
+
+    near: np.ndarray
+    pairs: list
+    capped: int
+    most: int
+
+
+def _box_distance(points: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    gap = np.maximum(np.maximum(lo - points, points - hi), 0.0)
+    return np.sqrt(np.einsum("...k,...k->...", gap, gap))
+
+
+def _cells(extent: float, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(cells, Gauss points) along one parameter of extent ``extent`` at distances r:
+    the fewest points of :data:`ORDER_RATIOS` that cover extent / r, else cells of
+    the last ratio with its points."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(r > 0, extent / r, np.inf)
+    points = np.full(len(r), len(ORDER_RATIOS), dtype=np.int64)
+    for g in range(len(ORDER_RATIOS), 0, -1):
+        points[ratio <= ORDER_RATIOS[g - 1]] = g
+    last = ORDER_RATIOS[-1]
+    with np.errstate(invalid="ignore"):
+        cells = np.where(ratio <= last, 1,
+                         np.ceil(np.minimum(ratio, 1 << 30) / last)).astype(np.int64)
+    return cells, points
+
+
+def _single(model: AreaModel, p: np.ndarray) -> np.ndarray:
+    """True where the rule gives every facet one point (a flat opening: its centre, the
+    point source itself)."""
+    one = np.ones(len(p), dtype=bool)
+    for f in model.facets:
+        r = _box_distance(p, f.lo, f.hi)
+        one &= max(f.extent_m) <= POINT_RATIO * r
+    return one & model.flat
+
+
+def plan(model: AreaModel, local_points: np.ndarray) -> NearFieldPlan:
+    """The rule applied to points (n, 3) in the luminaire frame (metres).
+
+    >>> from luxkit.distribution import Distribution, LuminousOpening, Metadata
+    >>> meta = Metadata("ies", "LM-63-2002", opening=LuminousOpening("rectangular", 1.2, 0.2, 0))
+    >>> from luxkit.light.area import area_model
+    >>> m = area_model(Distribution.from_arrays([0.0], [0.0, 90.0], [[1.0, 0.0]], meta=meta))
+    >>> p = plan(m, np.array([[0.0, 0.0, -1.45], [0.0, 0.0, -30.0]]))
+    >>> p.near.tolist(), p.most
+    ([0], 8)
+    """
+    pts = np.asarray(local_points, dtype=float).reshape(-1, 3)
+    near = np.flatnonzero(_box_distance(pts, model.lo, model.hi) < far_distance_m(model))
+    near = near[~_single(model, pts[near])]
+    p = pts[near]
+    capped = np.zeros(len(near), dtype=bool)
+    counts = np.zeros(len(near), dtype=np.int64)
+    pairs = []
+    for f in model.facets:
+        rows: list = []
+        _leaves(f, area.root(f), np.arange(len(near)), p, 0, rows, capped)
+        if rows:
+            point = np.concatenate([r[0] for r in rows])
+            offset = np.vstack([r[1] for r in rows])
+            share = np.concatenate([r[2] for r in rows])
+        else:
+            point, offset, share = np.zeros(0, np.int64), np.zeros((0, 3)), np.zeros(0)
+        counts += np.bincount(point, minlength=len(near))
+        pairs.append(PairSet(point, offset, share))
+    return NearFieldPlan(near, pairs, int(capped.sum()), int(counts.max(initial=0)))
+
+
+def _leaves(f, node, idx: np.ndarray, p: np.ndarray, depth: int, rows: list,
+            capped: np.ndarray) -> None:
+    """Points ``idx`` at ``node``: leaves where the node needs at most LEAF_CELLS cells
+    per parameter (its sub-sources, each point x each), the rest down the quadtree."""
+    lo, hi = area.node_bounds(f, node)
+    r = _box_distance(p[idx], lo, hi)
+    su, sv = area.node_extent(f, node)
+    nu, gu = _cells(su, r)
+    nv, gv = _cells(sv, r)
+    leaf = (nu <= LEAF_CELLS) & (nv <= LEAF_CELLS)
+    if depth >= MAX_DEPTH:
+        capped[idx[~leaf]] = True
+        nu, nv = np.minimum(nu, LEAF_CELLS), np.minimum(nv, LEAF_CELLS)
+        leaf[:] = True
+    if leaf.any():
+        # one code per (cells, points) pair of both parameters (cells <= LEAF_CELLS,
+        # points <= len(ORDER_RATIOS) at a leaf)
+        base_c, base_g = LEAF_CELLS + 1, len(ORDER_RATIOS) + 1
+        code = ((nu * base_g + gu) * base_c + nv) * base_g + gv
+        at_leaf, code = idx[leaf], code[leaf]
+        for c in np.unique(code):
+            at = at_leaf[code == c]
+            c = int(c)
+            cells = (c // (base_g * base_c * base_g), (c // (base_c * base_g)) % base_g,
+                     (c // base_g) % base_c, c % base_g)
+            pos, share = area.node_points(f, node, cells)
+            rows.append((np.repeat(at, len(share)), np.tile(pos, (len(at), 1)),
+                         np.tile(share, len(at))))
+    rest = ~leaf
+    if rest.any():
+        split_u = bool((nu[rest] > LEAF_CELLS).any())
+        split_v = bool((nv[rest] > LEAF_CELLS).any())
+        for child in area.split(f, node, split_u, split_v):
+            _leaves(f, child, idx[rest], p, depth + 1, rows, capped)
+
+
+@dataclass
+class AreaSourceRecord:
+    """One luminaire treated as an area source in an illuminance computation.
+
+    Attributes
+    ----------
+    luminaire : int
+        Its index in the luminaires given.
+    name : str
+    points : int
+        Points that got the area model (nearer than :func:`far_distance_m`).
+    capped : int
+        Of those, points nearer than the rule can resolve.
+    sub_sources : int
+        The most sub-sources one point used.
+    correction_lx : float
+        The largest change the area model made at one point, E_area - E_point (lux,
+        signed; 0 when no point was near).
+    correction_pct : float or None
+        That change in percent of the point's direct illuminance under the point
+        model (all luminaires); None where that was 0.
+    at : (3,) float or None
+        The point (world metres).
+    """
+
+    luminaire: int
+    name: str
+    points: int = 0
+    capped: int = 0
+    sub_sources: int = 0
+    correction_lx: float = 0.0
+    correction_pct: float | None = None
+    at: np.ndarray | None = None
+
+    def merge(self, other: "AreaSourceRecord") -> None:
+        """Add another computation's record of the same luminaire (more points)."""
+        self.points += other.points
+        self.capped += other.capped
+        self.sub_sources = max(self.sub_sources, other.sub_sources)
+        if abs(other.correction_lx) > abs(self.correction_lx):
+            self.correction_lx = other.correction_lx
+            self.correction_pct = other.correction_pct
+            self.at = other.at
+
+    def as_dict(self) -> dict:
+        return {"luminaire": self.luminaire, "name": self.name, "points": self.points,
+                "capped_points": self.capped, "max_sub_sources": self.sub_sources,
+                "max_correction_lx": self.correction_lx,
+                "max_correction_pct": self.correction_pct,
+                "at": None if self.at is None else [float(x) for x in self.at]}
+
+
+@dataclass
+class NearFieldLog:
+    """Records of the luminaires treated as area sources, by luminaire index.
+
+    Pass one to :func:`luxkit.illuminance` (``near_field=``); several calls over
+    the same luminaires (a scene's surfaces) merge into it.
+    """
+
+    records: dict = field(default_factory=dict)
+
+    def add(self, record: AreaSourceRecord) -> None:
+        got = self.records.get(record.luminaire)
+        if got is None:
+            self.records[record.luminaire] = record
+        else:
+            got.merge(record)
+
+    def extend(self, other: "NearFieldLog") -> None:
+        for rec in other.records.values():
+            self.add(AreaSourceRecord(**vars(rec)))
+
+    def as_list(self) -> list[AreaSourceRecord]:
+        return [self.records[k] for k in sorted(self.records)]
+
+
+def record(luminaire: int, name: str, plan_: NearFieldPlan, points_world: np.ndarray,
+           e_area: np.ndarray, e_point: np.ndarray, point_total: np.ndarray
+           ) -> AreaSourceRecord:
+    """The :class:`AreaSourceRecord` of one luminaire over the near points of a plan.
+
+    ``e_area``, ``e_point``: its illuminance at ``plan_.near`` under each model;
+    ``point_total``: every luminaire's point-model sum there.
+    """
+    rec = AreaSourceRecord(luminaire, name, len(plan_.near), plan_.capped, plan_.most)
+    if len(plan_.near):
+        delta = e_area - e_point
+        k = int(np.argmax(np.abs(delta)))
+        rec.correction_lx = float(delta[k])
+        rec.correction_pct = (100.0 * float(delta[k] / point_total[k]) if point_total[k] > 0
+                              else None)
+        rec.at = np.array(points_world[plan_.near[k]], dtype=float)
+    return rec
