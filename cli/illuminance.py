@@ -31,7 +31,11 @@ Two forms:
   (a surface lit only from behind, a luminaire the meshes block, a power density
   that counts luminaires standing beyond its area). ``-q`` prints
   nothing (the files of ``--csv``/``--out`` are still written). JSON: ``outputs``
-  (``path``, ``bytes`` of each file written); ``luminaires`` stays the
+  (``path``, ``bytes`` of each file written); ``area_sources`` (one row per
+  ``[[luminaire]]`` whose file gives a luminous opening: :func:`luxkit.scene.parts.area_sources`,
+  also printed as a table after the schedule: area or point source, the distance within
+  which it is an area, the points that got the area model and the largest near-field
+  correction of the direct light, lux and percent, with its surface); ``luminaires`` stays the
   number of placed luminaires; the schedule is ``luminaire_schedule``, with
   ``total_power_w`` (null if any file gives no watts), ``power_density``
   (``surface``: the names joined by " + ", ``surfaces``, ``area_m2``,
@@ -271,6 +275,7 @@ def illuminance_command(
            "total_power_w": total_w, "power_density": reference, "surfaces": rows}
     if result.interreflections:
         doc.update(_interreflection_json(result, imperial, factor))
+    doc["area_sources"] = result.area_sources
     doc["observers"] = [g.as_dict() for g in glare]
     if result.melanopic is not None:
         doc["melanopic"] = result.melanopic.as_dict()
@@ -483,6 +488,7 @@ def _print_tables(rows, imperial, sc, scene, schedule, total_w, result) -> None:
                      f"{r.mounting_height_m * to_len:.2f}", aim, f"{r.tilt_deg:.0f}",
                      f"{r.maintenance_factor:g}")
     console.print(lums)
+    _print_area_sources(console, result.area_sources, imperial)
 
     u = "fc" if imperial else "lx"
     a = "ft²" if imperial else "m²"
@@ -506,6 +512,30 @@ def _print_tables(rows, imperial, sc, scene, schedule, total_w, result) -> None:
     console.print(table)
     if both:
         _print_meshes(console, result, imperial)
+
+
+def _print_area_sources(console, rows, imperial: bool) -> None:
+    """The luminaires whose files give a luminous opening: area or point, and the largest
+    near-field correction of the direct light."""
+    if not rows:
+        return
+    from rich.table import Table
+
+    u, h = ("fc", "ft") if imperial else ("lx", "m")
+    to_len, to_e = (1.0 / FOOT_M, 1.0 / LUX_PER_FC) if imperial else (1.0, 1.0)
+    table = Table(title="luminous openings (area sources within the distance; the largest "
+                        "change of a point's direct light)")
+    for col in ("luminaire", "opening", "as", f"within {h}", "points", f"change {u}", "%",
+                "at"):
+        table.add_column(col, justify="left" if col in ("luminaire", "opening", "as",
+                                                        "at") else "right")
+    for r in rows:
+        pct = r["max_correction_pct"]
+        table.add_row(plain(r["luminaire"]), plain(r["opening"].replace(" x ", "x")), r["model"],
+                      f"{r['far_distance_m'] * to_len:.2f}", str(r["points"]),
+                      f"{r['max_correction_lx'] * to_e:+.2f}",
+                      "-" if pct is None else f"{pct:+.1f}", plain(r["where"] or "-"))
+    console.print(table)
 
 
 def _print_meshes(console, result, imperial: bool) -> None:

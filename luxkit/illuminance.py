@@ -61,6 +61,7 @@ from __future__ import annotations
 
 import functools
 import math
+import warnings
 from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
@@ -70,7 +71,7 @@ import numpy.typing as npt
 from . import _jit, geometry
 from ._checks import check_number
 from .distribution import MAX_INTENSITY_CD, Distribution, require_distribution
-from .errors import InputError
+from .errors import InputError, LuxkitWarning
 from .geometry import as_point3, as_points, as_vector3, unit_rows, unit_vector
 from .light.area import AreaModel, area_model
 from .light.near_field import NearFieldLog, plan, record
@@ -978,6 +979,8 @@ class _Facing:
                 nrm = np.zeros(3)
         self.normals = nrm
 
+        self.is_unit = False
+
     def subset(self, index: np.ndarray) -> "_Facing":
         """The facing of the points ``index`` only."""
         new = object.__new__(_Facing)
@@ -986,9 +989,21 @@ class _Facing:
             new.normals = self.normals[index]
         return new
 
+    def as_unit(self, n: int) -> "_Facing":
+        """The same facing with the unit directions of all n points worked out once
+        (:meth:`unit` then only slices)."""
+        new = object.__new__(_Facing)
+        new.__dict__.update(self.__dict__)
+        q = self.unit(0, n) if n else np.zeros((0, 3))
+        new.normals = q[0].copy() if n and q.strides[0] == 0 else np.ascontiguousarray(q)
+        new.is_unit = True
+        return new
+
     def unit(self, start: int, stop: int) -> np.ndarray:
         """(stop - start, 3) unit facing directions of points start..stop."""
         q = self.normals if self.normals.ndim == 1 else self.normals[start:stop]
+        if self.is_unit:
+            return np.broadcast_to(q, (stop - start, 3)) if q.ndim == 1 else q
         if self.code == 1:
             return np.zeros((stop - start, 3))
         if self.code == 2:
@@ -1077,14 +1092,19 @@ def _area_sources(out: np.ndarray, pts: np.ndarray, facing: _Facing, luminaires:
         slots += n
     if not work:
         return
-    area_lx, point_lx = batches.evaluate(pts, facing, occ, chunk, slots)
+    area_lx, point_lx = batches.evaluate(pts, facing.as_unit(len(pts)), occ, chunk, slots)
     before = out.copy() if log is not None else None
     for k, lum, near, at in work:
         stop = at + len(near.near)
         e_area, e_point = area_lx[at:stop], point_lx[at:stop]
         np.add.at(out, near.near, e_area - e_point)
+        model = lum.area
+        if model.note and len(near.near):
+            warnings.warn(f"luminaire {lum.name or k!r}: {model.note}", LuxkitWarning,
+                          stacklevel=3)
         if log is not None:
-            log.add(record(k, lum.name, near, pts, e_area, e_point, before[near.near]))
+            log.add(record(k, lum.name, model, near, pts, e_area, e_point,
+                           before[near.near]))
 
 
 class _Batches:
@@ -1101,16 +1121,17 @@ class _Batches:
         g = self.groups.setdefault(key, {"dist": dist, "lum": lum, "rows": []})
         ref = g["lum"]
         shift = (lum.position - ref.position) + offset @ lum.rotation.T
-        g["rows"].append((np.asarray(slot), np.asarray(point), shift, lum.scale * share,
-                          np.full(len(share), kind, dtype=np.int64)))
+        g["rows"].append((np.asarray(slot) * 2 + kind, np.asarray(point), shift,
+                          lum.scale * share))
 
     def evaluate(self, pts, facing: _Facing, occ: Occluder | None, chunk: int, n_slots: int):
-        """(area lux, point lux) per slot."""
+        """(area lux, point lux) per slot; ``facing`` with unit normals (as_unit)."""
         out = np.zeros(2 * n_slots)
         for g in self.groups.values():
             ref, dist = g["lum"], g["dist"]
-            slot, point, shift, weight, kind = (np.concatenate([r[j] for r in g["rows"]])
-                                                for j in range(5))
+            rows = g["rows"]
+            slot, point, weight = (np.concatenate([r[j] for r in rows]) for j in (0, 1, 3))
+            shift = np.vstack([r[2] for r in rows])
             packed = _Packed.of_distributions([dist]).with_sources(
                 ref.position[None, :], ref.rotation, np.zeros(1, np.int64), np.ones(1))
             for start in range(0, len(weight), chunk):
@@ -1128,5 +1149,5 @@ class _Batches:
                         blocked = occ.segments_blocked(pts[i[lit]],
                                                        ref.position + shift[sl][lit], nrm)
                         part[lit[blocked]] = 0.0
-                out += np.bincount(slot[sl] + n_slots * kind[sl], part, minlength=2 * n_slots)
-        return out[:n_slots], out[n_slots:]
+                out += np.bincount(slot[sl], part, minlength=2 * n_slots)
+        return out[0::2], out[1::2]

@@ -77,9 +77,11 @@ import numpy as np
 
 from .. import geometry
 from ..distribution import Distribution, LuminousOpening, Metadata
+from ..photometry import beam_angles
 
 __all__ = ["Facet", "AreaModel", "area_model", "opening_facets", "facet_distributions",
-           "sub_sources", "WALL_FACETS", "SPHERE_BANDS", "REFINE_DEG"]
+           "opening_note", "WALL_FACETS", "SPHERE_BANDS", "REFINE_DEG", "PLAUSIBLE_SIZE_M",
+           "NARROW_BEAM_DEG", "NARROW_BEAM_SIZE_M"]
 
 #: Flat facets around a cylinder's wall (each spans 360 / WALL_FACETS degrees).
 WALL_FACETS = 24
@@ -321,6 +323,13 @@ class AreaModel:
         The largest facet extent (what the far-field test compares).
     lo, hi : (3,) float
         Bounding box of the luminous surface in the luminaire frame.
+    dark_side : int
+        A horizontal flat opening of a type C file that emits nothing into one
+        half-space: +1 nothing above its plane (z > 0), -1 nothing below, else 0.
+        Points there get no light from it under either model.
+    note : str or None
+        Why the opening looks implausible for its file (:func:`opening_note`); it
+        is used as given all the same.
     """
 
     facets: tuple[Facet, ...]
@@ -329,6 +338,8 @@ class AreaModel:
     extent_m: float
     lo: np.ndarray
     hi: np.ndarray
+    dark_side: int = 0
+    note: str | None = None
 
     @property
     def flat(self) -> bool:
@@ -367,11 +378,73 @@ def area_model(dist: Distribution) -> AreaModel | None:
         if size > 0:
             model = AreaModel(facets, facet_distributions(dist, facets), size, extent,
                               np.min([f.lo for f in facets], axis=0),
-                              np.max([f.hi for f in facets], axis=0))
+                              np.max([f.hi for f in facets], axis=0),
+                              _dark_side(dist, facets), opening_note(dist, size))
     if id(dist) not in _MODELS:
         weakref.finalize(dist, _MODELS.pop, id(dist), None)
     _MODELS[id(dist)] = (key, model)
     return model
+
+
+#: A luminous opening larger than this (m, its size as AreaModel.size_m) is noted as
+#: implausible: larger than luminaires are (a length in mm or inches read as metres?).
+PLAUSIBLE_SIZE_M = 3.0
+
+#: A beam narrower than this (full IES beam angle, degrees) from an opening larger than
+#: NARROW_BEAM_SIZE_M is noted: a narrow beam comes from a small source or a large
+#: optic, and the uniform luminance of the area model spreads it over the whole
+#: opening, so near the luminaire the model is doubtful.
+NARROW_BEAM_DEG = 20.0
+NARROW_BEAM_SIZE_M = 0.5
+
+
+def opening_note(dist: Distribution, size_m: float) -> str | None:
+    """Why ``dist``'s opening (of size ``size_m``) looks implausible, or None.
+
+    Three checks: the size above :data:`PLAUSIBLE_SIZE_M`; a beam narrower than
+    :data:`NARROW_BEAM_DEG` from an opening above :data:`NARROW_BEAM_SIZE_M`; an
+    EULUMDAT luminous area larger than the luminaire's own length and width.
+
+    >>> meta = Metadata("ies", "LM-63-2002", opening=LuminousOpening("circular", 2.0, 2.0, 0))
+    >>> g = np.arange(0.0, 91.0, 1.0)
+    >>> spot = Distribution.from_arrays([0.0], g, [1e4 * np.exp(-(g / 5.0) ** 2)], meta=meta)
+    >>> opening_note(spot, 2.0)
+    'a 2 m luminous opening for a 8.3 degree beam: the area model spreads the beam over the whole opening (used as given)'
+    """
+    op = dist.meta.opening
+    what = f"a {size_m:.3g} m luminous opening"
+    if size_m > PLAUSIBLE_SIZE_M:
+        return (f"{what}: larger than {PLAUSIBLE_SIZE_M:g} m, more than luminaires measure "
+                "(a length in mm or inches read as metres?); used as given")
+    dims = dist.meta.luminaire_dims_m
+    if dist.meta.format == "ldt" and op is not None and dims is not None and dims[0] > 0:
+        length, width = float(dims[0]), float(dims[1]) if dims[1] > 0 else float(dims[0])
+        if op.length_m > 1.01 * length or op.width_m > 1.01 * width:
+            return (f"the luminous area {op.length_m:g} x {op.width_m:g} m is larger than the "
+                    f"luminaire ({length:g} x {width:g} m); used as given")
+    if size_m > NARROW_BEAM_SIZE_M:
+        beam = beam_angles(dist).beam_deg
+        widest = float(np.nanmax(beam)) if np.isfinite(beam).any() else float("nan")
+        if widest < NARROW_BEAM_DEG:  # narrow in every plane: a spot
+            return (f"{what} for a {widest:.2g} degree beam: the area model spreads the "
+                    "beam over the whole opening (used as given)")
+    return None
+
+
+def _dark_side(dist: Distribution, facets) -> int:
+    """:attr:`AreaModel.dark_side`: is the bilinear model zero over every cell of the
+    expanded grid that reaches into gamma > 90 (above) or gamma < 90 (below)?"""
+    if (dist.photometric_type != "C" or len(facets) != 1 or not facets[0].two_sided
+            or abs(abs(facets[0].normal[2]) - 1.0) > 1e-12):
+        return 0
+    v, cd = dist.v_deg, dist.intensity_cd
+    cells = np.flatnonzero(np.diff(v) > 0)
+    lit = (cd[:, cells] > 0).any(axis=0) | (cd[:, cells + 1] > 0).any(axis=0)
+    if not lit[v[cells + 1] > 90.0].any():
+        return 1
+    if not lit[v[cells] < 90.0].any():
+        return -1
+    return 0
 
 
 def _outline(f: Facet) -> np.ndarray:

@@ -163,6 +163,8 @@ def plan(model: AreaModel, local_points: np.ndarray) -> NearFieldPlan:
     pts = np.asarray(local_points, dtype=float).reshape(-1, 3)
     near = np.flatnonzero(_box_distance(pts, model.lo, model.hi) < far_distance_m(model))
     near = near[~_single(model, pts[near])]
+    if model.dark_side:
+        near = near[model.dark_side * pts[near, 2] <= 0.0]
     p = pts[near]
     capped = np.zeros(len(near), dtype=bool)
     counts = np.zeros(len(near), dtype=np.int64)
@@ -240,6 +242,11 @@ class AreaSourceRecord:
         model (all luminaires); None where that was 0.
     at : (3,) float or None
         The point (world metres).
+    where : str
+        What the point belongs to (a scene's surface name; set by the caller).
+    note : str or None
+        The opening's :attr:`~luxkit.light.area.AreaModel.note` (implausible for its
+        file, used as given).
     """
 
     luminaire: int
@@ -250,6 +257,8 @@ class AreaSourceRecord:
     correction_lx: float = 0.0
     correction_pct: float | None = None
     at: np.ndarray | None = None
+    where: str = ""
+    note: str | None = None
 
     def merge(self, other: "AreaSourceRecord") -> None:
         """Add another computation's record of the same luminaire (more points)."""
@@ -260,13 +269,16 @@ class AreaSourceRecord:
             self.correction_lx = other.correction_lx
             self.correction_pct = other.correction_pct
             self.at = other.at
+            self.where = other.where
+        self.note = self.note or other.note
 
     def as_dict(self) -> dict:
         return {"luminaire": self.luminaire, "name": self.name, "points": self.points,
                 "capped_points": self.capped, "max_sub_sources": self.sub_sources,
                 "max_correction_lx": self.correction_lx,
                 "max_correction_pct": self.correction_pct,
-                "at": None if self.at is None else [float(x) for x in self.at]}
+                "at": None if self.at is None else [float(x) for x in self.at],
+                "where": self.where, "note": self.note}
 
 
 @dataclass
@@ -286,23 +298,28 @@ class NearFieldLog:
         else:
             got.merge(record)
 
-    def extend(self, other: "NearFieldLog") -> None:
+    def extend(self, other: "NearFieldLog", where: str | None = None) -> None:
+        """Merge another log of the same luminaires (``where``: name its points)."""
         for rec in other.records.values():
-            self.add(AreaSourceRecord(**vars(rec)))
+            copy = AreaSourceRecord(**vars(rec))
+            if where is not None:
+                copy.where = where
+            self.add(copy)
 
     def as_list(self) -> list[AreaSourceRecord]:
         return [self.records[k] for k in sorted(self.records)]
 
 
-def record(luminaire: int, name: str, plan_: NearFieldPlan, points_world: np.ndarray,
-           e_area: np.ndarray, e_point: np.ndarray, point_total: np.ndarray
-           ) -> AreaSourceRecord:
+def record(luminaire: int, name: str, model: AreaModel, plan_: NearFieldPlan,
+           points_world: np.ndarray, e_area: np.ndarray, e_point: np.ndarray,
+           point_total: np.ndarray) -> AreaSourceRecord:
     """The :class:`AreaSourceRecord` of one luminaire over the near points of a plan.
 
     ``e_area``, ``e_point``: its illuminance at ``plan_.near`` under each model;
     ``point_total``: every luminaire's point-model sum there.
     """
-    rec = AreaSourceRecord(luminaire, name, len(plan_.near), plan_.capped, plan_.most)
+    rec = AreaSourceRecord(luminaire, name, len(plan_.near), plan_.capped, plan_.most,
+                           note=model.note)
     if len(plan_.near):
         delta = e_area - e_point
         k = int(np.argmax(np.abs(delta)))

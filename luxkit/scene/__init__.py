@@ -5,6 +5,8 @@ scene file, and inside its folder unless ``allow_paths`` / ``--allow-outside``
 allows more, see :mod:`luxkit._input`)::
 
     maintenance_factor = 0.8            # optional, default 1
+    point_source = false                # optional: true makes every luminaire a point
+                                        # source (see [[luminaire]] point_source)
     power_density_area = "work plane"   # optional: the reference area of the power
     # power_density_area = ["work plane A", "work plane B"]   # density (W/m^2): a
                                         # [[surface]], or several whose grids only meet
@@ -45,6 +47,12 @@ allows more, see :mod:`luxkit._input`)::
                                         # multiplied by the scene's)
     array = { count = [3, 2], spacing = [2.0, 2.5] }   # optional: a grid of copies
                                         # along +x and +y (aim points move along)
+    point_source = false                # optional (default: the scene's, false): a file
+                                        # with a luminous opening emits from it near the
+                                        # opening (luxkit.light: sub-sources wherever a
+                                        # point is nearer than 16.7 times the opening's
+                                        # size), a point source beyond; true: always the
+                                        # point at its photometric centre
     spectrum = "3000K"                  # optional: a blackbody, a CIE illuminant ("D65",
                                         # "LED-B3") or an SPD file ("led.csv"); default
                                         # the file's own (TM-33, GLDF). With spectra the

@@ -10,6 +10,7 @@ import numpy as np
 
 from ..distribution import Distribution
 from ..illuminance import Luminaire, Occluder, illuminance
+from ..light.near_field import NearFieldLog
 
 
 #: Points per task of :meth:`Scene.compute` on a dask client.
@@ -70,14 +71,17 @@ def surface_chunks(surfaces, step: int):
             yield _chunk(pts, nrm, start, start + step, s.mode, s.axis)
 
 
-def chunk_lux(job: DirectJob, chunk: _Chunk) -> np.ndarray:
-    """Direct lux at a chunk's points (a dask task): the serial path's call, on fewer points."""
+def chunk_lux(job: DirectJob, chunk: _Chunk) -> tuple[np.ndarray, NearFieldLog]:
+    """Direct lux at a chunk's points (a dask task): the serial path's call, on fewer
+    points; and the records of the area sources there."""
     pts = np.array(chunk.points, dtype=float)  # writable, C order: the kernels' signature
     nrm = chunk.normals
     if chunk.normal_row is not None:
         nrm = np.broadcast_to(chunk.normal_row, pts.shape)  # as Grid.normals
-    return illuminance(pts, nrm, job.luminaires, job.occluder(), mode=chunk.mode,
-                       axis=chunk.axis)
+    log = NearFieldLog()
+    lux = illuminance(pts, nrm, job.luminaires, job.occluder(), mode=chunk.mode,
+                      axis=chunk.axis, near_field=log)
+    return lux, log
 
 
 def _warm_kernels() -> float:

@@ -13,6 +13,7 @@ from .. import _dask
 from ..colour.exposure import scene_melanopic
 from ..errors import InputError, LuxkitWarning
 from ..illuminance import Luminaire, Occluder, illuminance
+from ..light.near_field import NearFieldLog
 from ..radiosity import Reflector, solve
 from ..surfaces import (Grid, MeshSurface, SurfaceStats, csv_bytes, grids_overlap,
                         mesh_output_bytes, same_plane, surface_stats)
@@ -22,8 +23,8 @@ from .gather import gather, surface_luminance
 from .limits import ResourceEstimate, ResourceLimits
 from .observers import observer_glare
 from .orientation import FACING_DEG
-from .parts import (LuminaireEntry, SceneSurface, ScheduleRow, installed_power_w,
-                    power_density, schedule_row, tilt_files)
+from .parts import (LuminaireEntry, SceneSurface, ScheduleRow, area_sources,
+                    installed_power_w, power_density, schedule_row, tilt_files)
 from .results import SceneResult
 
 if TYPE_CHECKING:
@@ -297,16 +298,21 @@ class Scene:
                              "without shadows compute the direct light only "
                              "(interreflections=False, --direct-only)")
         kernel_s = None
-        if client is None:
-            direct = self._direct_lux(shadows, progress)
-        else:
-            kernel_s = warm_workers(client, progress)
-            direct = self._direct_lux_dask(shadows, progress, client, chunk_points)
+        log = NearFieldLog()
+        with warnings.catch_warnings():  # an implausible opening: said once, by _warn
+            warnings.simplefilter("ignore", LuxkitWarning)
+            if client is None:
+                direct = self._direct_lux(shadows, progress, log)
+            else:
+                kernel_s = warm_workers(client, progress)
+                direct = self._direct_lux_dask(shadows, progress, client, chunk_points, log)
+        areas = area_sources(self.entries, self.luminaires, log)
         if not on:
             stats = self._stats(direct)
             return self._with_melanopic(SceneResult(
                 list(self.surfaces), direct, stats, direct_lux=direct, direct_stats=stats,
-                warnings=self._warn(direct, shadows), worker_kernel_s=kernel_s), shadows, client)
+                warnings=self._warn(direct, shadows, areas=areas), worker_kernel_s=kernel_s,
+                area_sources=areas), shadows, client)
         sol = self.solve_interreflections(progress=progress, limits=limits,
                                           patch_size_m=patch_size_m, tolerance=tolerance)
         indirect = gather(sol, self.surfaces, progress=progress)
@@ -316,8 +322,8 @@ class Scene:
             list(self.surfaces), total, self._stats(total), direct_lux=direct,
             direct_stats=self._stats(direct), indirect_lux=indirect,
             indirect_stats=self._stats(indirect), luminance_cd_m2=lum, solution=sol,
-            warnings=sol.warnings + self._warn(direct, shadows, total),
-            worker_kernel_s=kernel_s), shadows, client)
+            warnings=sol.warnings + self._warn(direct, shadows, total, areas),
+            worker_kernel_s=kernel_s, area_sources=areas), shadows, client)
 
     def _with_melanopic(self, result: SceneResult, shadows: bool, client) -> SceneResult:
         """``result`` with :attr:`SceneResult.melanopic` (melanopic EDI when the luminaires
@@ -325,17 +331,22 @@ class Scene:
         result.melanopic = scene_melanopic(self, result, shadows=shadows, client=client)
         return result
 
-    def _warn(self, direct, shadows: bool, total=None) -> list[str]:
-        """:func:`dark_warnings` of the direct light (and the total) and
-        :func:`power_density_notes`, each issued as a LuxkitWarning."""
+    def _warn(self, direct, shadows: bool, total=None, areas=()) -> list[str]:
+        """:func:`dark_warnings` of the direct light (and the total),
+        :func:`power_density_notes` and the implausible luminous openings, each issued
+        as a LuxkitWarning."""
         notes = dark_warnings(self, direct, shadows=shadows, total_lux=total)
         notes += power_density_notes(self)
+        notes += [f"luminaire {row['luminaire']!r}: {row['note']}" for row in areas
+                  if row["note"] and row["points"]]
         for note in notes:
             warnings.warn(note, LuxkitWarning, stacklevel=3)
         return notes
 
-    def _direct_lux(self, shadows: bool, progress) -> list[np.ndarray]:
-        """Direct lux per surface, with shadows from the occluders if ``shadows``."""
+    def _direct_lux(self, shadows: bool, progress, log: NearFieldLog | None = None
+                    ) -> list[np.ndarray]:
+        """Direct lux per surface, with shadows from the occluders if ``shadows``; the area
+        sources' records go to ``log``, each point named by its surface."""
         occ = Occluder(self.occluders) if (shadows and self.occluders) else None
         total = self.n_points * len(self.luminaires)
         base = 0
@@ -346,14 +357,17 @@ class Scene:
             if progress is not None:
                 def cb(done, _total, _base=base):
                     progress("illuminance", _base + done, total)
+            part = NearFieldLog()
             lux.append(illuminance(pts, None if s.mode == "cylindrical" else s.surface.normals,
                                    self.luminaires, occ, mode=s.mode, axis=s.axis,
-                                   progress=cb))
+                                   progress=cb, near_field=part))
+            if log is not None:
+                log.extend(part, where=s.name)
             base += len(pts) * len(self.luminaires)
         return lux
 
-    def _direct_lux_dask(self, shadows: bool, progress, client, chunk_points: int
-                         ) -> list[np.ndarray]:
+    def _direct_lux_dask(self, shadows: bool, progress, client, chunk_points: int,
+                         log: NearFieldLog | None = None) -> list[np.ndarray]:
         """:meth:`_direct_lux` with each chunk of ``chunk_points`` points a task on ``client``;
         the chunks are cut as the tasks run, so one surface's points are held at a time."""
         step = int(chunk_points)
@@ -364,16 +378,22 @@ class Scene:
         total = self.n_points * n_lum
         done_pairs = 0
 
-        def done(_k: int, lux: np.ndarray) -> None:
+        def done(_k: int, got) -> None:
             nonlocal done_pairs
-            done_pairs += len(lux) * n_lum
+            done_pairs += len(got[0]) * n_lum
             if progress is not None:
                 progress("illuminance", done_pairs, total)
 
         parts = iter(_dask.ordered_map(client, chunk_lux, job, surface_chunks(self.surfaces, step),
                                        done=done))
-        sizes = [_surface_points(s.surface) for s in self.surfaces]
-        return [np.concatenate([next(parts) for _ in range(0, n, step)]) for n in sizes]
+        out = []
+        for s in self.surfaces:
+            chunks = [next(parts) for _ in range(0, _surface_points(s.surface), step)]
+            out.append(np.concatenate([lux for lux, _ in chunks]))
+            for _, part in chunks:
+                if log is not None:
+                    log.extend(part, where=s.name)
+        return out
 
     def _stats(self, lux) -> list[SurfaceStats]:
         return [surface_stats(e, s.surface.weights, name=s.name, area_m2=s.surface.area_m2)

@@ -28,7 +28,7 @@ from .parts import LuminaireEntry, SceneSurface
 
 
 _LUM_KEYS = {"name", "file", "position", "aim", "direction", "spin_deg", "flux_lm", "flux",
-             "array", "maintenance_factor", "spectrum"}
+             "array", "maintenance_factor", "spectrum", "point_source"}
 
 
 _SURF_KEYS = {"name", "grid", "mesh", "mode", "axis", "at", "max_edge", "flip", "normal",
@@ -63,8 +63,9 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
     for k, m in enumerate(table_list(ctx, doc, "mesh"), 1):
         add_mesh(ctx, table_where("mesh", k), m, scene, files)
     classify_tables(ctx, scene)
+    point_source = _read_bool(ctx, "", "point_source", doc.get("point_source", False))
     for k, lum in enumerate(table_list(ctx, doc, "luminaire"), 1):
-        _add_luminaires(ctx, table_where("luminaire", k), lum, scene, files)
+        _add_luminaires(ctx, table_where("luminaire", k), lum, scene, files, point_source)
     for k, s in enumerate(table_list(ctx, doc, "surface"), 1):
         _add_surface(ctx, table_where("surface", k), s, scene)
     for k, o in enumerate(table_list(ctx, doc, "observer"), 1):
@@ -131,7 +132,7 @@ def _scene_document(ctx, text: str) -> dict:
         raise InputError(f"{ctx.source}: invalid scene: arrays or tables nested too deep to "
                          "read (a scene needs at most 3 levels)") from None
     allowed = {"mesh", "luminaire", "surface", "observer", "maintenance_factor", "title",
-               "power_density_area", "power_density_luminaires"}
+               "power_density_area", "power_density_luminaires", "point_source"}
     unknown = sorted(set(doc) - allowed)
     if unknown:
         raise ctx.error("", f"unknown key {unknown[0]!r} (valid: {', '.join(sorted(allowed))})")
@@ -194,8 +195,16 @@ def _array_offsets(ctx, where: str, lum: dict, scene: Scene) -> list[np.ndarray]
     return [np.array([i * sp[0], j * sp[1], 0.0]) for j in range(cnt[1]) for i in range(cnt[0])]
 
 
-def _add_luminaires(ctx, where: str, lum: dict, scene: Scene, files: SceneFiles) -> None:
-    """One ``[[luminaire]]`` table: its file placed once or as an array."""
+def _read_bool(ctx, where: str, key: str, value) -> bool:
+    if not isinstance(value, bool):
+        raise ctx.error(where, f"expected {key!r} as true or false, found {fmt_value(value)}")
+    return value
+
+
+def _add_luminaires(ctx, where: str, lum: dict, scene: Scene, files: SceneFiles,
+                    point_source: bool = False) -> None:
+    """One ``[[luminaire]]`` table: its file placed once or as an array (a point source
+    throughout with ``point_source``, the scene's unless the table gives its own)."""
     check_keys(ctx, where, lum, _LUM_KEYS, ("file", "position"))
     dist = _luminaire_file(ctx, where, lum, scene, files)
     pos, aim, direction, spin = _luminaire_pose(ctx, where, lum)
@@ -206,6 +215,7 @@ def _add_luminaires(ctx, where: str, lum: dict, scene: Scene, files: SceneFiles)
         flux = read_number(ctx, where, "flux_lm", flux, positive=True)
     lmf = read_maintenance_factor(ctx, where, lum.get("maintenance_factor",
                                                   scene.maintenance_factor))
+    point_source = _read_bool(ctx, where, "point_source", lum.get("point_source", point_source))
     offsets = _array_offsets(ctx, where, lum, scene)
     name = lum.get("name", Path(str(lum["file"])).stem)
     if not isinstance(name, str):
@@ -216,7 +226,7 @@ def _add_luminaires(ctx, where: str, lum: dict, scene: Scene, files: SceneFiles)
             placed.append(Luminaire(
                 dist, position=pos + off, aim=None if aim is None else aim + off,
                 direction=direction, spin_deg=spin, flux_lm=flux,
-                maintenance_factor=lmf,
+                maintenance_factor=lmf, point_source=point_source,
                 name=name if len(offsets) == 1 else f"{name}[{n_off}]"))
         except InputError as exc:
             raise ctx.error(where, str(exc)) from None

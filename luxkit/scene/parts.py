@@ -9,6 +9,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..illuminance import Luminaire
+from ..light.area import area_model
+from ..light.near_field import AreaSourceRecord, NearFieldLog, far_distance_m
 from ..photometry import input_watts, luminous_flux
 from ..surfaces import Grid, MeshSurface
 
@@ -157,3 +159,50 @@ def installed_power_w(luminaires) -> float | None:
             return None
         total += w
     return total
+
+
+def _opening_text(lum: Luminaire) -> str:
+    """``"rectangular 1.2 x 0.2 m"``, ``"circular 0.15 m"``: the opening as the file gives it."""
+    op = lum.dist.meta.opening
+    dims = [x for x in (op.length_m, op.width_m, op.height_m) if x > 0]
+    if op.shape in ("circular", "sphere") or (len(dims) > 1 and len(set(dims)) == 1
+                                               and op.shape != "box"):
+        return f"{op.shape} {dims[0]:g} m"
+    return f"{op.shape} {' x '.join(f'{x:g}' for x in dims)} m"
+
+
+def area_sources(entries, luminaires, log: NearFieldLog) -> list[dict]:
+    """One row per ``[[luminaire]]`` table whose file has a luminous opening.
+
+    ``model`` is ``"area"`` (the opening emits where a point is nearer than
+    ``far_distance_m``) or ``"point"`` (``point_source = true``); ``points`` counts
+    the calculation points, over all copies and surfaces, that got the area model;
+    ``max_correction_lx`` / ``max_correction_pct`` is the largest change it made
+    to one point's direct illuminance (``where``: the surface, ``at``: the point),
+    the percentage of the point-source value there; ``capped_points`` the points
+    nearer than the rule resolves; ``note`` an implausible opening (used as given).
+    """
+    index = {id(lum): k for k, lum in enumerate(luminaires)}
+    listed = {id(lum) for e in entries for lum in e.luminaires}
+    groups = [(e.name, list(e.luminaires)) for e in entries if e.luminaires]
+    groups += [(lum.name, [lum]) for lum in luminaires if id(lum) not in listed]
+    rows = []
+    for name, lums in groups:
+        first = lums[0]
+        model = area_model(first.dist)
+        if model is None:
+            continue
+        merged = AreaSourceRecord(-1, name)
+        for lum in lums:
+            rec = log.records.get(index.get(id(lum), -1))
+            if rec is not None:
+                merged.merge(rec)
+        row = {"luminaire": name, "copies": len(lums), "opening": _opening_text(first),
+               "size_m": model.size_m,
+               "model": "point" if all(lum.point_source for lum in lums) else "area",
+               "far_distance_m": far_distance_m(model)}
+        row.update({k: v for k, v in merged.as_dict().items()
+                    if k not in ("luminaire", "name")})
+        row["note"] = model.note
+        rows.append(row)
+    return rows

@@ -41,6 +41,10 @@ class SceneResult:
     #: Melanopic EDI per point and at the observers when the luminaires have spectra
     #: (:class:`luxkit.colour.exposure.SceneMelanopic`); None without spectra.
     melanopic: Any = None
+    #: The luminaires with a luminous opening, one row per ``[[luminaire]]`` table
+    #: (:func:`luxkit.scene.parts.area_sources`): treated as an area source or not, at
+    #: how many points, and the largest near-field correction of the direct light.
+    area_sources: list = field(default_factory=list)
 
     @property
     def interreflections(self) -> bool:
