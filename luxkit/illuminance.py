@@ -1076,11 +1076,13 @@ def _area_sources(out: np.ndarray, pts: np.ndarray, facing: _Facing, luminaires:
     pairs weigh -1), and every pair's shadow ray is the true segment.
     """
     work, batches, slots = [], _Batches(), 0
+    unit = facing.as_unit(len(pts))
     for k, lum in enumerate(luminaires):
         model = lum.area
         if model is None:
             continue
-        near = plan(model, (pts - lum.position) @ lum.rotation)
+        near = plan(model, (pts - lum.position) @ lum.rotation,
+                    None if facing.code != 0 else unit.unit(0, len(pts)) @ lum.rotation)
         work.append((k, lum, near, slots))
         n = len(near.near)
         if n:
@@ -1092,7 +1094,7 @@ def _area_sources(out: np.ndarray, pts: np.ndarray, facing: _Facing, luminaires:
         slots += n
     if not work:
         return
-    area_lx, point_lx = batches.evaluate(pts, facing.as_unit(len(pts)), occ, chunk, slots)
+    area_lx, point_lx = batches.evaluate(pts, unit, occ, chunk, slots)
     before = out.copy() if log is not None else None
     for k, lum, near, at in work:
         stop = at + len(near.near)

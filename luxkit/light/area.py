@@ -330,6 +330,9 @@ class AreaModel:
     note : str or None
         Why the opening looks implausible for its file (:func:`opening_note`); it
         is used as given all the same.
+    step_deg : float
+        The finest angle step of the file's grid (vertical, or horizontal when the
+        file has more than one plane): the scale on which its intensity may change.
     """
 
     facets: tuple[Facet, ...]
@@ -340,6 +343,7 @@ class AreaModel:
     hi: np.ndarray
     dark_side: int = 0
     note: str | None = None
+    step_deg: float = 5.0
 
     @property
     def flat(self) -> bool:
@@ -379,7 +383,8 @@ def area_model(dist: Distribution) -> AreaModel | None:
             model = AreaModel(facets, facet_distributions(dist, facets), size, extent,
                               np.min([f.lo for f in facets], axis=0),
                               np.max([f.hi for f in facets], axis=0),
-                              _dark_side(dist, facets), opening_note(dist, size))
+                              _dark_side(dist, facets), opening_note(dist, size),
+                              _finest_step_deg(dist))
     if id(dist) not in _MODELS:
         weakref.finalize(dist, _MODELS.pop, id(dist), None)
     _MODELS[id(dist)] = (key, model)
@@ -429,6 +434,16 @@ def opening_note(dist: Distribution, size_m: float) -> str | None:
             return (f"{what} for a {widest:.2g} degree beam: the area model spreads the "
                     "beam over the whole opening (used as given)")
     return None
+
+
+def _finest_step_deg(dist: Distribution) -> float:
+    """:attr:`AreaModel.step_deg`."""
+    steps = [np.diff(dist.v_deg)]
+    if len(np.unique(dist.h_stored_deg)) > 1:
+        steps.append(np.diff(dist.h_deg))
+    allsteps = np.concatenate(steps)
+    allsteps = allsteps[allsteps > 1e-6]
+    return float(allsteps.min()) if len(allsteps) else 180.0
 
 
 def _dark_side(dist: Distribution, facets) -> int:
@@ -571,6 +586,44 @@ def node_bounds(f: Facet, node) -> tuple[np.ndarray, np.ndarray]:
     ph = np.array(phis)
     pts = _polar(f, np.array([u0, u1])[:, None], ph[None, :]).reshape(-1, 3)
     return pts.min(axis=0), pts.max(axis=0)
+
+
+def node_spans(f: Facet, node, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The angles (radians, (m,) each) the node spans along its two parameters, seen
+    from each of ``points`` (m, 3): how far the direction to the luminaire moves across
+    it."""
+    u0, u1, v0, v1 = node
+    if f.kind == "quad":
+        c = _bilinear(f, [u0, u1, u0, u1], [v0, v0, v1, v1])
+        pairs_u, pairs_v = ((0, 1), (2, 3)), ((0, 2), (1, 3))
+    else:
+        phi = np.linspace(v0, v1, 5)
+        c = np.vstack([_polar(f, np.full(5, u0), phi), _polar(f, np.full(5, u1), phi)])
+        pairs_u = tuple((k, k + 5) for k in range(5))
+        pairs_v = tuple((5 + i, 5 + j) for i in range(5) for j in range(i + 1, 5))
+    w = c[None, :, :] - points[:, None, :]
+    w /= np.maximum(np.sqrt(np.einsum("mkd,mkd->mk", w, w)), 1e-300)[:, :, None]
+
+    def widest(pairs) -> np.ndarray:
+        # the angle between unit vectors a, b is 2 asin(|a - b| / 2)
+        d = w[:, [i for i, _ in pairs]] - w[:, [j for _, j in pairs]]
+        chord = np.sqrt(np.einsum("mkd,mkd->mk", d, d)).max(axis=1)
+        return 2.0 * np.arcsin(np.minimum(0.5 * chord, 1.0))
+
+    return widest(pairs_u), widest(pairs_v)
+
+
+def node_straddles(f: Facet, node, points: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """(m,) True where the plane through each point with its normal cuts the node (the
+    receiver's horizon crosses it: the integrand has a kink there)."""
+    u0, u1, v0, v1 = node
+    if f.kind == "quad":
+        c = _bilinear(f, [u0, u1, u0, u1], [v0, v0, v1, v1])
+    else:
+        phi = np.linspace(v0, v1, 9)
+        c = np.vstack([_polar(f, np.full(9, u0), phi), _polar(f, np.full(9, u1), phi)])
+    side = np.einsum("mkd,md->mk", c[None, :, :] - points[:, None, :], normals)
+    return (side.min(axis=1) < 0.0) & (side.max(axis=1) > 0.0)
 
 
 def split(f: Facet, node, along_u: bool, along_v: bool) -> list[tuple]:

@@ -60,6 +60,16 @@ POINT_RATIO = ORDER_RATIOS[0]
 #: Lambertian disc on its axis, (l^2 + w^2) / (6 r^2) for a rectangle).
 FAR_RATIO = 0.06
 
+#: The angle (in steps of the file's grid, AreaModel.step_deg, at least MIN_STEP_DEG)
+#: that the last rung of ORDER_RATIOS may span: a node that spans more, seen from the
+#: point, is cut finer, so the intensity's variation across the opening is followed.
+ANGLE_POINTS_DEG = 6.0
+MIN_STEP_DEG = 2.5
+
+#: A node that a planar receiver's horizon cuts (the integrand has a kink there) counts
+#: this many times its size.
+HORIZON_FACTOR = 2.0
+
 #: A node of the quadtree is used whole (its cells) when it needs at most this many
 #: cells along each parameter; else it is split in halves.
 LEAF_CELLS = 2
@@ -123,13 +133,11 @@ def _box_distance(points: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndar
     return np.sqrt(np.einsum("...k,...k->...", gap, gap))
 
 
-def _cells(extent: float, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(cells, Gauss points) along one parameter of extent ``extent`` at distances r:
-    the fewest points of :data:`ORDER_RATIOS` that cover extent / r, else cells of
-    the last ratio with its points."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = np.where(r > 0, extent / r, np.inf)
-    points = np.full(len(r), len(ORDER_RATIOS), dtype=np.int64)
+def _cells(ratio: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(cells, Gauss points) along one parameter at effective extent / distance ratios:
+    the fewest points of :data:`ORDER_RATIOS` that cover the ratio, else cells of the
+    last ratio with its points."""
+    points = np.full(len(ratio), len(ORDER_RATIOS), dtype=np.int64)
     for g in range(len(ORDER_RATIOS), 0, -1):
         points[ratio <= ORDER_RATIOS[g - 1]] = g
     last = ORDER_RATIOS[-1]
@@ -149,8 +157,13 @@ def _single(model: AreaModel, p: np.ndarray) -> np.ndarray:
     return one & model.flat
 
 
-def plan(model: AreaModel, local_points: np.ndarray) -> NearFieldPlan:
+def plan(model: AreaModel, local_points: np.ndarray, local_normals: np.ndarray | None = None
+         ) -> NearFieldPlan:
     """The rule applied to points (n, 3) in the luminaire frame (metres).
+
+    ``local_normals`` (n, 3), unit, in the luminaire frame: planar receivers, whose
+    horizon (the plane through the point) may cut the opening; None for the
+    cylindrical kinds, which have none.
 
     >>> from luxkit.distribution import Distribution, LuminousOpening, Metadata
     >>> meta = Metadata("ies", "LM-63-2002", opening=LuminousOpening("rectangular", 1.2, 0.2, 0))
@@ -166,12 +179,14 @@ def plan(model: AreaModel, local_points: np.ndarray) -> NearFieldPlan:
     if model.dark_side:
         near = near[model.dark_side * pts[near, 2] <= 0.0]
     p = pts[near]
+    nrm = None if local_normals is None else np.asarray(local_normals, dtype=float)[near]
     capped = np.zeros(len(near), dtype=bool)
     counts = np.zeros(len(near), dtype=np.int64)
     pairs = []
+    walk = _Walk(p, nrm, ANGLE_POINTS_DEG * max(model.step_deg, MIN_STEP_DEG), capped)
     for f in model.facets:
         rows: list = []
-        _leaves(f, area.root(f), np.arange(len(near)), p, 0, rows, capped)
+        walk.leaves(f, area.root(f), np.arange(len(near)), 0, rows)
         if rows:
             point = np.concatenate([r[0] for r in rows])
             offset = np.vstack([r[1] for r in rows])
@@ -183,40 +198,61 @@ def plan(model: AreaModel, local_points: np.ndarray) -> NearFieldPlan:
     return NearFieldPlan(near, pairs, int(capped.sum()), int(counts.max(initial=0)))
 
 
-def _leaves(f, node, idx: np.ndarray, p: np.ndarray, depth: int, rows: list,
-            capped: np.ndarray) -> None:
-    """Points ``idx`` at ``node``: leaves where the node needs at most LEAF_CELLS cells
-    per parameter (its sub-sources, each point x each), the rest down the quadtree."""
-    lo, hi = area.node_bounds(f, node)
-    r = _box_distance(p[idx], lo, hi)
-    su, sv = area.node_extent(f, node)
-    nu, gu = _cells(su, r)
-    nv, gv = _cells(sv, r)
-    leaf = (nu <= LEAF_CELLS) & (nv <= LEAF_CELLS)
-    if depth >= MAX_DEPTH:
-        capped[idx[~leaf]] = True
-        nu, nv = np.minimum(nu, LEAF_CELLS), np.minimum(nv, LEAF_CELLS)
-        leaf[:] = True
-    if leaf.any():
-        # one code per (cells, points) pair of both parameters (cells <= LEAF_CELLS,
-        # points <= len(ORDER_RATIOS) at a leaf)
-        base_c, base_g = LEAF_CELLS + 1, len(ORDER_RATIOS) + 1
-        code = ((nu * base_g + gu) * base_c + nv) * base_g + gv
-        at_leaf, code = idx[leaf], code[leaf]
-        for c in np.unique(code):
-            at = at_leaf[code == c]
-            c = int(c)
-            cells = (c // (base_g * base_c * base_g), (c // (base_c * base_g)) % base_g,
-                     (c // base_g) % base_c, c % base_g)
-            pos, share = area.node_points(f, node, cells)
-            rows.append((np.repeat(at, len(share)), np.tile(pos, (len(at), 1)),
-                         np.tile(share, len(at))))
-    rest = ~leaf
-    if rest.any():
-        split_u = bool((nu[rest] > LEAF_CELLS).any())
-        split_v = bool((nv[rest] > LEAF_CELLS).any())
-        for child in area.split(f, node, split_u, split_v):
-            _leaves(f, child, idx[rest], p, depth + 1, rows, capped)
+class _Walk:
+    """The quadtree walk of :func:`plan` over one set of points."""
+
+    def __init__(self, p, normals, angle_deg: float, capped):
+        self.p, self.normals, self.capped = p, normals, capped
+        # the ratio of a node that spans angle_deg per ORDER_RATIOS[-1] (its points)
+        self.per_radian = ORDER_RATIOS[-1] / np.radians(angle_deg)
+
+    def ratios(self, f, node, idx):
+        """The effective extent / distance along both parameters at points ``idx``."""
+        p = self.p[idx]
+        lo, hi = area.node_bounds(f, node)
+        r = _box_distance(p, lo, hi)
+        su, sv = area.node_extent(f, node)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ru, rv = np.where(r > 0, su / r, np.inf), np.where(r > 0, sv / r, np.inf)
+        au, av = area.node_spans(f, node, p)
+        ru, rv = np.maximum(ru, au * self.per_radian), np.maximum(rv, av * self.per_radian)
+        if self.normals is not None:
+            kink = area.node_straddles(f, node, p, self.normals[idx])
+            ru, rv = np.where(kink, ru * HORIZON_FACTOR, ru), np.where(kink, rv * HORIZON_FACTOR,
+                                                                        rv)
+        return ru, rv
+
+    def leaves(self, f, node, idx: np.ndarray, depth: int, rows: list) -> None:
+        """Points ``idx`` at ``node``: leaves where the node needs at most LEAF_CELLS cells
+        per parameter (its sub-sources, each point x each), the rest down the quadtree."""
+        ru, rv = self.ratios(f, node, idx)
+        nu, gu = _cells(ru)
+        nv, gv = _cells(rv)
+        leaf = (nu <= LEAF_CELLS) & (nv <= LEAF_CELLS)
+        if depth >= MAX_DEPTH:
+            self.capped[idx[~leaf]] = True
+            nu, nv = np.minimum(nu, LEAF_CELLS), np.minimum(nv, LEAF_CELLS)
+            leaf[:] = True
+        if leaf.any():
+            # one code per (cells, points) pair of both parameters (cells <= LEAF_CELLS,
+            # points <= len(ORDER_RATIOS) at a leaf)
+            base_c, base_g = LEAF_CELLS + 1, len(ORDER_RATIOS) + 1
+            code = ((nu * base_g + gu) * base_c + nv) * base_g + gv
+            at_leaf, code = idx[leaf], code[leaf]
+            for c in np.unique(code):
+                at = at_leaf[code == c]
+                c = int(c)
+                cells = (c // (base_g * base_c * base_g), (c // (base_c * base_g)) % base_g,
+                         (c // base_g) % base_c, c % base_g)
+                pos, share = area.node_points(f, node, cells)
+                rows.append((np.repeat(at, len(share)), np.tile(pos, (len(at), 1)),
+                             np.tile(share, len(at))))
+        rest = ~leaf
+        if rest.any():
+            split_u = bool((nu[rest] > LEAF_CELLS).any())
+            split_v = bool((nv[rest] > LEAF_CELLS).any())
+            for child in area.split(f, node, split_u, split_v):
+                self.leaves(f, child, idx[rest], depth + 1, rows)
 
 
 @dataclass
