@@ -267,10 +267,90 @@ def closed_form_check() -> dict:
             "rectangle_rel": (rect / exact_rect - 1.0).tolist()}
 
 
+def _mesh_polygons(mesh, rho, k: int) -> list[str]:
+    """A mesh as Radiance polygons of grey plastic (diffuse reflectance rho, no specular)."""
+    rho = np.broadcast_to(np.asarray(rho, dtype=float), (len(mesh.faces),))
+    lines = [f"void plastic m{k}_{v:.6g} 0 0 5 {v:.6g} {v:.6g} {v:.6g} 0 0" for v in np.unique(rho)]
+    for f, tri in enumerate(mesh.triangles):
+        lines.append(f"m{k}_{rho[f]:.6g} polygon p{k}_{f} 0 0 9 "
+                     + " ".join(f"{x:.9g}" for x in tri.ravel()))
+    return lines
+
+
+def office_lux(piece: float, ab: int, ad: int, points, normals) -> np.ndarray:
+    """rtrace lux at points of the sample office: its meshes (the file's reflectances)
+    and its luminaires emitting from their openings (ies2rad without -i, -m the
+    luminaire's scale, polygons cut to ``piece``); ``ab`` 0 gives the direct light."""
+    import luxkit
+
+    scene = luxkit.load_scene(ROOT / "data/scenes/office.toml")
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        (work / "EMPTY.tab").write_text("")
+        lines = []
+        for k, lum in enumerate(scene.luminaires):
+            if not np.allclose(lum.rotation, np.eye(3), atol=1e-12):
+                raise ValueError("office_lux writes untilted, unspun luminaires only")
+            (work / f"l{k}.ies").write_bytes(Path(lum.dist.meta.source).read_bytes())
+            _run(["ies2rad", "-dm", "-f", "EMPTY.tab", "-c", "1", "1", "1", "-m",
+                  f"{lum.scale:.12g}", "-o", f"l{k}", f"l{k}.ies"], work)
+            prims = _primitives((work / f"l{k}.rad").read_text())
+            moved = []
+            for mod, typ, name, s_, i_, r_ in _split(prims, piece):
+                if typ in ("polygon", "ring"):
+                    v = [float(x) for x in r_]
+                    step = 3 if typ == "polygon" else 8
+                    for j in range(0, len(v), step):
+                        v[j:j + 3] = list(np.add(v[j:j + 3], lum.position))
+                    r_ = [f"{x:.9g}" for x in v]
+                moved.append((mod, typ, name, s_, i_, r_))
+            lines.append(_write(moved))
+        for k, refl in enumerate(scene.reflectors()):
+            lines += _mesh_polygons(refl.mesh, refl.reflectance, k)
+        (work / "scene.rad").write_text("\n".join(lines) + "\n")
+        octree = subprocess.run([str(_pyradiance() / "bin" / "oconv"), "scene.rad"], cwd=work,
+                                capture_output=True, timeout=600,
+                                env={**os.environ, "RAYPATH": f".{os.pathsep}"
+                                     f"{_pyradiance() / 'lib'}"})
+        if octree.returncode != 0:
+            raise RuntimeError(octree.stderr.decode())
+        (work / "scene.oct").write_bytes(octree.stdout)
+        rays = "\n".join(" ".join(f"{x:.9g}" for x in (*p, *n)) for p, n in zip(points, normals))
+        out = _run(["rtrace", "-h", "-I+", "-ab", str(ab), "-ad", str(ad), "-as", "0", "-aa", "0",
+                    "-lw", "1e-7", "-lr", "100", "-dj", "0", "-dt", "0", "-dc", "1", "-dr", "0",
+                    "-ds", "0", "scene.oct"], work, stdin=rays + "\n")
+    rgb = np.array([[float(x) for x in line.split()] for line in out.strip().splitlines()])
+    return 179.0 * (0.265 * rgb[:, 0] + 0.670 * rgb[:, 1] + 0.065 * rgb[:, 2])
+
+
+def office(ab: int, ad: int) -> dict:
+    """The sample office's desk top, total light with area sources: rtrace's direct
+    light with 10 mm pieces plus its interreflected light (total - direct of one run
+    with 50 mm pieces, -ab ``ab`` -ad ``ad``)."""
+    import luxkit
+
+    scene = luxkit.load_scene(ROOT / "data/scenes/office.toml")
+    desk = [s.surface for s in scene.surfaces if s.name == "desk top"][0]
+    pts, nrm = desk.points, np.broadcast_to(desk.normals, desk.points.shape)
+    t0 = time.perf_counter()
+    direct = office_lux(0.01, 0, 0, pts, nrm)
+    coarse_direct = office_lux(0.05, 0, 0, pts, nrm)
+    total = office_lux(0.05, ab, ad, pts, nrm)
+    seconds = time.perf_counter() - t0
+    indirect = total - coarse_direct
+    w = np.asarray(desk.weights, dtype=float)
+    avg = lambda e: float(np.average(e, weights=w))  # noqa: E731
+    return {"points": len(pts), "ab": ab, "ad": ad, "direct_avg_lx": avg(direct),
+            "direct_avg_lx_50mm": avg(coarse_direct), "indirect_avg_lx": avg(indirect),
+            "total_avg_lx": avg(direct + indirect), "seconds": seconds}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--write", action="store_true", help=f"store the numbers in {OUT}")
     ap.add_argument("--repeat", type=int, default=16, help="rays per point of the jittered run")
+    ap.add_argument("--office", default="10,1024", metavar="AB,AD",
+                    help="rtrace -ab, -ad of the office's interreflections ('' skips it)")
     args = ap.parse_args()
     pts, nrm, lab = receivers()
     t0 = time.perf_counter()
@@ -300,6 +380,13 @@ def main() -> None:
         print(f"{key:12s} {rel:32s} Emax {fine.max():9.1f} lx; coarse vs fine {d_coarse:.3%}, "
               f"jittered mean of {args.repeat} vs fine {d_jit:.3%} (one jittered ray's spread "
               f"up to {noise:.1%}) where E > 1 % of the max")
+    if args.office:
+        ab, ad = (int(x) for x in args.office.split(","))
+        doc["office"] = off = office(ab, ad)
+        print(f"office desk top (area sources): direct {off['direct_avg_lx']:.2f} lx (50 mm "
+              f"pieces {off['direct_avg_lx_50mm']:.2f}), interreflected "
+              f"{off['indirect_avg_lx']:.2f} lx (-ab {ab} -ad {ad}), total "
+              f"{off['total_avg_lx']:.2f} lx ({off['seconds']:.0f} s)")
     print(f"({time.perf_counter() - t0:.0f} s)")
     if args.write:
         OUT.write_text(json.dumps(doc, indent=1) + "\n")

@@ -657,6 +657,13 @@ def _flux_onto(p: _patches.Patches, q: np.ndarray, lux: np.ndarray, lum, occ) ->
     room is the emitted flux, exactly for a uniform intensity and to the
     distribution's resolution otherwise, where area x mean E misses or overshoots
     the peak of E ~ h / d^3 near the luminaire.
+
+    An area source (a luminaire with a luminous opening, :mod:`luxkit.light`): ``lux``
+    is already its light (:func:`luxkit.illuminance` emits from the opening); near
+    patches take Phi = integral of E dA over the same sub-triangles (area x E at
+    each centroid: the light of an opening is not E d^3 / h from its centre), and a
+    patch whose plane does not face the photometric centre but that the opening
+    lights (a wall at the end of a linear luminaire) takes its area x mean E.
     """
     at = np.asarray(lum.position, dtype=float)
     omega = _solid_angles(p.triangles, at)
@@ -669,12 +676,20 @@ def _flux_onto(p: _patches.Patches, q: np.ndarray, lux: np.ndarray, lum, occ) ->
     unit = h[far, None] / np.linalg.norm(q[far] - at, axis=2) ** 3
     out[far] = omega[far] * lux[far].sum(axis=1) / unit.sum(axis=1)
     near = np.nonzero(lit & (omega > FLUX_STERADIANS))[0]
+    area = lum.area is not None
     if len(near):
         tri, owner, sub = _split_to_solid_angle(p.triangles[near], near, at)
         centre = tri.mean(axis=1)
         e = illuminance(centre, p.normals[owner], [lum], occ)
-        part = sub * e * np.linalg.norm(centre - at, axis=1) ** 3 / h[owner]
+        if area:
+            part = e * 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0],
+                                                     tri[:, 2] - tri[:, 0]), axis=1)
+        else:
+            part = sub * e * np.linalg.norm(centre - at, axis=1) ** 3 / h[owner]
         out += np.bincount(owner, part, minlength=len(p))
+    if area:
+        behind = ~lit & (lux.sum(axis=1) > 0)
+        out[behind] = p.areas_m2[behind] * lux[behind].mean(axis=1)
     return out
 
 

@@ -145,7 +145,7 @@ def test_a_job_sent_to_a_worker_process_gives_the_same_office(office, office_ser
     for s, expected in zip(office.surfaces, office_serial.lux):
         nrm = None if s.mode == "cylindrical" else s.surface.normals
         parts = [_chunk_lux(job, sent(_chunk(s.surface.points, nrm, a, a + 700, s.mode,
-                                             s.axis)))
+                                             s.axis)))[0]
                  for a in range(0, len(expected), 700)]
         assert np.array_equal(np.concatenate(parts), expected), s.name
 

@@ -70,6 +70,10 @@ MIN_STEP_DEG = 2.5
 #: this many times its size.
 HORIZON_FACTOR = 2.0
 
+#: A node that a planar receiver's horizon cuts is split until its extent is at most
+#: this fraction of its facet's.
+KINK_FRACTION = 1.0 / 16.0
+
 #: A node of the quadtree is used whole (its cells) when it needs at most this many
 #: cells along each parameter; else it is split in halves.
 LEAF_CELLS = 2
@@ -147,6 +151,15 @@ def _cells(ratio: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return cells, points
 
 
+def _cuts_box(p: np.ndarray, normals: np.ndarray, lo: np.ndarray, hi: np.ndarray
+              ) -> np.ndarray:
+    """(n,) True where the plane through each point with its normal cuts the box."""
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                        for z in (lo[2], hi[2])])
+    side = normals @ corners.T - np.einsum("nd,nd->n", normals, p)[:, None]
+    return (side.min(axis=1) < 0.0) & (side.max(axis=1) > 0.0)
+
+
 def _single(model: AreaModel, p: np.ndarray) -> np.ndarray:
     """True where the rule gives every facet one point (a flat opening: its centre, the
     point source itself)."""
@@ -174,8 +187,12 @@ def plan(model: AreaModel, local_points: np.ndarray, local_normals: np.ndarray |
     ([0], 8)
     """
     pts = np.asarray(local_points, dtype=float).reshape(-1, 3)
-    near = np.flatnonzero(_box_distance(pts, model.lo, model.hi) < far_distance_m(model))
-    near = near[~_single(model, pts[near])]
+    close = _box_distance(pts, model.lo, model.hi) < far_distance_m(model)
+    cut = np.zeros(len(pts), dtype=bool)
+    if local_normals is not None:   # a receiver's plane through the opening: never a point
+        cut = _cuts_box(pts, np.asarray(local_normals, dtype=float), model.lo, model.hi)
+    near = np.flatnonzero(close | cut)
+    near = near[~_single(model, pts[near]) | cut[near]]
     if model.dark_side:
         near = near[model.dark_side * pts[near, 2] <= 0.0]
     p = pts[near]
@@ -217,9 +234,15 @@ class _Walk:
         au, av = area.node_spans(f, node, p)
         ru, rv = np.maximum(ru, au * self.per_radian), np.maximum(rv, av * self.per_radian)
         if self.normals is not None:
+            # the receiver's horizon cuts the node: the integrand has a kink there, whose
+            # error does not shrink with distance, so such nodes are split down to
+            # KINK_FRACTION of the facet whatever the distance
             kink = area.node_straddles(f, node, p, self.normals[idx])
-            ru, rv = np.where(kink, ru * HORIZON_FACTOR, ru), np.where(kink, rv * HORIZON_FACTOR,
-                                                                        rv)
+            big_u = su > KINK_FRACTION * f.extent_m[0]
+            big_v = sv > KINK_FRACTION * f.extent_m[1]
+            split = (LEAF_CELLS + 1) * ORDER_RATIOS[-1]
+            ru = np.where(kink, np.maximum(ru * HORIZON_FACTOR, split if big_u else 0.0), ru)
+            rv = np.where(kink, np.maximum(rv * HORIZON_FACTOR, split if big_v else 0.0), rv)
         return ru, rv
 
     def leaves(self, f, node, idx: np.ndarray, depth: int, rows: list) -> None:
