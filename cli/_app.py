@@ -47,11 +47,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated
 
+import numpy as np
 import typer
 from typer.core import TyperGroup
 
 import luxkit
-from luxkit import LuxkitError, LuxkitWarning, ParseError
+from luxkit import InputError, LuxkitError, LuxkitWarning, ParseError
 from luxkit.errors import printable
 from luxkit._input import read_stream_bytes
 from luxkit.formats import read_data
@@ -239,7 +240,19 @@ def progress_allowed() -> bool:
 
 
 def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
-    warn(str(message))
+    """A luxkit warning is a :func:`warn` line; any other (numpy's RuntimeWarning, a
+    library's deprecation) is not luxkit's word on the user's data: never a ``luxkit:
+    warning:`` line nor a JSON ``warnings`` entry, but one line naming its category and
+    origin on stderr (nothing with ``-q`` or ``--json``), so that it is seen and reported."""
+    if issubclass(category, LuxkitWarning):
+        warn(str(message))
+        return
+    run = _current()
+    if not (run.json or run.quiet):
+        where = f"{Path(filename).name}:{lineno}"
+        typer.echo(printable(f"luxkit: {category.__name__} from {where} (not a finding "
+                             f"about the file; please report it): {_one_line(str(message))}"),
+                   err=True)
 
 
 @contextlib.contextmanager
@@ -342,13 +355,34 @@ def _print_json_error(run: _Run) -> None:
 STDIO = "-"
 
 
-def read_photometry(spec: str | Path, *, strict: bool = True, allow_paths=None):
-    """:func:`luxkit.read` of the file ``spec``, or of standard input when it is ``-``
-    (same size cap; a TILT file is looked up only where ``allow_paths`` allows)."""
+def read_photometry(spec: str | Path, *, strict: bool = True, allow_paths=None, **pick):
+    """:func:`luxkit.read` of the file ``spec`` (``pick``: its ``variant`` / ``emitter``),
+    or of standard input when it is ``-`` (same size cap; a TILT file is looked up only
+    where ``allow_paths`` allows). A strict read that fails is tried once leniently:
+    when that fails too, the error is marked not ``repairable``, so that its line does
+    not suggest ``--lenient`` (:func:`error_line`)."""
     if str(spec) != STDIO:
-        return luxkit.read(spec, strict=strict, allow_paths=allow_paths)
+        return lenient_verdict(lambda s: luxkit.read(spec, strict=s, allow_paths=allow_paths,
+                                                     **pick), strict)
     data = read_stream_bytes(sys.stdin.buffer, what="a photometric file")
-    return read_data(data, source="<stdin>", strict=strict, allow_paths=allow_paths)
+    return lenient_verdict(lambda s: read_data(data, source="<stdin>", strict=s,
+                                               allow_paths=allow_paths), strict)
+
+
+def lenient_verdict(read, strict: bool):
+    """``read(strict)``; a :class:`~luxkit.ParseError` of a strict read is marked
+    ``repairable = False`` when ``read(False)`` fails as well (only then is it read twice)."""
+    try:
+        return read(strict)
+    except ParseError as exc:
+        if strict and exc.repairable:
+            try:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    read(False)
+            except LuxkitError:
+                exc.repairable = False
+        raise
 
 
 def _escape_for_json(match: re.Match) -> str:
@@ -364,6 +398,22 @@ def print_json(obj) -> None:
     run = _RUN.get()
     if run is not None:
         run.printed_json = True
+
+
+def number_list(text: str | None, option: str) -> list[float] | None:
+    """``A,B,C`` or ``FROM:TO:STEP`` (TO included when the steps reach it)."""
+    if text is None:
+        return None
+    try:
+        if ":" in text:
+            lo, hi, step = (float(p) for p in text.split(":"))
+            if not step > 0 or hi < lo:
+                raise ValueError
+            return [float(v) for v in np.arange(lo, hi + step * 1e-6, step)]
+        return [float(p) for p in text.split(",") if p.strip()]
+    except ValueError:
+        raise InputError(f"{option}: expected numbers A,B,C or FROM:TO:STEP (STEP > 0), found "
+                         f"{text!r}") from None
 
 
 def stderr_is_tty() -> bool:

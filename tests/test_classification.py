@@ -505,6 +505,35 @@ def test_a_forward_throw_trace_enclosing_the_pole_is_not_type_vs():
     assert luxkit.photometry.ies_classification(d).ies_type == "VS"
 
 
+def two_half_ellipses(street_mh, house_mh, road_mh) -> Distribution:
+    """A trace that surrounds the pole: half ellipses street x road and house x road (MH)."""
+    c = np.arange(0.0, 181.0, 5.0)
+    g = np.append(np.degrees(np.arctan(np.arange(0.0, 6.01, 0.02))), 180.0)
+    cc, ss = np.cos(np.radians(c)), np.sin(np.radians(c))
+    across = np.where(cc >= 0, street_mh, house_mh)
+    reach = 1.0 / np.sqrt((cc / across) ** 2 + (ss / road_mh) ** 2)
+    u = np.tan(np.radians(np.minimum(g, 89.999)))[None, :] / reach[:, None]
+    return Distribution.from_arrays(c, g, np.where(g[None, :] < 90, 1.0 / (1.0 + u ** 4), 0.0))
+
+
+@pytest.mark.parametrize("street, house, road", [
+    (1.21, 0.95, 1.00),    # Lithonia KAC 400M FP: declared "TYPE II" (street 1.27 x house)
+    (1.61, 1.14, 1.15),    # KAC 400M DP PULSE START: declared "TYPE II" (1.41 x)
+    (0.91, 1.05, 0.96),    # KAC 175M FP: declared "TYPE VS" (house 1.15 x street)
+    (2.60, 3.49, 2.92),    # AS1 42TRT SR5S: declared "TYPE VS" (house 1.34 x street)
+])
+def test_a_surrounding_symmetric_trace_is_type_vs_whatever_its_street_house_ratio(street, house,
+                                                                                  road):
+    # RP-8's Type V / VS ("essentially the same candlepower at all lateral angles") gives no
+    # number for the street / house reaches, and luxkit sets none (docs/classification.md: a
+    # 1.2:1 tolerance fitted to the first two Lithonia cases failed on the held-out files, the
+    # last case). These traces surround the pole, four-fold and symmetric within 2:1.
+    road_class = luxkit.photometry.ies_classification(two_half_ellipses(street, house, road))
+    assert road_class.lateral_reach_mh == pytest.approx(street, abs=0.02)
+    assert road_class.house_reach_mh == pytest.approx(house, abs=0.02)
+    assert road_class.ies_type == "VS"
+
+
 LITHONIA = REPO.parent / "shared" / "photometry" / "lithonia"
 
 
@@ -516,14 +545,19 @@ def _declared_rows():
         return list(csv.DictReader(fh, delimiter="\t"))
 
 
-#: The sample's documented differences (docs/classification.md): Lithonia types the KAC 400M
-#: traces (street reach 1.28-1.40 x the house side, surrounding and within 2:1) as Type II,
-#: luxkit VS, and the FP PULSE START file's G follows from that type; three files differ only
-#: in an 80-90 deg zone just over a G limit (BVH 388 / 350, FVH 536 / 500, FVH 365 / 350 lm).
+#: The sample's documented differences (docs/classification.md). Type: Lithonia types the KAC
+#: 400M traces (surrounding, four-fold, symmetric within 2:1; street reach 1.27-1.41 x the
+#: house side) Type II, luxkit VS; three square reflectors declared VS leave C planes below half
+#: the maximum (KVE3 750S R5S: 26 planes, its 750M / 1000M R5S siblings as dark are declared
+#: III; AS2 / AST2 250S SR5S, one test: 128 planes). BUG: the KAC 400M FP PULSE START and AS2 /
+#: AST2 250S SR5S G follow from that type (the BH zone's limits); three files' 80-90 deg zone is
+#: just over a G limit (BVH 388 / 350, FVH 536 / 500, FVH 365 / 350 lm).
 KNOWN_TYPE_DIFFERENCES = {"KAC_400M_FP_(PROBE).ies", "KAC_400M_FP_(PULSE_START).ies",
-                          "KAC_400M_DP_(PULSE_START).ies"}
+                          "KAC_400M_DP_(PULSE_START).ies", "KVE3_750S_R5S.ies",
+                          "AS2_250S_SR5S.ies", "AST2_250S_SR5S.ies"}
 KNOWN_BUG_DIFFERENCES = {"KAC_400M_FP_(PULSE_START).ies", "KAC_400M_DP_(PULSE_START).ies",
-                         "KAC_400S_DP.ies", "MRT2_400S_SR4W_HS.ies"}
+                         "KAC_400S_DP.ies", "MRT2_400S_SR4W_HS.ies",
+                         "AS2_250S_SR5S.ies", "AST2_250S_SR5S.ies"}
 
 
 @pytest.mark.skipif(not _declared_rows(), reason="the Lithonia sample is not present")
@@ -548,3 +582,4 @@ def test_bug_and_lateral_type_agree_with_lithonia_declarations():
     assert bug_bad <= KNOWN_BUG_DIFFERENCES, f"BUG differs on {sorted(bug_bad)} of {bug_n}"
     assert type_bad <= KNOWN_TYPE_DIFFERENCES, f"type differs on {sorted(type_bad)} of {type_n}"
     assert type_n - len(type_bad) >= 0.97 * type_n
+    assert bug_n - len(bug_bad) >= 0.97 * bug_n

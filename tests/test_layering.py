@@ -14,16 +14,21 @@ Layers, bottom up (a module imports only from its own layer or below)::
                          tm33_writer), gldf (containers: read, embed the written IES/LDT),
                          the formats package itself (read/parse over every format), convert;
                          composite (distributions turned and added in one frame)
-       illuminance       placed luminaires, the numba kernel; glare, utilisation
+       illuminance       placed luminaires, the numba kernel; glare, utilisation; light
+                         (luminous openings as area sources: area, near_field)
     6  surfaces / scene  calculation surfaces, scene files (the scene package: _tables,
                          limits, parts, results, chunks, diagnostics, gather, orientation,
-                         observers, model, meshes, parse); radiosity (interreflections
+                         observers, model, meshes, parse, rooms, objects, layout,
+                         requirements, compliance, maintenance); radiosity (interreflections
                          between scene surfaces) and its kernels, _patches; road (EN 13201 /
-                         RP-8: r-tables, layouts, luminance, TI, classes, optimiser)
+                         RP-8: r-tables, layouts, luminance, TI, classes, optimiser);
+                         emergency (EN 1838 / NFPA 101: targets, rules, luminaires, parse,
+                         calculation, glare, results, spacing)
        edit              transforms, sums, metadata and lint rules of photometric files
-    7  viz / report      pictures (matplotlib, pyvista); datasheets: report builds a _sheet
-                         layout, _report_pdf and _report_html draw it; road.report and
-                         road.plan (the road report and its plan picture)
+    7  viz / report      pictures (matplotlib, pyvista); the report package: datasheet
+                         builds a layout, pdf and html draw it; road.report and
+                         road.plan (the road report and its plan picture); emergency.report
+                         and emergency.plan (the report section and the plan picture)
     8  cli               the typer app
 
     (texture, layer 6: light profiles for renderers, the Blender-ready IES, glTF lights;
@@ -67,6 +72,7 @@ LAYERS = {
     "luxkit.formats.ies_writer": 5, "luxkit.formats.eulumdat_writer": 5,
     "luxkit.formats.tm33_writer": 5, "luxkit.formats.gldf": 5, "luxkit.formats": 5,
     "luxkit.formats.gldf_product": 5, "luxkit.formats.gldf_writer": 5,
+    "luxkit.light": 5,  # luminous openings as area sources, under illuminance
     "luxkit.illuminance": 5, "luxkit.glare": 5, "luxkit.utilisation": 5,
     "luxkit.composite": 5,
     "luxkit.surfaces": 6, "luxkit.scene": 6, "luxkit.radiosity": 6,
@@ -75,12 +81,17 @@ LAYERS = {
     "luxkit.scene.results": 6, "luxkit.scene.chunks": 6, "luxkit.scene.diagnostics": 6,
     "luxkit.scene.gather": 6, "luxkit.scene.orientation": 6, "luxkit.scene.observers": 6,
     "luxkit.scene.model": 6, "luxkit.scene.meshes": 6, "luxkit.scene.parse": 6,
+    "luxkit.scene.rooms": 6, "luxkit.scene.objects": 6, "luxkit.scene.layout": 6,
+    "luxkit.scene.requirements": 6, "luxkit.scene.compliance": 6,
+    "luxkit.scene.maintenance": 6,
     "luxkit.road": 6,  # a domain package: imports the engine, never the reverse
+    "luxkit.emergency": 6,  # EN 1838 / NFPA 101: a domain package above the engine
     "luxkit._radiosity_kernels": 6, "luxkit._patches": 6, "luxkit.catalog": 6,
     "luxkit.edit": 6, "luxkit.colour": 6,
-    "luxkit.viz": 7, "luxkit.viz_colour": 7, "luxkit._sheet": 7, "luxkit._report_pdf": 7,
-    "luxkit._report_html": 7,
-    "luxkit.report": 7, "luxkit.road.report": 7, "luxkit.road.plan": 7,
+    "luxkit.viz": 7, "luxkit.viz_colour": 7,
+    "luxkit.report": 7,  # the report package: datasheet, layout, pdf, html
+    "luxkit.road.report": 7, "luxkit.road.plan": 7,
+    "luxkit.emergency.plan": 7, "luxkit.emergency.report": 7,
     "luxkit": 8,  # the public API re-exports every layer
     "cli": 9,
 }
@@ -90,6 +101,12 @@ LAZY = {
     ("cli.plot", "luxkit.viz"): "pictures: the plotting module loads only for plot/render",
     ("cli.road", "luxkit.road.plan"): "pictures: matplotlib loads only for luxkit road --plan",
     ("cli.road", "luxkit.road.report"): "the report engine loads only for luxkit road --report",
+    ("cli.illuminance", "luxkit.report"): "the report engine loads only for luxkit "
+    "illuminance --report",
+    ("cli.emergency", "luxkit.emergency.plan"): "pictures: matplotlib loads only for luxkit "
+    "emergency --plan",
+    ("cli.emergency", "luxkit.emergency.report"): "the report engine loads only for luxkit "
+    "emergency --report",
     ("luxkit.formats", "luxkit.formats.gldf"): "GLDF containers: zipfile, the XML reader and "
     "the GLDF model load only when a .gldf is read (8-13 ms of every luxkit info)",
     ("cli.info", "cli._gldf"): "the GLDF product block: loads the GLDF model only when "

@@ -172,7 +172,8 @@ file = "a.ies"
 position = [0, 0, 1]
 postion = [0, 0, 1]
 """, "scene.toml: [[luminaire]] #1: unknown key 'postion' (valid: aim, array, direction, "
-     "file, flux, flux_lm, maintenance_factor, name, position, spectrum, spin_deg)"),
+     "file, flux, flux_lm, maintenance_factor, name, point_source, position, ra, "
+     "spectrum, spin_deg)"),
     ("""[[luminaire]]
 file = "a.ies"
 position = [0, 0, 1]
@@ -184,7 +185,8 @@ mesh = "nope"
 """, "scene.toml: [[surface]] #1: unknown mesh 'nope' (meshes: none)"),
     ("""[[surface]]
 name = "s"
-""", "scene.toml: [[surface]] #1: give exactly one of 'grid' and 'mesh'"),
+""", "scene.toml: [[surface]] #1: give exactly one of 'grid', 'mesh', 'over' (a work plane "
+    "over a [[room]]) and 'room' (a part of a room)"),
     ("""[[surface]]
 name = "s"
 grid = { origin = [0, 0, 0], u = [1, 0, 0], v = [0, 1, 0], spacing = -1 }
@@ -248,7 +250,7 @@ def _lambertian_file(tmp_path: Path) -> Path:
 
 
 def test_sample_scene_loads_with_a_stub_reader():
-    sc = load_scene(SCENES / "office.toml", reader=iso)
+    sc = load_scene(SCENES / "office_meshes.toml", reader=iso)   # the office of mesh files
     names = [s.name for s in sc.surfaces]
     assert "work plane" in names and len(sc.luminaires) == 7
     assert set(sc.meshes) == {"room", "window_wall", "floor", "desk"}
@@ -281,7 +283,8 @@ def test_cli_sample_scene_table_json_csv_out(tmp_path):
     s = {r["name"]: r for r in doc["surfaces"]}
     wp = s["work plane"]
     assert set(wp) == {"name", "area_m2", "points", "e_min_lx", "e_avg_lx", "e_max_lx", "u0",
-                       "ud", "power_density_w_m2", "power_density_w_m2_per_100lx"}
+                       "ud", "power_density_w_m2", "power_density_w_m2_per_100lx",
+                       "points_inside_objects", "inside_objects_kept"}
     assert wp["e_min_lx"] <= wp["e_avg_lx"] <= wp["e_max_lx"]
     assert wp["u0"] == pytest.approx(wp["e_min_lx"] / wp["e_avg_lx"])
     rows = (tmp_path / "p.csv").read_text().splitlines()
@@ -712,3 +715,31 @@ def test_compressed_and_archive_meshes_are_refused_before_reading(tmp_path, name
     with pytest.raises(InputError, match="mesh file 'shade.dae': expected one of .ply, .stl, "
                                          ".obj, .off, .glb, .gltf, found .dae"):
         scene(text.replace(f'"{name}"', '"shade.dae"'), tmp_path)
+
+
+def test_the_schedule_says_the_ballast_factor_in_its_flux(tmp_path):
+    # issue 22 item 2: a file's ballast factor changes the scene's flux and lux; the schedule
+    # says so (JSON ballast_factor, a BF column). Truth: 100 cd everywhere x BF 1.06 gives
+    # 1.06 x 400 pi lm, and E = 106 / 3^2 lx straight below at 3 m
+    from test_cli_info import BALLAST_IES
+
+    (tmp_path / "bf.ies").write_text(BALLAST_IES)
+    (tmp_path / "s.toml").write_text("""
+[[luminaire]]
+file = "bf.ies"
+position = [0, 0, 3]
+point_source = true   # the truth below is the point source's (the file has a 0.5 m opening)
+
+[[surface]]
+name = "floor"
+grid = { origin = [-0.5, -0.5, 0], u = [1, 0, 0], v = [0, 1, 0], spacing = 1.0 }
+""")
+    doc = json.loads(_run(["illuminance", str(tmp_path / "s.toml"), "--json"]).output)
+    (row,) = doc["luminaire_schedule"]
+    assert row["ballast_factor"] == 1.06
+    assert row["flux_lm"] == pytest.approx(1.06 * 400 * math.pi, rel=1e-12)
+    assert doc["surfaces"][0]["e_avg_lx"] == pytest.approx(106.0 / 9.0, rel=1e-9)  # at (0, 0)
+    text = _run(["illuminance", str(tmp_path / "s.toml")]).output
+    assert "BF" in text and "1.06" in text and "ballast factor" in text
+    plain = _run(["illuminance", str(SCENES / "office.toml")]).output
+    assert "ballast factor" not in plain  # no column, no note without a factor

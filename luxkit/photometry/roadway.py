@@ -41,7 +41,10 @@ values plane by plane. A four-fold trace that **surrounds the luminaire**
 is **symmetric** (each plane's reach within the same 2:1 of the opposite
 plane's, C+180: the house side mirrors the street side, as a quarter-turn
 symmetry implies) is **V** if circular (``max reach <= 1.1 x min reach``), else
-**VS** (square; informal in RP-8). The symmetry condition matters for
+**VS** (square; informal in RP-8). RP-8's "essentially the same" gives no number
+for how much farther such a trace may reach on one side than on the other, and
+luxkit sets none: a 1.2:1 street/house tolerance chosen on Lithonia's
+declarations failed on files held out from that choice (docs/classification.md). The symmetry condition matters for
 semicutoff forward-throw optics whose trace encloses the pole with its lobes
 near the diagonals: their four reaches look four-fold, but the street side
 reaches more than twice as far as the house side behind it (Lithonia's KVE

@@ -45,6 +45,9 @@ class SceneResult:
     #: (:func:`luxkit.scene.parts.area_sources`): treated as an area source or not, at
     #: how many points, and the largest near-field correction of the direct light.
     area_sources: list = field(default_factory=list)
+    #: Each requirement against its computed value (:meth:`Scene.compliance`): a list of
+    #: :class:`~luxkit.scene.compliance.ComplianceCheck`; empty without requirements.
+    compliance: list = field(default_factory=list)
 
     @property
     def interreflections(self) -> bool:
