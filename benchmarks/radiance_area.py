@@ -351,9 +351,18 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=16, help="rays per point of the jittered run")
     ap.add_argument("--office", default="10,1024", metavar="AB,AD",
                     help="rtrace -ab, -ad of the office's interreflections ('' skips it)")
+    ap.add_argument("--office-only", action="store_true",
+                    help="only the office (--write then keeps the stored files' numbers)")
     args = ap.parse_args()
     pts, nrm, lab = receivers()
     t0 = time.perf_counter()
+    if args.office_only:
+        doc = json.loads(OUT.read_text())
+        doc["office"] = off = office(*(int(x) for x in args.office.split(",")))
+        print(json.dumps(off))
+        if args.write:
+            OUT.write_text(json.dumps(doc, indent=1) + "\n")
+        return
     doc = {"settings": {"fine": FINE, "coarse": COARSE, "jitter": JITTER,
                         "ies2rad": "ies2rad -dm -f EMPTY.tab -c 1 1 1 (no -i)",
                         "rtrace": "rtrace -h -I+ -ab 0 -dj DJ -dt 0 -dc 1 -dr 0 -ds DS"},
