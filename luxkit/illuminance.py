@@ -1110,36 +1110,44 @@ def _area_sources(out: np.ndarray, pts: np.ndarray, facing: _Facing, luminaires:
 
 
 class _Batches:
-    """(point, sub-source) pairs grouped by the distribution and rotation they share."""
+    """(point, sub-source) pairs grouped by the distribution and rotation they share.
+
+    Each pair is evaluated on its own (the kernel at the origin, the point shifted by
+    the sub-source's position) and the pairs are summed per slot in the order they were
+    added, so a point's light does not depend on which other points share the call
+    (a dask chunk gives the bits of the serial run)."""
 
     def __init__(self):
         self.groups: dict = {}
+        self.size = 0
 
     def add(self, lum: Luminaire, dist: Distribution, slot, point, offset, share,
             kind: int) -> None:
         """Pairs of ``lum``: result ``slot``s, point indices, offsets (luminaire frame),
         shares of ``dist``; ``kind`` 0 adds to the area light, 1 to the point light."""
         key = (id(dist), lum.rotation.tobytes())
-        g = self.groups.setdefault(key, {"dist": dist, "lum": lum, "rows": []})
-        ref = g["lum"]
-        shift = (lum.position - ref.position) + offset @ lum.rotation.T
-        g["rows"].append((np.asarray(slot) * 2 + kind, np.asarray(point), shift,
-                          lum.scale * share))
+        g = self.groups.setdefault(key, {"dist": dist, "rotation": lum.rotation, "rows": []})
+        at = lum.position + offset @ lum.rotation.T
+        point = np.asarray(point)
+        g["rows"].append((np.asarray(slot) * 2 + kind, point, at, lum.scale * share,
+                          self.size + np.arange(len(point))))
+        self.size += len(point)
 
     def evaluate(self, pts, facing: _Facing, occ: Occluder | None, chunk: int, n_slots: int):
         """(area lux, point lux) per slot; ``facing`` with unit normals (as_unit)."""
-        out = np.zeros(2 * n_slots)
+        slots, values = np.zeros(self.size, dtype=np.int64), np.zeros(self.size)
         for g in self.groups.values():
-            ref, dist = g["lum"], g["dist"]
             rows = g["rows"]
-            slot, point, weight = (np.concatenate([r[j] for r in rows]) for j in (0, 1, 3))
-            shift = np.vstack([r[2] for r in rows])
-            packed = _Packed.of_distributions([dist]).with_sources(
-                ref.position[None, :], ref.rotation, np.zeros(1, np.int64), np.ones(1))
+            slot, point, weight, where = (np.concatenate([r[j] for r in rows])
+                                          for j in (0, 1, 3, 4))
+            at = np.vstack([r[2] for r in rows])
+            packed = _Packed.of_distributions([g["dist"]]).with_sources(
+                np.zeros((1, 3)), g["rotation"], np.zeros(1, np.int64), np.ones(1))
+            slots[where] = slot
             for start in range(0, len(weight), chunk):
                 sl = slice(start, min(len(weight), start + chunk))
                 i = point[sl]
-                q = np.ascontiguousarray(pts[i] - shift[sl])
+                q = np.ascontiguousarray(pts[i] - at[sl])
                 f = facing.subset(i)
                 part = np.zeros(len(i))
                 _accumulate(part, q, f, packed, None, chunk, None)
@@ -1148,8 +1156,8 @@ class _Batches:
                     lit = np.flatnonzero(part != 0.0)
                     if len(lit):
                         nrm = f.subset(lit).unit(0, len(lit)) if facing.code == 0 else None
-                        blocked = occ.segments_blocked(pts[i[lit]],
-                                                       ref.position + shift[sl][lit], nrm)
+                        blocked = occ.segments_blocked(pts[i[lit]], at[sl][lit], nrm)
                         part[lit[blocked]] = 0.0
-                out += np.bincount(slot[sl], part, minlength=2 * n_slots)
+                values[where[sl]] = part
+        out = np.bincount(slots, values, minlength=2 * n_slots)
         return out[0::2], out[1::2]

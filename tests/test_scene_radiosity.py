@@ -9,6 +9,7 @@ sample office against the issue's Radiance figures.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import re
@@ -259,7 +260,10 @@ def test_all_reflectances_zero_give_exactly_the_direct_result(tmp_path):
 
 @needs_samples
 def test_office_total_is_radiance_and_direct_is_unchanged():
+    # the reference below emits from points (ies2rad -i 0.02): so do the luminaires here
+    # (the area sources' office: tests/test_area_sources.py)
     sc = load_scene(OFFICE)
+    sc.luminaires[:] = [dataclasses.replace(lum, point_source=True) for lum in sc.luminaires]
     res = sc.compute()
     direct = sc.compute(interreflections=False)
     st = {s.name: s for s in res.stats}
