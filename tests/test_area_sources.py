@@ -164,9 +164,9 @@ def test_lambertian_rectangle_off_axis_howell(size):
 def test_far_away_the_area_is_the_point_source():
     # at 20 x the opening's size (its enclosing sphere's diameter) luxkit uses the point
     # source; the exact integral (Howell) is that within 0.05 % up to 20 degrees off the
-    # axis (0.06 % at 40), and within 0.25 % at any angle (a long Lambertian opening seen at 85 degrees
-    # along its length: the point source itself is 0.20 % off there, the physics, not
-    # the rule) - well inside the 0.5 % bound of the closed forms
+    # axis (0.06 % at 40), and within 0.25 % at any angle (a long Lambertian opening
+    # seen at 85 degrees along its length: the point source itself is 0.20 % off there,
+    # the physics, not the rule) - well inside the 0.5 % bound of the closed forms
     for length, width in ((1.2, 0.2), (0.6, 0.6)):
         lum = Luminaire(lambertian("rectangular", length, width), position=(0.0, 0.0, 0.0))
         size = area_model(lum.dist).size_m
@@ -391,3 +391,21 @@ def test_cli_reports_the_area_sources():
     assert desk["max_correction_lx"] > 10 and desk["where"]
     text = CliRunner().invoke(app, ["illuminance", str(OFFICE), "--direct-only"]).stdout
     assert "luminous openings" in text and "rectangular 1.2x0.2 m" in text
+
+
+def test_the_project_report_names_the_area_sources():
+    from luxkit.report.project import NOT_MODELLED, ProjectReport, project_sheet
+
+    sc = luxkit.load_scene(OFFICE)
+    res = sc.compute(interreflections=False)
+    sheet = project_sheet(ProjectReport.build(sc, res, observers=[], render=False))
+    blocks = [b for sec in sheet.sections for b in sec.blocks]
+    (facts,) = [b for b in blocks if getattr(b, "title", "") == "Luminous openings"]
+    rows = dict(facts.rows)
+    desk = {r["luminaire"]: r for r in res.area_sources}["desk light"]
+    assert rows["desk light (rectangular 1.2 x 0.2 m)"].startswith(
+        f"area source at {desk['points']} points within 20.28 m; largest change "
+        f"{desk['max_correction_lx']:+.1f} lx")
+    method = [b for b in blocks if getattr(b, "title", "") == "Method"][0].lines[0]
+    assert "the opening itself emits" in method and "point source at its" not in method
+    assert not any("Luminaire size" in line for line in NOT_MODELLED)

@@ -8,10 +8,8 @@ the area model changed. :func:`luxkit.illuminance` (the point-source kernel) cal
 them for every luminaire that has an opening, unless ``point_source=True``.
 """
 
-from .area import AreaModel, Facet, area_model, opening_facets
-from .near_field import (ORDER_RATIOS, LEAF_CELLS, MAX_DEPTH, POINT_RATIO, AreaSourceRecord, NearFieldLog,
-                         NearFieldPlan, far_distance_m, plan)
+from .area import AreaModel, area_model, opening_facets
+from .near_field import AreaSourceRecord, NearFieldLog, NearFieldPlan, far_distance_m, plan
 
-__all__ = ["AreaModel", "Facet", "area_model", "opening_facets", "ORDER_RATIOS", "LEAF_CELLS", "MAX_DEPTH",
-           "POINT_RATIO", "AreaSourceRecord", "NearFieldLog", "NearFieldPlan",
-           "far_distance_m", "plan"]
+__all__ = ["AreaModel", "area_model", "opening_facets", "AreaSourceRecord", "NearFieldLog",
+           "NearFieldPlan", "far_distance_m", "plan"]

@@ -1,36 +1,32 @@
 """Where an opening must be treated as an area, and how finely: the subdivision rule.
 
-The rule, per calculation point and facet of the luminous surface
-(:mod:`luxkit.light.area`), with r the distance from the point to the facet's
-bounding box and s the facet's extent along one of its two parameters (a disc:
-radius and circumference):
+Per calculation point and facet of the luminous surface (:mod:`luxkit.light.area`),
+with r the distance from the point to a node's bounding box and s the node's extent
+along one of its two parameters (a disc: radius and circumference), the facet is cut
+as a quadtree and each leaf gets g Gauss-Legendre points along that parameter:
 
-- s <= :data:`POINT_RATIO` r: one point along that parameter (the midpoint);
-- else ceil(s / (:data:`CELL_RATIO` r)) cells (at most :data:`MAX_CELLS`), each
-  with two Gauss-Legendre points.
+- s / r <= ORDER_RATIOS[g - 1] gives g points (the midpoint when s / r <= 0.04);
+- a node needing more than :data:`LEAF_CELLS` cells of the last ratio is split in
+  halves (down to :data:`MAX_DEPTH`; deeper points are counted as ``capped``);
+- s / r is raised to the angle the node spans seen from the point, in steps of the
+  file's angular grid (:data:`ANGLE_POINTS_DEG`), so a steep distribution is followed
+  across the opening, and a node that a planar receiver's horizon cuts (a kink in the
+  integrand) counts :data:`HORIZON_FACTOR` times its size and is split down to
+  :data:`KINK_FRACTION` of the facet.
 
-A point where every facet takes one point along both parameters is **far**: it
-gets the luminaire's own point source (the file's photometric centre), exactly
-as without the area model. So the area model costs nothing beyond
-max(extent) / POINT_RATIO (12.5 times the largest facet extent; the classic
-"five-times rule" is the 1 % version of the same statement), and the number of
-sub-sources grows as (s / r)^2 only where the point comes near the opening.
+A point farther than :func:`far_distance_m` (the opening's size over
+:data:`FAR_RATIO`, 16.7 sizes) or where every facet gets one point is **far**: it
+gets the luminaire's own point source (the file's photometric centre), bit for bit
+as without the area model, so sub-sources are spent only near the opening.
 
-Why these numbers. For a Lambertian emitter the relative error of one point
-over an extent s seen from distance r is about s^2 / (6 r^2) (the second moment
-of the inverse-square-cosine kernel), and of a two-point Gauss cell of size c
-about (c / r)^4 / 60. POINT_RATIO = 0.08 and CELL_RATIO = 0.6 keep each below
-about 1e-3; measured against the exact integrals (tests/test_area_sources.py:
-the disc on its axis, Howell's parallel and perpendicular rectangles at points
-below, beside and off the corner, 0.02 to 20 m) the largest error of the rule is
-stated in :data:`MEASURED_ERROR`. Far-field points differ from the exact area
-integral by the point-source error itself, below 1e-3 beyond the switch.
-
-Points nearer than the rule can resolve (a cell count above MAX_CELLS: closer
-than extent / (MAX_CELLS CELL_RATIO), 2.6 cm for a 1 m facet) use MAX_CELLS and
-are counted in :attr:`NearFieldPlan.capped`; the integral there is less exact
-(points on the opening's own plane, where a flat opening gives them no light
-whatever the rule, are the usual case).
+Why these numbers. The error of one point over an extent s seen from r is about
+s^2 / (6 r^2) for a Lambertian emitter, and of g Gauss points of order (s / r)^(2g);
+the ratios keep each rung below about 1e-3. Measured against the exact integrals
+(tests/test_area_sources.py: the disc on its axis, Howell's parallel and
+perpendicular rectangles below, beside and off the corner, 0.05 to 10 m) the largest
+error of the rule is :data:`MEASURED_ERROR`. Beyond the switch the error is the point
+source's own: at 20 sizes below 0.05 % within 20 degrees of the axis and 0.2 % at 85
+degrees along a long Lambertian opening.
 """
 
 from __future__ import annotations
@@ -43,8 +39,9 @@ import numpy as np
 from . import area
 from .area import AreaModel
 
-__all__ = ["POINT_RATIO", "ORDER_RATIOS", "FAR_RATIO", "LEAF_CELLS", "MAX_DEPTH", "PairSet", "MEASURED_ERROR", "NearFieldPlan",
-           "plan", "far_distance_m", "AreaSourceRecord", "NearFieldLog"]
+__all__ = ["POINT_RATIO", "ORDER_RATIOS", "FAR_RATIO", "LEAF_CELLS", "MAX_DEPTH", "PairSet",
+           "MEASURED_ERROR", "NearFieldPlan", "plan", "far_distance_m", "AreaSourceRecord",
+           "NearFieldLog"]
 
 #: Gauss-Legendre points along a facet parameter by extent / distance: g points
 #: (g = 1, 2, ...) up to ORDER_RATIOS[g - 1]; beyond the last, cells of that ratio

@@ -59,9 +59,8 @@ NOT_MODELLED = (
     "Daylight: only the luminaires light the scene.",
     "Specular, glossy and transmitting materials: every reflecting mesh is diffuse "
     "(Lambertian); a window is an opening that light leaves through (no glass).",
-    "Luminaire size: each luminaire is a point source at its photometric centre (close "
-    "to a large luminaire, within about five times its size, values are approximate); "
-    "the luminaires' housings neither block nor reflect light.",
+    "Luminaire housings: they neither block nor reflect light; a file without a luminous "
+    "opening (size 0) is a point source at its photometric centre at every distance.",
     "Colour: the calculation is photopic (lm, lx); spectra and colour rendering are not "
     "computed.",
     "Anything not in the scene file (furniture, people, partitions) is not there.",
@@ -560,10 +559,13 @@ def _method_text(rep: ProjectReport) -> str:
     sc, res = rep.scene, rep.result
     shadows = (" Shadows: the scene's meshes block the light they stand in."
                if rep.shadows and sc.occluders else " No shadows.")
-    text = (f"Computed by luxkit {__version__}. Direct light: each luminaire is a point source "
-            "at its photometric centre with the luminous intensity of its photometric file "
-            "(interpolated in C and \u03b3), E = I cos \u03b8 / d\u00b2 at every calculation "
-            f"point.{shadows}")
+    text = (f"Computed by luxkit {__version__}. Direct light: each luminaire emits the luminous "
+            "intensity of its photometric file (interpolated in C and \u03b3), "
+            "E = I cos \u03b8 / d\u00b2, from its photometric centre; nearer to a luminous "
+            "opening than about 17 times its size the opening itself emits, cut into "
+            "sub-sources that each carry the distribution times their share of the opening, "
+            "as finely as the distance asks (see Luminous openings; point_source = true "
+            f"turns this off).{shadows}")
     if res.interreflections:
         sol = res.solution
         text += (" Interreflections: the meshes reflect diffusely (Lambertian) with the "
@@ -595,8 +597,30 @@ def _solver_facts(rep: ProjectReport) -> Facts | None:
         ("time", f"{sol.seconds:.2f} s")))
 
 
+def _openings_facts(rep: ProjectReport) -> Facts | None:
+    """The luminaires whose files give a luminous opening: area or point source, and the
+    largest change the area model made to one point's direct light."""
+    rows = []
+    for r in rep.result.area_sources:
+        if r["model"] == "point":
+            how = "point source (point_source = true)"
+        elif not r["points"]:
+            how = f"point source (no point within {_m(r['far_distance_m'])} m)"
+        else:
+            pct = r["max_correction_pct"]
+            how = (f"area source at {r['points']} points within {_m(r['far_distance_m'])} m; "
+                   f"largest change {r['max_correction_lx']:+.1f} lx"
+                   + ("" if pct is None else f" ({pct:+.1f} %)")
+                   + (f" on {r['where']}" if r["where"] else ""))
+        rows.append((f"{r['luminaire']} ({r['opening']})", how))
+    return Facts("Luminous openings", tuple(rows)) if rows else None
+
+
 def _method(rep: ProjectReport, omitted: list[str]) -> Section:
     blocks: list[Block] = [Notes("Method", (_method_text(rep),))]
+    openings = _openings_facts(rep)
+    if openings is not None:
+        blocks.append(openings)
     solver = _solver_facts(rep)
     if solver is not None:
         blocks.append(solver)
