@@ -125,9 +125,10 @@ def _write(prims) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _split(prims, piece: float):
-    """Polygons (rectangles) cut into pieces of at most ``piece`` m. Rings stay whole
-    (Radiance aims at a source's centre, which an annulus does not contain)."""
+def _split(prims, piece: float, rings: bool = True):
+    """Polygons (rectangles) cut into pieces of at most ``piece`` m; discs (rings of
+    inner radius 0) into area-true trapezoids unless ``rings`` is False. Annuli stay
+    whole (Radiance aims at a source's centre, which an annulus does not contain)."""
     out = []
     for mod, typ, name, s, i, r in prims:
         if typ == "polygon" and len(r) == 12:
@@ -141,7 +142,7 @@ def _split(prims, piece: float):
                          for dp, dq in ((0, 0), (1, 0), (1, 1), (0, 1))]
                     out.append((mod, "polygon", f"{name}.{p}.{q}", [], [],
                                 [f"{x:.9g}" for x in np.ravel(c)]))
-        elif typ == "ring" and float(r[6]) == 0.0:
+        elif typ == "ring" and float(r[6]) == 0.0 and rings:
             out += _disc_pieces(mod, name, [float(x) for x in r], piece)
         else:
             out.append((mod, typ, name, s, i, r))
@@ -277,10 +278,12 @@ def _mesh_polygons(mesh, rho, k: int) -> list[str]:
     return lines
 
 
-def office_lux(piece: float, ab: int, ad: int, points, normals) -> np.ndarray:
+def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = True
+               ) -> np.ndarray:
     """rtrace lux at points of the sample office: its meshes (the file's reflectances)
     and its luminaires emitting from their openings (ies2rad without -i, -m the
-    luminaire's scale, polygons cut to ``piece``); ``ab`` 0 gives the direct light."""
+    luminaire's scale, polygons cut to ``piece``, discs too unless ``rings`` is False);
+    ``ab`` 0 gives the direct light."""
     import luxkit
 
     scene = luxkit.load_scene(ROOT / "data/scenes/office.toml")
@@ -296,7 +299,7 @@ def office_lux(piece: float, ab: int, ad: int, points, normals) -> np.ndarray:
                   f"{lum.scale:.12g}", "-o", f"l{k}", f"l{k}.ies"], work)
             prims = _primitives((work / f"l{k}.rad").read_text())
             moved = []
-            for mod, typ, name, s_, i_, r_ in _split(prims, piece):
+            for mod, typ, name, s_, i_, r_ in _split(prims, piece, rings):
                 if typ in ("polygon", "ring"):
                     v = [float(x) for x in r_]
                     step = 3 if typ == "polygon" else 8
@@ -323,10 +326,19 @@ def office_lux(piece: float, ab: int, ad: int, points, normals) -> np.ndarray:
     return 179.0 * (0.265 * rgb[:, 0] + 0.670 * rgb[:, 1] + 0.065 * rgb[:, 2])
 
 
+#: The openings' pieces (m) of the office's interreflection run: every ambient ray's
+#: hit tests every piece (-dc 1), so 5 mm pieces would cost 10^4 times the point run;
+#: the light reaching the room's surfaces, mostly a desk light's length and more away,
+#: changes little with them (``--piece-check``: one bounce with 0.2 against 0.1 m).
+INDIRECT_PIECE_M = 0.2
+
+
 def office(ab: int, ad: int) -> dict:
     """The sample office's desk top, total light with area sources: rtrace's direct
     light with 10 mm pieces plus its interreflected light (total - direct of one run
-    with 50 mm pieces, -ab ``ab`` -ad ``ad``)."""
+    with the desk light in INDIRECT_PIECE_M pieces and whole discs, -ab ``ab`` -ad
+    ``ad``: the same deterministic direct sampling in both, so the difference is the
+    interreflected light alone)."""
     import luxkit
 
     scene = luxkit.load_scene(ROOT / "data/scenes/office.toml")
@@ -334,15 +346,33 @@ def office(ab: int, ad: int) -> dict:
     pts, nrm = desk.points, np.broadcast_to(desk.normals, desk.points.shape)
     t0 = time.perf_counter()
     direct = office_lux(0.01, 0, 0, pts, nrm)
-    coarse_direct = office_lux(0.05, 0, 0, pts, nrm)
-    total = office_lux(0.05, ab, ad, pts, nrm)
+    coarse_direct = office_lux(INDIRECT_PIECE_M, 0, 0, pts, nrm, rings=False)
+    total = office_lux(INDIRECT_PIECE_M, ab, ad, pts, nrm, rings=False)
     seconds = time.perf_counter() - t0
     indirect = total - coarse_direct
     w = np.asarray(desk.weights, dtype=float)
     avg = lambda e: float(np.average(e, weights=w))  # noqa: E731
     return {"points": len(pts), "ab": ab, "ad": ad, "direct_avg_lx": avg(direct),
-            "direct_avg_lx_50mm": avg(coarse_direct), "indirect_avg_lx": avg(indirect),
+            "piece_m": INDIRECT_PIECE_M, "direct_avg_lx_coarse": avg(coarse_direct), "indirect_avg_lx": avg(indirect),
             "total_avg_lx": avg(direct + indirect), "seconds": seconds}
+
+
+def piece_check(ad: int = 512) -> dict:
+    """The office desk top's first-bounce light (-ab 1 minus -ab 0) with the desk
+    light in INDIRECT_PIECE_M pieces and in half of that: how much the interreflection
+    run's coarse pieces change the light the room sends back."""
+    import luxkit
+
+    scene = luxkit.load_scene(ROOT / "data/scenes/office.toml")
+    desk = [s.surface for s in scene.surfaces if s.name == "desk top"][0]
+    pts, nrm = desk.points, np.broadcast_to(desk.normals, desk.points.shape)
+    w = np.asarray(desk.weights, dtype=float)
+    out = {}
+    for piece in (INDIRECT_PIECE_M, INDIRECT_PIECE_M / 2):
+        bounce = (office_lux(piece, 1, ad, pts, nrm, rings=False)
+                  - office_lux(piece, 0, 0, pts, nrm, rings=False))
+        out[f"{piece:g}"] = float(np.average(bounce, weights=w))
+    return out
 
 
 def main() -> None:
@@ -353,13 +383,18 @@ def main() -> None:
                     help="rtrace -ab, -ad of the office's interreflections ('' skips it)")
     ap.add_argument("--office-only", action="store_true",
                     help="only the office (--write then keeps the stored files' numbers)")
+    ap.add_argument("--piece-check", action="store_true",
+                    help="only the office's first bounce with coarse and finer pieces")
     args = ap.parse_args()
+    if args.piece_check:
+        print(json.dumps(piece_check()), flush=True)
+        return
     pts, nrm, lab = receivers()
     t0 = time.perf_counter()
     if args.office_only:
         doc = json.loads(OUT.read_text())
         doc["office"] = off = office(*(int(x) for x in args.office.split(",")))
-        print(json.dumps(off))
+        print(json.dumps(off), flush=True)
         if args.write:
             OUT.write_text(json.dumps(doc, indent=1) + "\n")
         return
@@ -392,8 +427,8 @@ def main() -> None:
     if args.office:
         ab, ad = (int(x) for x in args.office.split(","))
         doc["office"] = off = office(ab, ad)
-        print(f"office desk top (area sources): direct {off['direct_avg_lx']:.2f} lx (50 mm "
-              f"pieces {off['direct_avg_lx_50mm']:.2f}), interreflected "
+        print(f"office desk top (area sources): direct {off['direct_avg_lx']:.2f} lx "
+              f"({off['piece_m']:g} m pieces {off['direct_avg_lx_coarse']:.2f}), interreflected "
               f"{off['indirect_avg_lx']:.2f} lx (-ab {ab} -ad {ad}), total "
               f"{off['total_avg_lx']:.2f} lx ({off['seconds']:.0f} s)")
     print(f"({time.perf_counter() - t0:.0f} s)")

@@ -69,6 +69,7 @@ IES LM-63-2002 / LM-63-2019 (luminous opening shapes); EN 13032-1 / EULUMDAT
 
 from __future__ import annotations
 
+import functools
 import math
 import weakref
 from dataclasses import dataclass
@@ -94,10 +95,13 @@ SPHERE_BANDS = 8
 REFINE_DEG = 1.0
 
 
+@functools.lru_cache(maxsize=16)
 def _gauss(points: int) -> tuple[np.ndarray, np.ndarray]:
-    """Gauss-Legendre nodes and weights on [0, 1]."""
+    """Gauss-Legendre nodes and weights on [0, 1] (read-only arrays, computed once)."""
     x, w = np.polynomial.legendre.leggauss(points)
-    return 0.5 * (x + 1.0), 0.5 * w
+    x, w = 0.5 * (x + 1.0), 0.5 * w
+    x.flags.writeable = w.flags.writeable = False
+    return x, w
 
 
 @dataclass(frozen=True, eq=False)
