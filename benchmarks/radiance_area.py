@@ -278,12 +278,15 @@ def _mesh_polygons(mesh, rho, k: int) -> list[str]:
     return lines
 
 
-def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = True
-               ) -> np.ndarray:
+def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = True,
+               blocking: bool = True) -> np.ndarray:
     """rtrace lux at points of the sample office: its meshes (the file's reflectances)
     and its luminaires emitting from their openings (ies2rad without -i, -m the
     luminaire's scale, polygons cut to ``piece``, discs too unless ``rings`` is False);
-    ``ab`` 0 gives the direct light."""
+    ``ab`` 0 gives the direct light. ``blocking`` False makes the openings ``illum``
+    (a source for the direct light, invisible to every other ray: like luxkit's, and
+    the -i spheres of the point-source reference, they neither block nor reflect the
+    interreflected light; as ``light`` surfaces they are black to it)."""
     import luxkit
 
     scene = luxkit.load_scene(ROOT / "data/scenes/office.toml")
@@ -306,6 +309,8 @@ def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = Tr
                     for j in range(0, len(v), step):
                         v[j:j + 3] = list(np.add(v[j:j + 3], lum.position))
                     r_ = [f"{x:.9g}" for x in v]
+                if typ == "light" and not blocking:
+                    typ = "illum"
                 moved.append((mod, typ, name, s_, i_, r_))
             lines.append(_write(moved))
         for k, refl in enumerate(scene.reflectors()):
@@ -338,7 +343,9 @@ def office(ab: int, ad: int) -> dict:
     light with 10 mm pieces plus its interreflected light (total - direct of one run
     with the desk light in INDIRECT_PIECE_M pieces and whole discs, -ab ``ab`` -ad
     ``ad``: the same deterministic direct sampling in both, so the difference is the
-    interreflected light alone)."""
+    interreflected light alone), with openings that do not block it (``illum``, as
+    luxkit models them); ``indirect_avg_lx_blocking`` is that light when the openings
+    are opaque black ``light`` surfaces (a real housing's shadow, which luxkit leaves out)."""
     import luxkit
 
     scene = luxkit.load_scene(ROOT / "data/scenes/office.toml")
@@ -346,15 +353,17 @@ def office(ab: int, ad: int) -> dict:
     pts, nrm = desk.points, np.broadcast_to(desk.normals, desk.points.shape)
     t0 = time.perf_counter()
     direct = office_lux(0.01, 0, 0, pts, nrm)
-    coarse_direct = office_lux(INDIRECT_PIECE_M, 0, 0, pts, nrm, rings=False)
-    total = office_lux(INDIRECT_PIECE_M, ab, ad, pts, nrm, rings=False)
+    coarse_direct = office_lux(INDIRECT_PIECE_M, 0, 0, pts, nrm, rings=False, blocking=False)
+    total = office_lux(INDIRECT_PIECE_M, ab, ad, pts, nrm, rings=False, blocking=False)
+    blocked = office_lux(INDIRECT_PIECE_M, ab, ad, pts, nrm, rings=False)
     seconds = time.perf_counter() - t0
     indirect = total - coarse_direct
     w = np.asarray(desk.weights, dtype=float)
     avg = lambda e: float(np.average(e, weights=w))  # noqa: E731
     return {"points": len(pts), "ab": ab, "ad": ad, "direct_avg_lx": avg(direct),
             "piece_m": INDIRECT_PIECE_M, "direct_avg_lx_coarse": avg(coarse_direct), "indirect_avg_lx": avg(indirect),
-            "total_avg_lx": avg(direct + indirect), "seconds": seconds}
+            "total_avg_lx": avg(direct + indirect),
+            "indirect_avg_lx_blocking": avg(blocked - coarse_direct), "seconds": seconds}
 
 
 def piece_check(ad: int = 512) -> dict:

@@ -220,6 +220,11 @@ def test_against_radiance_emitting_from_the_opening(key):
 # --- the sample office --------------------------------------------------------------
 
 def test_office_desk_top_changes_by_the_near_field_and_agrees_with_radiance():
+    # Radiance (benchmarks/radiance_area.py --office-only --office 10,512): the openings
+    # emit (ies2rad without -i), direct light with 10 mm pieces, interreflections -ab 10
+    # -ad 512 -aa 0 -lw 1e-7 -lr 100 with openings that neither block nor reflect
+    # (illum), as in luxkit and in the point-source reference (-i 0.02 spheres); at -ad
+    # 512 that reference's desk-top Eavg is within 0.01 % of -ad 2048 (docs/radiosity.md)
     ref = RADIANCE["office"]
     area = luxkit.load_scene(OFFICE)
     point = luxkit.load_scene(OFFICE)
@@ -233,6 +238,8 @@ def test_office_desk_top_changes_by_the_near_field_and_agrees_with_radiance():
     assert direct.e_avg_lx / before.e_avg_lx - 1 == pytest.approx(-0.030, abs=0.003)
     assert direct.e_avg_lx == pytest.approx(ref["direct_avg_lx"], rel=0.002)
     assert desk.e_avg_lx == pytest.approx(ref["total_avg_lx"], rel=0.01)
+    # the point source's direct light is off Radiance's area source by the correction
+    assert abs(before.e_avg_lx / ref["direct_avg_lx"] - 1) > 0.025
     rows = {r["luminaire"]: r for r in res.area_sources}
     assert rows["desk light"]["model"] == "area" and rows["desk light"]["points"] > 0
     assert rows["downlight"]["copies"] == 6

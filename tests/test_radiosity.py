@@ -9,6 +9,7 @@ pyradiance.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -298,7 +299,8 @@ def test_corridor_floor_next_to_the_box_is_converged_radiance(downlight):
     ref = rows["lux"]
     grid = rows["set"] == "grid"
     room, floor, box, lights = corridor()
-    lums = [Luminaire(downlight, position=p) for p in lights]
+    # the reference's luminaires are points (ies2rad -i 0.02): so are these
+    lums = [Luminaire(downlight, position=p, point_source=True) for p in lights]
     sol = solve([(room, np.where(room.face_normals[:, 2] < -0.5, 0.7, 0.5)), (floor, 0.2),
                  (box, 0.5)], lums)
     direct = illuminance(pts, [0, 0, 1], lums, Occluder([room, floor, box]))
@@ -439,6 +441,10 @@ def test_box_room_against_rtrace(downlight, tmp_path):
 
 def _office():
     scene = luxkit.load_scene(SCENES / "office.toml")
+    # the references emit from points (ies2rad -i 0.02): so do these luminaires (the
+    # office with area sources: tests/test_area_sources.py)
+    scene.luminaires[:] = [dataclasses.replace(lum, point_source=True)
+                           for lum in scene.luminaires]
     # the scene file's reflectances: ceiling 0.7, walls 0.5, floor 0.2, desk 0.4
     surfaces = [(r.mesh, r.reflectance) for r in scene.reflectors()]
     grids = {s.name: s.surface for s in scene.surfaces}

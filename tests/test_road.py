@@ -285,8 +285,10 @@ def test_road_illuminance_agrees_with_luxkits_kernel():
 
     road = _road(read(STREETLIGHT), arrangement="opposite", overhang_m=1.0, tilt_deg=10.0)
     sets = field_luminaires(road)
+    # EN 13201-3 computes with point sources, as luxkit.road does: the kernel's too
     lums = [Luminaire(s.prototype.dist, position=p, direction=s.prototype.aim_direction,
-                      spin_deg=s.prototype.spin_deg, maintenance_factor=s.maintenance_factor)
+                      spin_deg=s.prototype.spin_deg, maintenance_factor=s.maintenance_factor,
+                      point_source=True)
             for s in sets for p in s.positions_m]
     pts = np.array([[3.0, 1.0, 0.0], [12.0, 4.0, 0.0], [27.0, 6.5, 0.0]])
     pairs = light_pairs(pts, sets)
