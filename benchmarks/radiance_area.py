@@ -279,11 +279,13 @@ def _mesh_polygons(mesh, rho, k: int) -> list[str]:
 
 
 def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = True,
-               blocking: bool = True) -> np.ndarray:
+               blocking: bool = True, lw: float = 1e-9, point: bool = False) -> np.ndarray:
     """rtrace lux at points of the sample office: its meshes (the file's reflectances)
     and its luminaires emitting from their openings (ies2rad without -i, -m the
     luminaire's scale, polygons cut to ``piece``, discs too unless ``rings`` is False);
-    ``ab`` 0 gives the direct light. ``blocking`` False makes the openings ``illum``
+    ``ab`` 0 gives the direct light; ``lw`` rtrace's -lw (1e-9 as the point-source
+    reference, tests/_radiance_rooms.py: a larger one drops the later bounces); ``point``:
+    the luminaires as that reference writes them (``ies2rad -i 0.02``). ``blocking`` False makes the openings ``illum``
     (a source for the direct light, invisible to every other ray: like luxkit's, and
     the -i spheres of the point-source reference, they neither block nor reflect the
     interreflected light; as ``light`` surfaces they are black to it)."""
@@ -298,14 +300,15 @@ def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = Tr
             if not np.allclose(lum.rotation, np.eye(3), atol=1e-12):
                 raise ValueError("office_lux writes untilted, unspun luminaires only")
             (work / f"l{k}.ies").write_bytes(Path(lum.dist.meta.source).read_bytes())
-            _run(["ies2rad", "-dm", "-f", "EMPTY.tab", "-c", "1", "1", "1", "-m",
-                  f"{lum.scale:.12g}", "-o", f"l{k}", f"l{k}.ies"], work)
+            _run(["ies2rad", "-dm", *(["-i", "0.02"] if point else []), "-f", "EMPTY.tab",
+                  "-c", "1", "1", "1", "-m", f"{lum.scale:.12g}", "-o", f"l{k}", f"l{k}.ies"],
+                 work)
             prims = _primitives((work / f"l{k}.rad").read_text())
             moved = []
             for mod, typ, name, s_, i_, r_ in _split(prims, piece, rings):
-                if typ in ("polygon", "ring"):
+                if typ in ("polygon", "ring", "sphere"):
                     v = [float(x) for x in r_]
-                    step = 3 if typ == "polygon" else 8
+                    step = {"polygon": 3, "ring": 8, "sphere": 4}[typ]
                     for j in range(0, len(v), step):
                         v[j:j + 3] = list(np.add(v[j:j + 3], lum.position))
                     r_ = [f"{x:.9g}" for x in v]
@@ -325,7 +328,7 @@ def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = Tr
         (work / "scene.oct").write_bytes(octree.stdout)
         rays = "\n".join(" ".join(f"{x:.9g}" for x in (*p, *n)) for p, n in zip(points, normals))
         out = _run(["rtrace", "-h", "-I+", "-ab", str(ab), "-ad", str(ad), "-as", "0", "-aa", "0",
-                    "-lw", "1e-7", "-lr", "100", "-dj", "0", "-dt", "0", "-dc", "1", "-dr", "0",
+                    "-lw", f"{lw:g}", "-lr", "100", "-dj", "0", "-dt", "0", "-dc", "1", "-dr", "0",
                     "-ds", "0", "scene.oct"], work, stdin=rays + "\n")
     rgb = np.array([[float(x) for x in line.split()] for line in out.strip().splitlines()])
     return 179.0 * (0.265 * rgb[:, 0] + 0.670 * rgb[:, 1] + 0.065 * rgb[:, 2])
@@ -338,7 +341,7 @@ def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = Tr
 INDIRECT_PIECE_M = 0.2
 
 
-def office(ab: int, ad: int) -> dict:
+def office(ab: int, ad: int, blocking: bool = False) -> dict:
     """The sample office's desk top, total light with area sources: rtrace's direct
     light with 10 mm pieces plus its interreflected light (total - direct of one run
     with the desk light in INDIRECT_PIECE_M pieces and whole discs, -ab ``ab`` -ad
@@ -355,7 +358,8 @@ def office(ab: int, ad: int) -> dict:
     direct = office_lux(0.01, 0, 0, pts, nrm)
     coarse_direct = office_lux(INDIRECT_PIECE_M, 0, 0, pts, nrm, rings=False, blocking=False)
     total = office_lux(INDIRECT_PIECE_M, ab, ad, pts, nrm, rings=False, blocking=False)
-    blocked = office_lux(INDIRECT_PIECE_M, ab, ad, pts, nrm, rings=False)
+    blocked = (office_lux(INDIRECT_PIECE_M, ab, ad, pts, nrm, rings=False) if blocking
+               else None)
     seconds = time.perf_counter() - t0
     indirect = total - coarse_direct
     w = np.asarray(desk.weights, dtype=float)
@@ -363,7 +367,8 @@ def office(ab: int, ad: int) -> dict:
     return {"points": len(pts), "ab": ab, "ad": ad, "direct_avg_lx": avg(direct),
             "piece_m": INDIRECT_PIECE_M, "direct_avg_lx_coarse": avg(coarse_direct), "indirect_avg_lx": avg(indirect),
             "total_avg_lx": avg(direct + indirect),
-            "indirect_avg_lx_blocking": avg(blocked - coarse_direct), "seconds": seconds}
+            "indirect_avg_lx_blocking": None if blocked is None else avg(blocked - coarse_direct),
+            "seconds": seconds}
 
 
 def piece_check(ad: int = 512) -> dict:

@@ -1083,7 +1083,7 @@ def _area_sources(out: np.ndarray, pts: np.ndarray, facing: _Facing, luminaires:
             continue
         near = plan(model, (pts - lum.position) @ lum.rotation,
                     None if facing.code != 0 else unit.unit(0, len(pts)) @ lum.rotation)
-        work.append((k, lum, near, slots))
+        work.append((k, lum, model, near, slots))
         n = len(near.near)
         if n:
             for dist, pairs in zip(model.dists, near.pairs):
@@ -1095,12 +1095,11 @@ def _area_sources(out: np.ndarray, pts: np.ndarray, facing: _Facing, luminaires:
     if not work:
         return
     area_lx, point_lx = batches.evaluate(pts, unit, occ, chunk, slots)
-    before = out.copy() if log is not None else None
-    for k, lum, near, at in work:
+    before = out.copy()
+    for k, lum, model, near, at in work:
         stop = at + len(near.near)
         e_area, e_point = area_lx[at:stop], point_lx[at:stop]
         np.add.at(out, near.near, e_area - e_point)
-        model = lum.area
         if model.note and len(near.near):
             warnings.warn(f"luminaire {lum.name or k!r}: {model.note}", LuxkitWarning,
                           stacklevel=3)

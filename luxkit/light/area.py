@@ -458,7 +458,7 @@ def _dark_side(dist: Distribution, facets) -> int:
         return 0
     v, cd = dist.v_deg, dist.intensity_cd
     cells = np.flatnonzero(np.diff(v) > 0)
-    lit = (cd[:, cells] > 0).any(axis=0) | (cd[:, cells + 1] > 0).any(axis=0)
+    lit = np.asarray((cd[:, cells] > 0).any(axis=0) | (cd[:, cells + 1] > 0).any(axis=0))
     if not lit[v[cells + 1] > 90.0].any():
         return 1
     if not lit[v[cells] < 90.0].any():
@@ -597,6 +597,8 @@ def node_spans(f: Facet, node, points: np.ndarray) -> tuple[np.ndarray, np.ndarr
     from each of ``points`` (m, 3): how far the direction to the luminaire moves across
     it."""
     u0, u1, v0, v1 = node
+    pairs_u: tuple[tuple[int, int], ...]
+    pairs_v: tuple[tuple[int, int], ...]
     if f.kind == "quad":
         c = _bilinear(f, [u0, u1, u0, u1], [v0, v0, v1, v1])
         pairs_u, pairs_v = ((0, 1), (2, 3)), ((0, 2), (1, 3))

@@ -221,6 +221,8 @@ def installed_power_w(luminaires) -> float | None:
 def _opening_text(lum: Luminaire) -> str:
     """``"rectangular 1.2 x 0.2 m"``, ``"circular 0.15 m"``: the opening as the file gives it."""
     op = lum.dist.meta.opening
+    if op is None:
+        return "none"
     dims = [x for x in (op.length_m, op.width_m, op.height_m) if x > 0]
     if op.shape in ("circular", "sphere") or (len(dims) > 1 and len(set(dims)) == 1
                                                and op.shape != "box"):
