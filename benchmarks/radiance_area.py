@@ -85,6 +85,17 @@ def _run(args, cwd: Path, stdin: str | None = None) -> str:
     return res.stdout
 
 
+def _octree(work: Path) -> None:
+    """work/scene.oct from work/scene.rad (oconv)."""
+    octree = subprocess.run([str(_pyradiance() / "bin" / "oconv"), "scene.rad"], cwd=work,
+                            capture_output=True, timeout=600,
+                            env={**os.environ, "RAYPATH": f".{os.pathsep}"
+                                 f"{_pyradiance() / 'lib'}"})
+    if octree.returncode != 0:
+        raise RuntimeError(octree.stderr.decode())
+    (work / "scene.oct").write_bytes(octree.stdout)
+
+
 def _primitives(text: str):
     """The primitives of a Radiance file: (modifier, type, name, [strings], [ints], [reals])."""
     tokens = []
@@ -187,13 +198,7 @@ def radiance_lux(ies_text: str, points, normals, settings: dict, repeat: int = 1
         prims = _primitives((work / "lum.rad").read_text())
         (work / "scene.rad").write_text(_write(_split(prims, settings["piece"])))
         points = np.array(points, dtype=float) + [0.0, 0.0, _flat_offset_m(prims)]
-        octree = subprocess.run([str(_pyradiance() / "bin" / "oconv"), "scene.rad"], cwd=work,
-                                capture_output=True, timeout=600,
-                                env={**os.environ, "RAYPATH": f".{os.pathsep}"
-                                     f"{_pyradiance() / 'lib'}"})
-        if octree.returncode != 0:
-            raise RuntimeError(octree.stderr.decode())
-        (work / "scene.oct").write_bytes(octree.stdout)
+        _octree(work)
         rays = "\n".join(" ".join(f"{x:.9g}" for x in (*p, *n))
                          for p, n in zip(points, normals) for _ in range(repeat))
         out = _run(["rtrace", "-h", "-I+", "-ab", "0", "-dj", f"{settings['dj']:g}", "-dt", "0",
@@ -278,17 +283,32 @@ def _mesh_polygons(mesh, rho, k: int) -> list[str]:
     return lines
 
 
+def _sphere_grid(lum, spacing: float) -> np.ndarray:
+    """Offsets (n, 3) of the cell centres of a flat rectangular opening cut into cells of
+    at most ``spacing`` m (one cell, the centre, for any other opening)."""
+    op = lum.dist.meta.opening
+    if op is None or op.shape != "rectangular" or op.height_m > 0:
+        return np.zeros((1, 3))
+    nx, ny = (max(1, math.ceil(d / spacing)) for d in (op.length_m, op.width_m))
+    xs = (np.arange(nx) + 0.5) / nx * op.length_m - op.length_m / 2
+    ys = (np.arange(ny) + 0.5) / ny * op.width_m - op.width_m / 2
+    return np.array([(x, y, 0.0) for x in xs for y in ys])
+
+
 def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = True,
-               blocking: bool = True, lw: float = 1e-9, point: bool = False) -> np.ndarray:
+               blocking: bool = True, lw: float = 1e-9, point: bool = False,
+               grid: float | None = None) -> np.ndarray:
     """rtrace lux at points of the sample office: its meshes (the file's reflectances)
     and its luminaires emitting from their openings (ies2rad without -i, -m the
     luminaire's scale, polygons cut to ``piece``, discs too unless ``rings`` is False);
-    ``ab`` 0 gives the direct light; ``lw`` rtrace's -lw (1e-9 as the point-source
-    reference, tests/_radiance_rooms.py: a larger one drops the later bounces); ``point``:
-    the luminaires as that reference writes them (``ies2rad -i 0.02``). ``blocking`` False makes the openings ``illum``
-    (a source for the direct light, invisible to every other ray: like luxkit's, and
-    the -i spheres of the point-source reference, they neither block nor reflect the
-    interreflected light; as ``light`` surfaces they are black to it)."""
+    ``ab`` 0 gives the direct light, ``lw`` is rtrace's -lw (1e-9; 1e-7 gave the same
+    desk top within 0.1 %). ``point``: the luminaires as the point-source reference
+    writes them (``ies2rad -i 0.02``); ``grid``: a flat rectangular opening as a grid of
+    5 mm spheres (``-i 0.005``, each with its share of the flux) at most ``grid`` m
+    apart, which emit as the opening does where the spacing is small beside the
+    distance and, unlike Radiance's emitting polygons, hide nothing from the
+    interreflected light (polygons are black to ambient rays, as ``light`` and as
+    ``illum``: ``blocking`` False only turns ``light`` into ``illum``)."""
     import luxkit
 
     scene = luxkit.load_scene(ROOT / "data/scenes/office.toml")
@@ -300,10 +320,19 @@ def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = Tr
             if not np.allclose(lum.rotation, np.eye(3), atol=1e-12):
                 raise ValueError("office_lux writes untilted, unspun luminaires only")
             (work / f"l{k}.ies").write_bytes(Path(lum.dist.meta.source).read_bytes())
-            _run(["ies2rad", "-dm", *(["-i", "0.02"] if point else []), "-f", "EMPTY.tab",
-                  "-c", "1", "1", "1", "-m", f"{lum.scale:.12g}", "-o", f"l{k}", f"l{k}.ies"],
-                 work)
+            at = _sphere_grid(lum, grid) if grid else None
+            sphere = ["-i", "0.005" if at is not None else "0.02"] if point or grid else []
+            scale = lum.scale / (1 if at is None else len(at))
+            _run(["ies2rad", "-dm", *sphere, "-f", "EMPTY.tab", "-c", "1", "1", "1",
+                  "-m", f"{scale:.12g}", "-o", f"l{k}", f"l{k}.ies"], work)
             prims = _primitives((work / f"l{k}.rad").read_text())
+            if at is not None:
+                prims = [q for q in prims if q[1] != "sphere"] + [
+                    (mod, typ, f"{name}.{j}", s_, i_,
+                     [f"{float(r_[0]) + o[0]:.9g}", f"{float(r_[1]) + o[1]:.9g}",
+                      f"{float(r_[2]) + o[2]:.9g}", r_[3]])
+                    for mod, typ, name, s_, i_, r_ in prims if typ == "sphere"
+                    for j, o in enumerate(at)]
             moved = []
             for mod, typ, name, s_, i_, r_ in _split(prims, piece, rings):
                 if typ in ("polygon", "ring", "sphere"):
@@ -319,13 +348,7 @@ def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = Tr
         for k, refl in enumerate(scene.reflectors()):
             lines += _mesh_polygons(refl.mesh, refl.reflectance, k)
         (work / "scene.rad").write_text("\n".join(lines) + "\n")
-        octree = subprocess.run([str(_pyradiance() / "bin" / "oconv"), "scene.rad"], cwd=work,
-                                capture_output=True, timeout=600,
-                                env={**os.environ, "RAYPATH": f".{os.pathsep}"
-                                     f"{_pyradiance() / 'lib'}"})
-        if octree.returncode != 0:
-            raise RuntimeError(octree.stderr.decode())
-        (work / "scene.oct").write_bytes(octree.stdout)
+        _octree(work)
         rays = "\n".join(" ".join(f"{x:.9g}" for x in (*p, *n)) for p, n in zip(points, normals))
         out = _run(["rtrace", "-h", "-I+", "-ab", str(ab), "-ad", str(ad), "-as", "0", "-aa", "0",
                     "-lw", f"{lw:g}", "-lr", "100", "-dj", "0", "-dt", "0", "-dc", "1", "-dr", "0",
@@ -334,21 +357,29 @@ def office_lux(piece: float, ab: int, ad: int, points, normals, rings: bool = Tr
     return 179.0 * (0.265 * rgb[:, 0] + 0.670 * rgb[:, 1] + 0.065 * rgb[:, 2])
 
 
-#: The openings' pieces (m) of the office's interreflection run: every ambient ray's
-#: hit tests every piece (-dc 1), so 5 mm pieces would cost 10^4 times the point run;
-#: the light reaching the room's surfaces, mostly a desk light's length and more away,
-#: changes little with them (``--piece-check``: one bounce with 0.2 against 0.1 m).
+#: The spacing (m) of the 5 mm illum spheres that stand for the desk light's opening in
+#: the office's interreflection run (office_lux ``grid``): Radiance's emitting polygons
+#: are black to ambient rays, so they hide the bright ceiling above the desk light from
+#: the desk (measured at 8 desk points, -ab 1 -ad 2048: 29.45 lx with the polygons,
+#: 34.32 lx with the spheres, 35.24 lx with one -i 0.02 sphere); luxkit's luminaires, like
+#: the -i spheres of the point-source reference, hide nothing. The grid's direct light on
+#: the desk is the 10 mm opening's within 0.003 %.
+GRID_M = 0.05
+
+#: The openings' pieces (m) of the office's run with Radiance's emitting polygons
+#: (``blocking``): every ambient hit tests every piece (-dc 1), so 5 mm pieces would take
+#: hours; 0.2 against 0.1 m changed the desk top's first bounce by 0.14 %.
 INDIRECT_PIECE_M = 0.2
 
 
 def office(ab: int, ad: int, blocking: bool = False) -> dict:
     """The sample office's desk top, total light with area sources: rtrace's direct
-    light with 10 mm pieces plus its interreflected light (total - direct of one run
-    with the desk light in INDIRECT_PIECE_M pieces and whole discs, -ab ``ab`` -ad
-    ``ad``: the same deterministic direct sampling in both, so the difference is the
-    interreflected light alone), with openings that do not block it (``illum``, as
-    luxkit models them); ``indirect_avg_lx_blocking`` is that light when the openings
-    are opaque black ``light`` surfaces (a real housing's shadow, which luxkit leaves out)."""
+    light from the openings in 10 mm pieces plus its interreflected light (total -
+    direct of one run with the desk light as a GRID_M grid of small illum spheres, -ab
+    ``ab`` -ad ``ad``: the same deterministic direct sampling in both, so the difference
+    is the interreflected light alone); ``indirect_avg_lx_blocking`` (``blocking``) is
+    that light with the openings as Radiance's emitting polygons, which hide the room
+    from it like a housing would (luxkit leaves housings out)."""
     import luxkit
 
     scene = luxkit.load_scene(ROOT / "data/scenes/office.toml")
@@ -356,37 +387,22 @@ def office(ab: int, ad: int, blocking: bool = False) -> dict:
     pts, nrm = desk.points, np.broadcast_to(desk.normals, desk.points.shape)
     t0 = time.perf_counter()
     direct = office_lux(0.01, 0, 0, pts, nrm)
-    coarse_direct = office_lux(INDIRECT_PIECE_M, 0, 0, pts, nrm, rings=False, blocking=False)
-    total = office_lux(INDIRECT_PIECE_M, ab, ad, pts, nrm, rings=False, blocking=False)
+    coarse_direct = office_lux(INDIRECT_PIECE_M, 0, 0, pts, nrm, grid=GRID_M)
+    total = office_lux(INDIRECT_PIECE_M, ab, ad, pts, nrm, grid=GRID_M)
     blocked = (office_lux(INDIRECT_PIECE_M, ab, ad, pts, nrm, rings=False) if blocking
                else None)
+    blocked_direct = (office_lux(INDIRECT_PIECE_M, 0, 0, pts, nrm, rings=False) if blocking
+                      else None)
     seconds = time.perf_counter() - t0
     indirect = total - coarse_direct
     w = np.asarray(desk.weights, dtype=float)
     avg = lambda e: float(np.average(e, weights=w))  # noqa: E731
     return {"points": len(pts), "ab": ab, "ad": ad, "direct_avg_lx": avg(direct),
-            "piece_m": INDIRECT_PIECE_M, "direct_avg_lx_coarse": avg(coarse_direct), "indirect_avg_lx": avg(indirect),
+            "direct_avg_lx_grid": avg(coarse_direct), "indirect_avg_lx": avg(indirect),
             "total_avg_lx": avg(direct + indirect),
-            "indirect_avg_lx_blocking": None if blocked is None else avg(blocked - coarse_direct),
+            "grid_m": GRID_M, "indirect_avg_lx_blocking":
+            None if blocked is None else avg(blocked - blocked_direct),
             "seconds": seconds}
-
-
-def piece_check(ad: int = 512) -> dict:
-    """The office desk top's first-bounce light (-ab 1 minus -ab 0) with the desk
-    light in INDIRECT_PIECE_M pieces and in half of that: how much the interreflection
-    run's coarse pieces change the light the room sends back."""
-    import luxkit
-
-    scene = luxkit.load_scene(ROOT / "data/scenes/office.toml")
-    desk = [s.surface for s in scene.surfaces if s.name == "desk top"][0]
-    pts, nrm = desk.points, np.broadcast_to(desk.normals, desk.points.shape)
-    w = np.asarray(desk.weights, dtype=float)
-    out = {}
-    for piece in (INDIRECT_PIECE_M, INDIRECT_PIECE_M / 2):
-        bounce = (office_lux(piece, 1, ad, pts, nrm, rings=False)
-                  - office_lux(piece, 0, 0, pts, nrm, rings=False))
-        out[f"{piece:g}"] = float(np.average(bounce, weights=w))
-    return out
 
 
 def main() -> None:
@@ -397,12 +413,7 @@ def main() -> None:
                     help="rtrace -ab, -ad of the office's interreflections ('' skips it)")
     ap.add_argument("--office-only", action="store_true",
                     help="only the office (--write then keeps the stored files' numbers)")
-    ap.add_argument("--piece-check", action="store_true",
-                    help="only the office's first bounce with coarse and finer pieces")
     args = ap.parse_args()
-    if args.piece_check:
-        print(json.dumps(piece_check()), flush=True)
-        return
     pts, nrm, lab = receivers()
     t0 = time.perf_counter()
     if args.office_only:
@@ -442,7 +453,7 @@ def main() -> None:
         ab, ad = (int(x) for x in args.office.split(","))
         doc["office"] = off = office(ab, ad)
         print(f"office desk top (area sources): direct {off['direct_avg_lx']:.2f} lx "
-              f"({off['piece_m']:g} m pieces {off['direct_avg_lx_coarse']:.2f}), interreflected "
+              f"(the sphere grid's {off['direct_avg_lx_grid']:.2f}), interreflected "
               f"{off['indirect_avg_lx']:.2f} lx (-ab {ab} -ad {ad}), total "
               f"{off['total_avg_lx']:.2f} lx ({off['seconds']:.0f} s)")
     print(f"({time.perf_counter() - t0:.0f} s)")

@@ -220,11 +220,14 @@ def test_against_radiance_emitting_from_the_opening(key):
 # --- the sample office --------------------------------------------------------------
 
 def test_office_desk_top_changes_by_the_near_field_and_agrees_with_radiance():
-    # Radiance (benchmarks/radiance_area.py --office-only --office 10,512): the openings
-    # emit (ies2rad without -i), direct light with 10 mm pieces, interreflections -ab 10
-    # -ad 512 -aa 0 -lw 1e-7 -lr 100 with openings that neither block nor reflect
-    # (illum), as in luxkit and in the point-source reference (-i 0.02 spheres); at -ad
-    # 512 that reference's desk-top Eavg is within 0.01 % of -ad 2048 (docs/radiosity.md)
+    # Radiance (benchmarks/radiance_area.py --office-only --office 10,512): the direct
+    # light from the openings (ies2rad without -i, 10 mm pieces, -ab 0); the
+    # interreflections -ab 10 -ad 512 -aa 0 -lw 1e-9 -lr 100 with the desk light's
+    # opening as a 5 cm grid of 5 mm -i spheres (Radiance's emitting polygons are black to
+    # ambient rays and hide the ceiling above the light from the desk: 14 % less first
+    # bounce; luxkit's luminaires, like the point reference's -i spheres, hide nothing).
+    # At -ad 512 the point reference's desk-top Eavg is within 0.01 % of -ad 2048
+    # (docs/radiosity.md)
     ref = RADIANCE["office"]
     area = luxkit.load_scene(OFFICE)
     point = luxkit.load_scene(OFFICE)
