@@ -397,7 +397,12 @@ def office(ab: int, ad: int, blocking: bool = False) -> dict:
     indirect = total - coarse_direct
     w = np.asarray(desk.weights, dtype=float)
     avg = lambda e: float(np.average(e, weights=w))  # noqa: E731
-    return {"points": len(pts), "ab": ab, "ad": ad, "direct_avg_lx": avg(direct),
+    how = (f"benchmarks/radiance_area.py --office-only --office {ab},{ad} --write: direct = "
+           "rtrace -ab 0 with the openings (ies2rad without -i) in 10 mm pieces; indirect = "
+           f"(rtrace -ab {ab} -ad {ad} -aa 0 -as 0 -lw 1e-9 -lr 100) - (-ab 0) with the desk "
+           f"light as a {GRID_M:g} m grid of ies2rad -i 0.005 spheres; -dj 0 -dt 0 -dc 1 -dr 0 "
+           "-ds 0; desk-top points, area-weighted mean")
+    return {"how": how, "points": len(pts), "ab": ab, "ad": ad, "direct_avg_lx": avg(direct),
             "direct_avg_lx_grid": avg(coarse_direct), "indirect_avg_lx": avg(indirect),
             "total_avg_lx": avg(direct + indirect),
             "grid_m": GRID_M, "indirect_avg_lx_blocking":

@@ -240,7 +240,8 @@ def test_office_desk_top_changes_by_the_near_field_and_agrees_with_radiance():
     # the near-field correction: the 1.2 m desk light 1.45 m above gives 3 % less
     assert direct.e_avg_lx / before.e_avg_lx - 1 == pytest.approx(-0.030, abs=0.003)
     assert direct.e_avg_lx == pytest.approx(ref["direct_avg_lx"], rel=0.002)
-    assert desk.e_avg_lx == pytest.approx(ref["total_avg_lx"], rel=0.01)
+    assert desk.e_avg_lx == pytest.approx(ref["total_avg_lx"], rel=0.01)   # measured 0.03 %
+    assert desk.e_avg_lx - direct.e_avg_lx == pytest.approx(ref["indirect_avg_lx"], rel=0.02)
     # the point source's direct light is off Radiance's area source by the correction
     assert abs(before.e_avg_lx / ref["direct_avg_lx"] - 1) > 0.025
     rows = {r["luminaire"]: r for r in res.area_sources}
