@@ -16,6 +16,12 @@ Also prints the point-luminaire pairs each luminaire spent on the area model
 The machine is shared: wall times of short runs carry the thread pool's wake-up
 under load (numba's parallel kernel), so ``--threads 1`` (NUMBA_NUM_THREADS)
 gives the steadier ratio.
+
+Measured (2026-12-22, --repeat 3 --threads 1, shared 2-core machine, load 4): the
+office's default run (direct + interreflections) 3.43 s CPU with area sources against
+2.80 s as points (1.23x); the direct light alone 0.111 s against 0.021 s (5.2x: the
+desk light's 20 m switch distance puts every point of the room in its near field, and
+planning the sub-sources is Python).
 """
 
 from __future__ import annotations
