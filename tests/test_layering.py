@@ -14,7 +14,8 @@ Layers, bottom up (a module imports only from its own layer or below)::
                          tm33_writer), gldf (containers: read, embed the written IES/LDT),
                          the formats package itself (read/parse over every format), convert;
                          composite (distributions turned and added in one frame)
-       illuminance       placed luminaires, the numba kernel; glare, utilisation
+       illuminance       placed luminaires, the numba kernel; glare, utilisation; light
+                         (luminous openings as area sources: area, near_field)
     6  surfaces / scene  calculation surfaces, scene files (the scene package: _tables,
                          limits, parts, results, chunks, diagnostics, gather, orientation,
                          observers, model, meshes, parse, rooms, objects, layout,
@@ -71,6 +72,7 @@ LAYERS = {
     "luxkit.formats.ies_writer": 5, "luxkit.formats.eulumdat_writer": 5,
     "luxkit.formats.tm33_writer": 5, "luxkit.formats.gldf": 5, "luxkit.formats": 5,
     "luxkit.formats.gldf_product": 5, "luxkit.formats.gldf_writer": 5,
+    "luxkit.light": 5,  # luminous openings as area sources, under illuminance
     "luxkit.illuminance": 5, "luxkit.glare": 5, "luxkit.utilisation": 5,
     "luxkit.composite": 5,
     "luxkit.surfaces": 6, "luxkit.scene": 6, "luxkit.radiosity": 6,

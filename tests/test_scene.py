@@ -172,7 +172,8 @@ file = "a.ies"
 position = [0, 0, 1]
 postion = [0, 0, 1]
 """, "scene.toml: [[luminaire]] #1: unknown key 'postion' (valid: aim, array, direction, "
-     "file, flux, flux_lm, maintenance_factor, name, position, ra, spectrum, spin_deg)"),
+     "file, flux, flux_lm, maintenance_factor, name, point_source, position, ra, "
+     "spectrum, spin_deg)"),
     ("""[[luminaire]]
 file = "a.ies"
 position = [0, 0, 1]
@@ -727,6 +728,7 @@ def test_the_schedule_says_the_ballast_factor_in_its_flux(tmp_path):
 [[luminaire]]
 file = "bf.ies"
 position = [0, 0, 3]
+point_source = true   # the truth below is the point source's (the file has a 0.5 m opening)
 
 [[surface]]
 name = "floor"

@@ -58,6 +58,10 @@ TABLES = {
 DESCRIPTIONS: dict[str, dict[str, tuple[str, str, str, str]]] = {
     "": {
         "title": ("text", '""', "the project's title, shown in the report", '"Office 2.14"'),
+        "point_source": ("true / false", "false", "every luminaire a point at its photometric "
+                         "centre, also near its luminous opening (by default a point nearer "
+                         "than about 17 times the opening's size is lit by the opening, cut "
+                         "into sub-sources)", "true"),
         "maintenance_factor": ("number in (0, 1]", "1", "the maintenance factor every "
                                "luminaire's light is multiplied by (a `[[luminaire]]`'s own "
                                "replaces it)", "0.8"),
@@ -236,6 +240,9 @@ DESCRIPTIONS: dict[str, dict[str, tuple[str, str, str, str]]] = {
                      "the report adds melanopic EDI", '"3000K"'),
         "ra": ("number 0..100", "the file's lamp data, when a number", "colour rendering "
                "index, checked against a requirement's Ra", "80"),
+        "point_source": ("true / false", "the scene's `point_source`", "this luminaire a "
+                         "point source everywhere (false: its luminous opening lights the "
+                         "points near it)", "true"),
         "emergency": ("true / false", "false (true for a .gldf with emergency emitters)",
                       "`luxkit emergency`: the file itself is the emergency photometry",
                       "true"),

@@ -35,7 +35,7 @@ from .requirements import KEYS as REQUIREMENT_KEYS, requirement_of
 
 
 LUMINAIRE_KEYS = {"name", "file", "position", "aim", "direction", "spin_deg", "flux_lm", "flux",
-             "array", "maintenance_factor", "spectrum", "ra"}
+                  "array", "maintenance_factor", "spectrum", "ra", "point_source"}
 
 
 SURFACE_KEYS = {"name", "grid", "mesh", "mode", "axis", "at", "max_edge", "flip", "normal",
@@ -57,7 +57,7 @@ GRID_KEYS = {"origin", "u", "v", "spacing", "normal", "border"}
 #: The keys at the top of a scene file.
 TOP_KEYS = {"mesh", "luminaire", "surface", "observer", "maintenance_factor", "title",
             "power_density_area", "power_density_luminaires", "room", "box", "cylinder",
-            "requirement", "maintenance"}
+            "requirement", "maintenance", "point_source"}
 
 #: Every key a scene file accepts, by the table that holds it ("" the top level,
 #: "surface.grid" the ``grid = {...}`` of a ``[[surface]]``, ...): the sets the parser checks
@@ -140,10 +140,11 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
         for k, t in enumerate(table_list(ctx, doc, kind), 1):
             add_object(ctx, table_where(kind, k), t, scene, kind)
     classify_tables(ctx, scene)
+    point_source = _read_bool(ctx, "", "point_source", doc.get("point_source", False))
     lums = [(table_where("luminaire", k), lum) for k, lum in
             enumerate(table_list(ctx, doc, "luminaire"), 1)]
     for where, lum in lums:
-        _add_luminaires(ctx, where, lum, scene, files, lum_keys)
+        _add_luminaires(ctx, where, lum, scene, files, lum_keys, point_source)
     for k, s in enumerate(table_list(ctx, doc, "surface"), 1):
         _add_surface(ctx, table_where("surface", k), s, scene)
     for k, o in enumerate(table_list(ctx, doc, "observer"), 1):
@@ -249,9 +250,16 @@ def _array_offsets(ctx, where: str, lum: dict, scene: Scene) -> list[np.ndarray]
     return grid_offsets(cnt, sp)
 
 
+def _read_bool(ctx, where: str, key: str, value) -> bool:
+    if not isinstance(value, bool):
+        raise ctx.error(where, f"expected {key!r} as true or false, found {fmt_value(value)}")
+    return value
+
+
 def _add_luminaires(ctx, where: str, lum: dict, scene: Scene, files: SceneFiles,
-                    keys: set) -> None:
-    """One ``[[luminaire]]`` table: its file placed once or as an array."""
+                    keys: set, point_source: bool = False) -> None:
+    """One ``[[luminaire]]`` table: its file placed once or as an array (a point source
+    throughout with ``point_source``, the scene's unless the table gives its own)."""
     check_keys(ctx, where, lum, keys, ("file", "position"))
     dist = read_distribution(ctx, where, lum["file"], files, scene.files)
     pos, aim, direction, spin = _luminaire_pose(ctx, where, lum)
@@ -262,6 +270,7 @@ def _add_luminaires(ctx, where: str, lum: dict, scene: Scene, files: SceneFiles,
         flux = read_number(ctx, where, "flux_lm", flux, positive=True)
     lmf = read_maintenance_factor(ctx, where, lum.get("maintenance_factor",
                                                   scene.maintenance_factor))
+    point_source = _read_bool(ctx, where, "point_source", lum.get("point_source", point_source))
     offsets = _array_offsets(ctx, where, lum, scene)
     name = lum.get("name", Path(str(lum["file"])).stem)
     if not isinstance(name, str):
@@ -272,7 +281,7 @@ def _add_luminaires(ctx, where: str, lum: dict, scene: Scene, files: SceneFiles,
             placed.append(Luminaire(
                 dist, position=pos + off, aim=None if aim is None else aim + off,
                 direction=direction, spin_deg=spin, flux_lm=flux,
-                maintenance_factor=lmf,
+                maintenance_factor=lmf, point_source=point_source,
                 name=name if len(offsets) == 1 else f"{name}[{n_off}]"))
         except InputError as exc:
             raise ctx.error(where, str(exc)) from None
