@@ -329,6 +329,7 @@ class AreaSourceRecord:
         self.note = self.note or other.note
 
     def as_dict(self) -> dict:
+        """The record as JSON-ready values (lx, %, m; ``--json``'s ``area_sources`` rows)."""
         return {"luminaire": self.luminaire, "name": self.name, "points": self.points,
                 "capped_points": self.capped, "max_sub_sources": self.sub_sources,
                 "max_correction_lx": self.correction_lx,
@@ -348,6 +349,7 @@ class NearFieldLog:
     records: dict = field(default_factory=dict)
 
     def add(self, record: AreaSourceRecord) -> None:
+        """Keep ``record``, merged into the one of the same luminaire if there is one."""
         got = self.records.get(record.luminaire)
         if got is None:
             self.records[record.luminaire] = record
@@ -363,6 +365,7 @@ class NearFieldLog:
             self.add(copy)
 
     def as_list(self) -> list[AreaSourceRecord]:
+        """The records in luminaire order."""
         return [self.records[k] for k in sorted(self.records)]
 
 
