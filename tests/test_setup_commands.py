@@ -2,7 +2,7 @@
 
 The venv sees the machine's site-packages (``--system-site-packages``) so the
 dependencies need not be downloaded again, but luxkit itself is installed into
-the venv by the commands exactly as README gives them: first ``pip install .``
+the venv by the commands exactly as README gives them: first ``pip install ".[all]"``
 and the main job, then the editable install. The test suite part of the second
 command is narrowed to one small test file (running the whole suite inside the
 suite would double its time). Afterwards ``luxkit --help`` and the sample
@@ -48,7 +48,8 @@ def _run(command: str, cwd: Path, env: dict) -> subprocess.CompletedProcess:
 def test_readme_has_exactly_two_setup_commands():
     commands = _readme_commands()
     assert len(commands) == 2
-    assert commands[0].startswith("python3 -m pip install . && luxkit ")
+    # the main job's install takes every optional part (issue 29: ``luxkit[all]``)
+    assert commands[0].startswith('python3 -m pip install ".[all]" && luxkit ')
     assert commands[1].startswith('python3 -m pip install -e ".[test]" && ')
 
 
