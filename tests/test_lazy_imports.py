@@ -107,3 +107,33 @@ def test_an_unknown_attribute_is_an_attribute_error():
     with pytest.raises(AttributeError, match="no attribute 'nonesuch'"):
         luxkit.nonesuch  # noqa: B018
     assert isinstance(luxkit.units, types.ModuleType)
+
+
+_PICTURE = """
+import json, sys
+import {module}
+print(json.dumps(sorted(m for m in sys.modules if m.split(".")[0] in
+                        ("pyvista", "vtk", "vtkmodules", "numba", "luxkit"))))
+"""
+
+
+@pytest.mark.parametrize("module", ["luxkit.viz.curves", "luxkit.viz", "luxkit.report"])
+def test_a_2d_picture_loads_no_3d_or_scene_code(module):
+    """A polar curve (and a datasheet) needs matplotlib only: no pyvista/VTK, no scene
+    package (issue 29: ``viz`` loads each picture kind's module on first use)."""
+    res = _run(_PICTURE.format(module=module))
+    assert res.returncode == 0, res.stderr
+    loaded = set(json.loads(res.stdout))
+    assert not {m for m in loaded if m.split(".")[0] in ("pyvista", "vtk", "vtkmodules")}
+    assert not loaded & {"luxkit.scene", "luxkit.viz.render", "luxkit.viz.solid"}, \
+        sorted(loaded & {"luxkit.scene", "luxkit.viz.render", "luxkit.viz.solid"})
+
+
+def test_the_viz_api_is_unchanged_by_lazy_loading():
+    import luxkit.viz as viz
+
+    for name in viz.__all__:
+        assert getattr(viz, name) is not None, name
+    assert set(viz.__all__) <= set(dir(viz))
+    with pytest.raises(AttributeError, match="no attribute 'nonesuch'"):
+        viz.nonesuch  # noqa: B018

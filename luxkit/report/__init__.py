@@ -12,14 +12,34 @@ datasheet of a luminaire (:func:`report`, :func:`report_many`, :func:`sheet`),
 
 from __future__ import annotations
 
+import importlib
+from typing import TYPE_CHECKING
+
 from .datasheet import (CONE_DISTANCES, REPORT_FORMATS, UNIT_SYSTEMS, ConeRow, ReportBatch,
                         cone_axis, cone_rows, render, report, report_many, sheet,
                         typical_height_m)
 from .layout import PAPER_SIZES, Block, Facts, HeaderCell, Notes, Picture, Section, Sheet, Table
-from .project import ProjectReport, SurfaceReport, project_report, project_sheet
+
+if TYPE_CHECKING:  # loaded on first use: a datasheet needs no scene code (issue 29)
+    from .project import ProjectReport, SurfaceReport, project_report, project_sheet
+
+#: The project report's names, loaded with :mod:`~luxkit.report.project` on first use.
+_LAZY = ("ProjectReport", "SurfaceReport", "project_report", "project_sheet")
 
 __all__ = ["report", "report_many", "sheet", "render", "Sheet", "Section", "Facts", "Table",
            "Picture", "Notes", "Block", "HeaderCell", "ConeRow", "cone_axis", "cone_rows",
            "typical_height_m", "PAPER_SIZES", "UNIT_SYSTEMS", "REPORT_FORMATS",
            "CONE_DISTANCES", "ReportBatch", "ProjectReport", "SurfaceReport",
            "project_report", "project_sheet"]
+
+
+def __getattr__(name: str):
+    if name not in _LAZY:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.project"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))

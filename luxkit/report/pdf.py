@@ -240,8 +240,9 @@ def settle_layout(fig, passes: int = 6) -> None:
     if not any(_managed(ax) for ax in fig.get_axes()):
         passes = 0  # every axes placed by hand (add_axes): nothing for the engine to do
     before = None
+    renderer = _measuring_renderer(fig, hinting=matplotlib.rcParams["text.hinting"])
     for _ in range(passes):
-        fig.draw_without_rendering()
+        _draw_without_rendering(fig, renderer)
         now = np.array([ax.get_position().bounds for ax in fig.get_axes()])
         if before is not None and now.shape == before.shape and \
                 np.abs(now - before).max() < 1e-4:
@@ -256,6 +257,34 @@ def settle_layout(fig, passes: int = 6) -> None:
         for panel in fig.subfigs or [fig]:
             if any(_managed(ax) for ax in panel.axes):  # hand-placed panels keep their
                 _pull_in(fig, panel)                      # own margins
+
+
+@lru_cache(maxsize=8)
+def _renderer(width_px: float, height_px: float, dpi: float, hinting: str):
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    return RendererAgg(width_px, height_px, dpi)
+
+
+def _measuring_renderer(fig, *, hinting: str):
+    """An Agg renderer of ``fig``'s size, shared by every page of that size and text hinting.
+
+    matplotlib caches text metrics per renderer, so the layout passes of all the pages
+    (and of every sheet of a batch) measure each label once instead of once per pass;
+    the hinting is part of the key because it changes what a text measures.
+    """
+    return _renderer(float(fig.bbox.width), float(fig.bbox.height), float(fig.dpi), hinting)
+
+
+def _draw_without_rendering(fig, renderer) -> None:
+    """``fig.draw_without_rendering()`` with ``renderer`` (the artists' state updated,
+    nothing painted); matplotlib's own method when the renderer cannot switch drawing off."""
+    disabled = getattr(renderer, "_draw_disabled", None)
+    if disabled is None:  # pragma: no cover - matplotlib < 3.4
+        fig.draw_without_rendering()
+        return
+    with disabled():
+        fig.draw(renderer)
 
 
 def _managed(ax) -> bool:
@@ -288,9 +317,9 @@ def _pull_in(fig, panel, rounds: int = 8) -> None:
     Scaled alike in x and y (an equal-aspect axes anchored to one side only moves
     its far side when both change), a little more each round than the overflow.
     """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    import matplotlib
 
-    renderer = FigureCanvasAgg(fig).get_renderer()
+    renderer = _measuring_renderer(fig, hinting=matplotlib.rcParams["text.hinting"])
     box = panel.bbox
     pad = 1.0 * fig.dpi / 72.0
     for _ in range(rounds):

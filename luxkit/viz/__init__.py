@@ -39,16 +39,32 @@ display; nothing else is needed on a machine with Mesa's EGL libraries.
 
 from __future__ import annotations
 
-from typing import Any, Callable
+import importlib
+from typing import TYPE_CHECKING
 
 from ..distribution import Distribution
 from ..errors import InputError
-from ._common import INTENSITY_UNITS, intensity_unit_factor, new_figure
-from .curves import cartesian_curve, polar_curve
-from .isolux import IsoluxGrid, isolux_diagram, isolux_grid
-from .output import check_output_path, save, show
-from .render import result_render, scene_render
-from .solid import SOLID_THREE_VIEWS, SOLID_VIEW, photometric_solid, silhouette_area, solid_view
+
+if TYPE_CHECKING:  # the names below load with their module, on first use
+    from ._common import INTENSITY_UNITS, intensity_unit_factor, new_figure
+    from .curves import cartesian_curve, polar_curve
+    from .isolux import IsoluxGrid, isolux_diagram, isolux_grid
+    from .output import check_output_path, save, show
+    from .render import result_render, scene_render
+    from .solid import (SOLID_THREE_VIEWS, SOLID_VIEW, photometric_solid, silhouette_area,
+                        solid_view)
+
+#: The module each public name lives in. A picture loads only its own module, so a
+#: polar curve imports neither pyvista nor the scene code (issue 29).
+_LAZY = {
+    "INTENSITY_UNITS": "_common", "intensity_unit_factor": "_common", "new_figure": "_common",
+    "polar_curve": "curves", "cartesian_curve": "curves",
+    "IsoluxGrid": "isolux", "isolux_grid": "isolux", "isolux_diagram": "isolux",
+    "check_output_path": "output", "save": "output", "show": "output",
+    "scene_render": "render", "result_render": "render",
+    "photometric_solid": "solid", "SOLID_VIEW": "solid", "SOLID_THREE_VIEWS": "solid",
+    "silhouette_area": "solid", "solid_view": "solid",
+}
 
 __all__ = [
     "PLOT_KINDS",
@@ -74,13 +90,25 @@ __all__ = [
 ]
 
 
+def __getattr__(name: str):
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
 
-#: The kinds :func:`plot` draws, mapped to their functions.
-PLOT_KINDS: dict[str, Callable[..., Any]] = {
-    "polar": polar_curve,
-    "cartesian": cartesian_curve,
-    "solid": photometric_solid,
-    "isolux": isolux_diagram,
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
+
+#: The kinds :func:`plot` draws, mapped to their functions' names (loaded on use).
+PLOT_KINDS: dict[str, str] = {
+    "polar": "polar_curve",
+    "cartesian": "cartesian_curve",
+    "solid": "photometric_solid",
+    "isolux": "isolux_diagram",
 }
 
 
@@ -95,7 +123,7 @@ def plot(dist: Distribution, kind: str = "polar", **options):
     'cartesian'
     """
     try:
-        func = PLOT_KINDS[kind]
+        func = __getattr__(PLOT_KINDS[kind])
     except (KeyError, TypeError):
         raise InputError(f"kind must be one of {', '.join(PLOT_KINDS)}; found {kind!r}") \
             from None
