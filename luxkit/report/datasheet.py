@@ -62,7 +62,7 @@ from ..convert import one_line, plan_batch
 from ..errors import InputError
 from ..formats import read
 from ..glare import UGR_REFLECTANCES, UGR_ROOMS, ugr_notes, ugr_table, ugr_text
-from ..illuminance import Luminaire, illuminance
+from ..illuminance import Luminaire
 from ..photometry import (beam_angles, bug_rating, cie_flux_code, cutoff_class, efficacy_lm_per_w,
                          ies_classification, input_watts, luminance_table, luminous_flux,
                          output_ratios, rescale, spacing_criterion, zonal_lumens)
@@ -198,10 +198,10 @@ def cone_rows(dist, distances_m: Sequence[float]) -> list[ConeRow]:
     """Beam diameters and axial illuminance at distances along the cone's axis.
 
     The axis is :func:`cone_axis` (downwards, or upwards for an up-light). The
-    illuminance comes from :func:`luxkit.illuminance` (the luminaire untilted
-    at the origin, a point on the axis, the surface facing it), so it equals
-    ``I(axis) / d^2``; the diameters come from the IES beam angle of each
-    principal plane.
+    illuminance is ``I(axis) / d^2`` (the luminaire untilted at the origin, its
+    TILT factor at tilt 0 included, a point on the axis, the surface facing it:
+    what :func:`luxkit.illuminance` gives there, without loading its compiled
+    kernel); the diameters come from the IES beam angle of each principal plane.
 
     Parameters
     ----------
@@ -228,7 +228,8 @@ def cone_rows(dist, distances_m: Sequence[float]) -> list[ConeRow]:
     if d.ndim != 1 or not np.all(np.isfinite(d) & (d > 0)):
         raise InputError(f"distances must be finite lengths > 0 m, found {distances_m!r}")
     axis = cone_axis(dist)
-    lux = illuminance(d[:, None] * axis, -axis, [Luminaire(dist, position=(0.0, 0.0, 0.0))])
+    lum = Luminaire(dist, position=(0.0, 0.0, 0.0))
+    lux = np.nan_to_num(lum.intensity_towards(d[:, None] * axis)) / d ** 2
     beams = principal_beams(dist).beam_deg  # about the maximum: the upward beam of an up-light
     half = np.radians(np.asarray(beams, dtype=float) / 2.0)
     rows = []

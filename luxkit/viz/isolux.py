@@ -19,7 +19,7 @@ import numpy as np
 from ..distribution import Distribution
 from ..errors import InputError
 from ..geometry import MAX_COORDINATE_M
-from ..illuminance import Luminaire, illuminance
+from ..illuminance import Luminaire
 from ._common import (DEFAULT_DPI, default_title, new_figure, nice_ticks, round_sig, suptitle,
                       tick_label)
 
@@ -65,13 +65,18 @@ def _check_height(height_m) -> float:
 def _plane_lux(dist: Distribution, x, y, h) -> np.ndarray:
     """E (lx) on the horizontal plane at ``-h`` (below for h > 0), facing the luminaire.
 
-    :func:`luxkit.illuminance` of the untilted luminaire at the origin (its TILT
-    factor at tilt 0 included), on the points (x, y, -h).
+    The point-source law E = I |h| / D^3 (D the distance) with the untilted
+    luminaire at the origin (its TILT factor at tilt 0 included), on the points
+    (x, y, -h): what :func:`luxkit.illuminance` gives there (to 1e-12), through the
+    distribution's own interpolation, so a picture needs no compiled kernel (issue 29:
+    loading numba took 0.6-0.9 s of a cold datasheet).
     """
     xs, ys = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
     points = np.column_stack([xs.ravel(), ys.ravel(), np.full(xs.size, -h)])
     lum = Luminaire(dist, position=(0.0, 0.0, 0.0))
-    return illuminance(points, (0.0, 0.0, float(np.sign(h))), [lum]).reshape(xs.shape)
+    distance_m = np.sqrt(np.einsum("ij,ij->i", points, points))
+    lux = np.nan_to_num(lum.intensity_towards(points)) * abs(h) / distance_m ** 3
+    return lux.reshape(xs.shape)
 
 
 def _plane_words(h: float) -> str:
