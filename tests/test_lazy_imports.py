@@ -137,3 +137,30 @@ def test_the_viz_api_is_unchanged_by_lazy_loading():
     assert set(viz.__all__) <= set(dir(viz))
     with pytest.raises(AttributeError, match="no attribute 'nonesuch'"):
         viz.nonesuch  # noqa: B018
+
+
+_SHEET = """
+import json, sys
+import numpy as np
+import luxkit
+from luxkit import viz
+from luxkit.report import cone_rows
+d = luxkit.read(sys.argv[1])
+grid = viz.isolux_grid(d, height_m=3.0, n=21)
+row = cone_rows(d, [2.0])[0]
+print(json.dumps({"numba": sorted(m for m in sys.modules if m.split(".")[0] == "numba"),
+                  "centre_lx": float(grid.lux[10, 10]), "axis_lx": row.illuminance_lx,
+                  "nadir_cd": float(d.intensity(0.0, 0.0))}))
+"""
+
+
+def test_isolux_and_cone_rows_need_no_compiled_kernel():
+    """The isolux grid and the cone table of a datasheet follow E = I cos^3(gamma) / h^2
+    without loading numba (its import and kernel load took 0.6-0.9 s of a cold sheet)."""
+    res = _run(_SHEET, str(SAMPLE))
+    assert res.returncode == 0, res.stderr
+    found = json.loads(res.stdout)
+    assert found["numba"] == []
+    # straight below the luminaire: E = I(0) / h^2 (closed form of the point-source law)
+    assert found["centre_lx"] == pytest.approx(found["nadir_cd"] / 3.0 ** 2, rel=1e-12)
+    assert found["axis_lx"] == pytest.approx(found["nadir_cd"] / 2.0 ** 2, rel=1e-12)
