@@ -15,7 +15,6 @@ from cli._ballast import NoBallast
 from cli._progress import Progress
 from cli._source import Emitter, Variant, read_source
 from luxkit._input import require_regular_file
-from luxkit.convert import expand_inputs
 from luxkit.report import REPORT_FORMATS, report_many
 
 
@@ -103,6 +102,8 @@ def _sheets(written) -> list[dict]:
 
 def _batch(source: str, out_dir: Path, fmt: str, options: dict, *, strict: bool, allow,
            force: bool, json: bool, quiet: bool) -> None:
+    from luxkit.convert import expand_inputs  # loads the writers: for batches only
+
     files = expand_inputs(source)
     if not files:
         raise fail(f"{source}: no photometric files (.ies, .ldt, .eul, .xml, .gldf) found")

@@ -58,7 +58,6 @@ from .._input import read_input_bytes
 from .._io import same_file, write_atomic
 from .._version import __version__
 from ..colour import colour_rows, luminaire_colour
-from ..convert import one_line, plan_batch
 from ..errors import InputError
 from ..formats import read
 from ..glare import UGR_REFLECTANCES, UGR_ROOMS, ugr_notes, ugr_table, ugr_text
@@ -822,6 +821,8 @@ def report_many(sources, out_dir: str | os.PathLike, *, format: str = "pdf",
     >>> [pathlib.Path(f).name for f, _ in res.failed], res.written
     (['bad.ies'], [])
     """
+    from ..convert import one_line, plan_batch  # the writers it loads: for batches only
+
     if format not in ("pdf", "html"):
         raise InputError(f"format must be pdf or html; found {format!r}")
     _check_units(units)
