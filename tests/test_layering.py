@@ -109,6 +109,10 @@ LAZY = {
     "the GLDF model load only when a .gldf is read (8-13 ms of every luxkit info)",
     ("cli.info", "cli._gldf"): "the GLDF product block: loads the GLDF model only when "
     "luxkit info is given a container",
+    ("luxkit.report.datasheet", "luxkit.convert"): "batch planning: every writer and the "
+    "GLDF code load only for report_many, not for one sheet (issue 29)",
+    ("cli.report", "luxkit.convert"): "the batch's file list: the writers load only for "
+    "luxkit report FOLDER (issue 29)",
     ("luxkit.colour.sources", "luxkit.formats.gldf"): "a GLDF light source's spectrum: the "
     "GLDF code loads only for a luminaire read from a .gldf (as luxkit.formats does)",
 }
