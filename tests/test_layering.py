@@ -4,7 +4,7 @@ Layers, bottom up (a module imports only from its own layer or below)::
 
     0  errors            luxkit.errors
     1  support           _checks (argument checks), jsonable (JSON values), _io (safe
-                         outputs), _input (bounded, confined reads), _jit (numba cache),
+                         outputs), _input (bounded, confined reads), _jit (numba cache), _lazy (names loaded on first use),
                          _dask (dask clusters), _version
     2  geometry          coordinate systems, the pose, FOOT_M
     3  distribution      the intensity model and its evaluators
@@ -60,7 +60,7 @@ LAYERS = {
     "luxkit.errors": 0,
     "luxkit.texture": 6, "luxkit.viewer": 7,  # renderers' light profiles; browser pages
     "luxkit._checks": 1, "luxkit.jsonable": 1, "luxkit._io": 1, "luxkit._input": 1,
-    "luxkit._jit": 1, "luxkit._dask": 1,
+    "luxkit._jit": 1, "luxkit._dask": 1, "luxkit._lazy": 1,
     "luxkit.geometry": 2,
     "luxkit.distribution": 3,
     "luxkit.formats._tokens": 4, "luxkit.formats._scan": 4, "luxkit.formats._xml": 4,

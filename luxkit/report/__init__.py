@@ -12,9 +12,9 @@ datasheet of a luminaire (:func:`report`, :func:`report_many`, :func:`sheet`),
 
 from __future__ import annotations
 
-import importlib
 from typing import TYPE_CHECKING
 
+from .._lazy import lazy_attributes
 from .datasheet import (CONE_DISTANCES, REPORT_FORMATS, UNIT_SYSTEMS, ConeRow, ReportBatch,
                         cone_axis, cone_rows, render, report, report_many, sheet,
                         typical_height_m)
@@ -33,13 +33,4 @@ __all__ = ["report", "report_many", "sheet", "render", "Sheet", "Section", "Fact
            "project_report", "project_sheet"]
 
 
-def __getattr__(name: str):
-    if name not in _LAZY:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(f"{__name__}.project"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_attributes(__name__, {name: "project" for name in _LAZY})
