@@ -4,7 +4,7 @@ Layers, bottom up (a module imports only from its own layer or below)::
 
     0  errors            luxkit.errors
     1  support           _checks (argument checks), jsonable (JSON values), _io (safe
-                         outputs), _input (bounded, confined reads), _jit (numba cache),
+                         outputs), _input (bounded, confined reads), _jit (numba cache), _lazy (names loaded on first use),
                          _dask (dask clusters), _version
     2  geometry          coordinate systems, the pose, FOOT_M
     3  distribution      the intensity model and its evaluators
@@ -61,7 +61,7 @@ LAYERS = {
     "luxkit.errors": 0,
     "luxkit.texture": 6, "luxkit.viewer": 7,  # renderers' light profiles; browser pages
     "luxkit._checks": 1, "luxkit.jsonable": 1, "luxkit._io": 1, "luxkit._input": 1,
-    "luxkit._jit": 1, "luxkit._dask": 1,
+    "luxkit._jit": 1, "luxkit._dask": 1, "luxkit._lazy": 1,
     "luxkit.geometry": 2,
     "luxkit.distribution": 3,
     "luxkit.formats._tokens": 4, "luxkit.formats._scan": 4, "luxkit.formats._xml": 4,
@@ -113,6 +113,10 @@ LAZY = {
     "the GLDF model load only when a .gldf is read (8-13 ms of every luxkit info)",
     ("cli.info", "cli._gldf"): "the GLDF product block: loads the GLDF model only when "
     "luxkit info is given a container",
+    ("luxkit.report.datasheet", "luxkit.convert"): "batch planning: every writer and the "
+    "GLDF code load only for report_many, not for one sheet (issue 29)",
+    ("cli.report", "luxkit.convert"): "the batch's file list: the writers load only for "
+    "luxkit report FOLDER (issue 29)",
     ("luxkit.colour.sources", "luxkit.formats.gldf"): "a GLDF light source's spectrum: the "
     "GLDF code loads only for a luminaire read from a .gldf (as luxkit.formats does)",
 }

@@ -12,14 +12,25 @@ datasheet of a luminaire (:func:`report`, :func:`report_many`, :func:`sheet`),
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+from .._lazy import lazy_attributes
 from .datasheet import (CONE_DISTANCES, REPORT_FORMATS, UNIT_SYSTEMS, ConeRow, ReportBatch,
                         cone_axis, cone_rows, render, report, report_many, sheet,
                         typical_height_m)
 from .layout import PAPER_SIZES, Block, Facts, HeaderCell, Notes, Picture, Section, Sheet, Table
-from .project import ProjectReport, SurfaceReport, project_report, project_sheet
+
+if TYPE_CHECKING:  # loaded on first use: a datasheet needs no scene code (issue 29)
+    from .project import ProjectReport, SurfaceReport, project_report, project_sheet
+
+#: The project report's names, loaded with :mod:`~luxkit.report.project` on first use.
+_LAZY = ("ProjectReport", "SurfaceReport", "project_report", "project_sheet")
 
 __all__ = ["report", "report_many", "sheet", "render", "Sheet", "Section", "Facts", "Table",
            "Picture", "Notes", "Block", "HeaderCell", "ConeRow", "cone_axis", "cone_rows",
            "typical_height_m", "PAPER_SIZES", "UNIT_SYSTEMS", "REPORT_FORMATS",
            "CONE_DISTANCES", "ReportBatch", "ProjectReport", "SurfaceReport",
            "project_report", "project_sheet"]
+
+
+__getattr__, __dir__ = lazy_attributes(__name__, {name: "project" for name in _LAZY})
