@@ -141,7 +141,9 @@ def test_against_rtrace(name, have_corpus, tmp_path):
     dist = luxkit.read(path)
     pts, nrm = _receivers()
     for k, (pos, aim, spin) in enumerate(POSES):
-        lum = Luminaire(dist, position=pos, spin_deg=spin, **aim)
+        # the reference is ies2rad -i 0.02, a point-like source: luxkit's point model
+        # (the luminous opening as an area source is checked in test_area_sources.py)
+        lum = Luminaire(dist, position=pos, spin_deg=spin, point_source=True, **aim)
         ours = illuminance(pts, nrm, [lum])
         rad = radiance_illuminance(path, lum, pts, nrm, tmp_path / f"pose{k}")
         big = rad > 0.01 * rad.max()
@@ -176,7 +178,7 @@ def test_shadow_of_a_box_against_rtrace(have_corpus, tmp_path):
     import trimesh
 
     dist = luxkit.read(path)
-    lum = Luminaire(dist, position=(0.0, 0.0, 3.0))
+    lum = Luminaire(dist, position=(0.0, 0.0, 3.0), point_source=True)  # ies2rad -i: a point
     lo, hi = (-0.5, -0.5, 1.0), (0.5, 0.5, 1.5)
     box = trimesh.creation.box(bounds=[lo, hi])
     x, y = np.meshgrid(np.linspace(-3, 3, 31), np.linspace(-3, 3, 31))
@@ -209,7 +211,8 @@ def test_tilt_factor_of_a_vertical_lamp_against_rtrace(tmp_path):
     t = math.tan(math.radians(22.5))
     for k, (direction, factor) in enumerate([((0.0, 0.0, -1.0), 1.0), ((1.0, 0.0, -1.0), 0.8),
                                              ((0.0, t, -1.0), 0.9)]):
-        lum = Luminaire(dist, position=(0.0, 0.0, 3.0), direction=direction, spin_deg=10.0)
+        lum = Luminaire(dist, position=(0.0, 0.0, 3.0), direction=direction, spin_deg=10.0,
+                        point_source=True)                       # ies2rad -i: a point
         assert lum.tilt_factor == pytest.approx(factor, rel=1e-12)
         pts, nrm = _receivers()
         ours = illuminance(pts, nrm, [lum])

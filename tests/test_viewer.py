@@ -238,7 +238,7 @@ def test_isolux_in_the_page_equals_luxkit_illuminance(browser, three_files):
     pts = rng.uniform(-8, 8, size=(12, 2))
     page = evaluate(browser, session, "(" + json.dumps(pts.tolist()) +
                     ").map(p => luxkitViewer.illuminance(0, 3, p[0], p[1]))")
-    lum = Luminaire(dist, position=(0, 0, 0))
+    lum = Luminaire(dist, position=(0, 0, 0), point_source=True)  # an isolux diagram is far field
     kernel = illuminance(np.column_stack([pts, np.full(len(pts), -3.0)]), (0, 0, 1), [lum])
     assert np.allclose(page, kernel, rtol=1e-3, atol=1e-6 * kernel.max())
 
