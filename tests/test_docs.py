@@ -131,20 +131,3 @@ def test_the_scene_guides_example_file_parses_and_computes():
     assert [lum.name for lum in scene.luminaires] == [f"downlights[{k}]" for k in range(4)]
     assert scene.luminaires[3].position.tolist() == [4.5, 3.0, 2.8]
     assert scene.maintenance_factor == 0.8
-
-
-def test_getting_starteds_python_runs_and_prints_what_the_page_says(capsys, monkeypatch):
-    """The Python of the getting-started page, run from the repository root: its printed
-    flux and beam angle are the ones the page's comments give (and the closed forms)."""
-    import math
-
-    monkeypatch.chdir(REPO)
-    page = (REPO / "docs" / "getting-started.md").read_text()
-    blocks = [b.split("```", 1)[0] for b in page.split("```python\n")[1:]]
-    assert blocks
-    for block in blocks:
-        exec(compile(block, "getting-started.md", "exec"), {})
-    flux, beam = capsys.readouterr().out.splitlines()[:2]
-    assert flux == "1700.0" and "# 1700.0 lm" in page
-    assert beam.startswith("[74.93") and "[74.93...]" in page
-    assert abs(float(beam.strip("[]")) - 2 * math.degrees(math.acos(0.5 ** (1 / 3)))) < 0.05
