@@ -60,8 +60,8 @@ NOT_RUN = {
 #: PDF, a dask cluster): run only with LUXKIT_DOCS_SLOW=1, as ``.ci/run``'s docs job does.
 #: (page, start of the command line) -> seconds measured on the 2-core CI machine.
 SLOW = {
+    ("getting-started.md", "luxkit illuminance data/scenes/office.toml"): 6,
     ("getting-started.md", "luxkit render data/scenes/office.toml"): 17,
-    ("getting-started.md", "luxkit illuminance data/scenes/office.toml --report"): 10,
     ("guides/cli-conventions.md", "luxkit render data/scenes/office.toml"): 17,
     ("guides/reports.md", "luxkit report data/ies_samples/streetlight.ies -o sheet.pdf"): 6,
     ("guides/reports.md", "luxkit report data/ies_samples/ "): 20,
@@ -142,13 +142,14 @@ def run_python(example: Example, namespace: dict) -> None:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         runner.run(test, out=report.write, clear_globs=False)
+    namespace.update(test.globs)
     assert runner.failures == 0, report.getvalue()
 
 
 def shell_commands(text: str) -> list[tuple[str, str]]:
     """(command line, the output the block shows for it) pairs of a shell block."""
     prompted = any(row.startswith("$ ") for row in text.splitlines())
-    joined = re.sub(r"\\\n\s*", " ", text)
+    joined = re.sub(r"\s*\\\n\s*", " ", text)
     commands: list[tuple[str, str]] = []
     for row in joined.splitlines():
         stripped = row.strip()

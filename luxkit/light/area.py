@@ -11,12 +11,12 @@ surface with outward normal n then emits towards d
     A_p(d) = sum over the facets f of A_f c(n_f . d),
 
 with c = max(0, .) for a face of a solid (box, cylinder, sphere: it emits to the
-side it faces) and c = |.| for a flat opening, which emits on both sides (its
+side it faces) and c = ``|.|`` for a flat opening, which emits on both sides (its
 downward and upward light leave from the same disc or rectangle, as ies2rad's two
 polygons ``.d`` and ``.u``). Summed over the surface, dI gives back I(d) in every
 direction: the far field is the file's, exactly. Two cases:
 
-- **Flat openings** (rectangle, disc, ellipse, a vertical disc): A_p = A |n . d|,
+- **Flat openings** (rectangle, disc, ellipse, a vertical disc): ``A_p = A |n . d|``,
   so dI = I(d) dA / A. Each piece emits the file's own distribution times its
   area share, whatever the direction.
 - **Solids** (box, the cylinders, sphere and spheroid, EULUMDAT luminous sides):
@@ -55,7 +55,7 @@ exact; near the wall the facets stand at most 1 - cos(pi / WALL_FACETS) = 0.9 % 
 the radius inside the true surface. End discs and flat discs are exact (polar
 quadrature).
 
-Sub-sources (:func:`sub_sources`): each facet is cut into cells, each cell gets
+Sub-sources: each facet is cut into cells, each cell gets
 Gauss-Legendre points (a composite rule in each of the facet's two parameters; a
 disc in polar coordinates, the angle by equally spaced points), and each point is
 a point source: the facet's distribution times its share dA / A_f. How many cells,
@@ -117,7 +117,7 @@ class Facet:
     normal : (3,) float
         Unit normal (outward for a solid's face).
     two_sided : bool
-        A flat opening that emits on both sides (c = |n . d|).
+        A flat opening that emits on both sides (``c = |n . d|``).
     measure : float
         Area in m^2 (a line opening of zero width: its length in m).
     extent_m : (2,) float
