@@ -901,19 +901,21 @@ def illuminance(points, normals, luminaires, occluders=None, *, mode: str = "pla
         Called after each chunk with the number of point-luminaire pairs done.
     near_field : NearFieldLog, optional
         Receives an :class:`~luxkit.light.near_field.AreaSourceRecord` for each
-        luminaire treated as an area source (see below).
+        luminaire treated as an area source (see Notes).
 
+    Returns
+    -------
+    (n,) float
+        Illuminance in lux.
+
+    Notes
+    -----
     Area sources: a luminaire whose file gives a luminous opening (and not
     ``point_source=True``) emits from that opening at points nearer than
     :func:`luxkit.light.near_field.far_distance_m`: the opening is cut into
     sub-sources, each emitting the file's distribution times its share (by the
     rule of :mod:`luxkit.light.near_field`), with a shadow ray to each (soft
     shadows). Farther points get the point source, exactly as before.
-
-    Returns
-    -------
-    (n,) float
-        Illuminance in lux.
 
     Examples
     --------
