@@ -21,7 +21,8 @@ DATA = Path(luxkit.__file__).resolve().parents[1] / "data"
 dist = luxkit.read(DATA / "ies_samples/office.ldt")
 table = glare.ugr_table(dist)
 values = np.asarray(table.table, dtype=float)
-print(f"UGR 4H x 8H (0.7/0.5/0.2): {table.ugr_4h8h_70_50_20}")
+ugr_4h8h = {view: round(float(v), 1) for view, v in table.ugr_4h8h_70_50_20.items()}
+print(f"UGR 4H x 8H (0.7/0.5/0.2): {ugr_4h8h}")
 for (x, y), row in list(zip(table.rooms, values))[:6]:
     print(f"{x:>3}H x {y:>2}H  " + " ".join(f"{v:5.1f}" for v in row))
 
@@ -36,5 +37,5 @@ for x in sorted({r[0] for r in table.rooms}):
     ax.plot([table.rooms[k][1] for k in rows], values[rows, 0], "o-", label=f"X = {x}H")
 ax.set_xlabel("room length Y (multiples of H)")
 ax.set_ylabel("UGR, crosswise, 0.7 / 0.5 / 0.2")
-ax.legend()
+ax.legend(loc="lower right")  # the curves rise to the right: keep the box off them
 ax.grid(alpha=0.3)
