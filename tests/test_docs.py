@@ -52,6 +52,18 @@ def test_every_cli_option_is_on_its_generated_page(tmp_path):
     assert ".. option:: --lenient" in text and "Read what can be read" in text
 
 
+def test_rich_escaped_brackets_in_help_show_as_brackets(tmp_path):
+    """Typer help is rich markup, in which ``\\[`` is a bracket: the page must not show the
+    backslash (``--workers`` said ``luxkit\\[dask]`` on the rendered page)."""
+    from docutils.core import publish_parts
+
+    luxkit_docs.write_cli(tmp_path)
+    page = (tmp_path / "illuminance.rst").read_text()
+    section = page.split(".. option:: --workers", 1)[1].split(".. option::", 1)[0]
+    html = publish_parts(section, writer="html")["body"]
+    assert "(luxkit[dask])" in html and "\\[" not in html
+
+
 def test_an_option_missing_from_a_page_is_found(tmp_path):
     luxkit_docs.write_cli(tmp_path)
     page = tmp_path / "catalog.rst"

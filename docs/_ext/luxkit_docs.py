@@ -279,8 +279,9 @@ def _rst_text(text: str) -> str:
     kept as code."""
     import re
 
+    text = text.replace("\b", "").replace("\\[", "[")  # rich markup: \[ is a bracket
     paragraphs = [" ".join(line.strip() for line in block.splitlines() if line.strip())
-                  for block in re.split(r"\n\s*\n", text.replace("\b", ""))]
+                  for block in re.split(r"\n\s*\n", text)]
     # markup characters escaped, but ``literal`` pairs (the help texts' own code) kept
     return "\n\n".join(re.sub(r"(?<!`)`(?!`)|([\\*|_\[\]<>])",
                                lambda m: "\\" + m.group(0), p) for p in paragraphs if p)
