@@ -57,7 +57,7 @@ NOT_RUN = {
 }
 
 #: Examples that take seconds each (a radiosity solve of the office, a rendered picture, a
-#: PDF, a dask cluster): run only with LUXKIT_DOCS_SLOW=1, as ``.ci/run``'s docs job does.
+#: PDF, a spacing sweep): run only with LUXKIT_DOCS_SLOW=1, as ``.ci/run``'s docs job does.
 #: (page, start of the command line) -> seconds measured on the 2-core CI machine.
 SLOW = {
     ("getting-started.md", "luxkit illuminance data/scenes/office.toml"): 6,
@@ -69,6 +69,8 @@ SLOW = {
     ("guides/scenes.md", "luxkit illuminance data/scenes/office.toml "): 5,
     ("guides/viewer.md", "luxkit render data/scenes/office.toml"): 17,
     ("guides/viewer.md", "luxkit illuminance data/scenes/office.toml --view"): 5,
+    ("guides/emergency.md", "luxkit emergency-spacing"): 3,
+    ("guides/roads.md", "luxkit road data/roads/street.toml --json --csv"): 2,
 }
 RUN_SLOW = os.environ.get("LUXKIT_DOCS_SLOW") == "1"
 
