@@ -25,6 +25,7 @@ Run from the repository root: ``python benchmarks/bench_illuminance.py [--skip-b
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import os
 import resource
@@ -164,8 +165,10 @@ def unoccluded_setup(ies_dir: Path, n_points: int):
     lums, lum_files = [], []
     for k in range(10):
         i, j = k % 5, k // 5
+        # point sources: the per-pair kernel and rtrace's ies2rad -i sources (the luminous
+        # openings as area sources are measured by bench_area.py)
         lums.append(Luminaire(dists[k % 2], position=(2.0 + 4.0 * i, 2.0 + 4.0 * j, 3.0),
-                              spin_deg=17.0 * k))
+                              spin_deg=17.0 * k, point_source=True))
         lum_files.append(files[k % 2])
     pts = np.c_[rng.uniform(0, 20, n_points), rng.uniform(0, 8, n_points), np.zeros(n_points)]
     return lums, lum_files, pts
@@ -253,6 +256,8 @@ def case_scene(ies_dir: Path, scenes: Path, n_rt: int, rad, tmp: Path) -> None:
     wp.surface = Grid(wp.surface.origin, wp.surface.u, wp.surface.v, spacing_m=0.01,
                       border_m=wp.surface.border_m)
     occ = Occluder(sc.occluders)
+    # point sources, as rtrace's ies2rad -i ones (area sources: bench_area.py)
+    sc.luminaires = [dataclasses.replace(lum, point_source=True) for lum in sc.luminaires]
     pts = np.vstack([s.surface.points for s in sc.surfaces if s.mode == "planar"])
     nrm = np.vstack([np.asarray(s.surface.normals) for s in sc.surfaces if s.mode == "planar"])
     illuminance(pts[:1000], nrm[:1000], sc.luminaires, occ)
@@ -286,7 +291,7 @@ def case_big_child(ies_dir: Path, n_points: int, n_lum: int) -> None:
     rng = np.random.default_rng(3)
     pts = np.c_[rng.uniform(0, 50, n_points), rng.uniform(0, 50, n_points), np.zeros(n_points)]
     lums = [Luminaire(dist, position=(2.5 + 5 * (k % 10), 2.5 + 5 * (k // 10), 4.0),
-                      spin_deg=7.0 * k) for k in range(n_lum)]
+                      spin_deg=7.0 * k, point_source=True) for k in range(n_lum)]
     t = time.perf_counter()
     illuminance(pts, [0, 0, 1], lums)
     dt = time.perf_counter() - t
