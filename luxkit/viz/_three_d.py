@@ -153,6 +153,15 @@ def _fit_parallel(cam, u, v, w, axes, window, aspect, half) -> float:
     return half
 
 
+def space_bar_titles(plotter) -> None:
+    """Lift each colour bar's title a line above its tick labels (VTK sets them touching);
+    the bars keep their names in ``plotter.scalar_bars``."""
+    for bar in plotter.scalar_bars.values():
+        title = bar.GetTitle()
+        if not title.endswith("\n "):
+            bar.SetTitle(title + "\n ")
+
+
 def scalar_bar_args(title: str, **extra) -> dict:
     args = dict(title=title, color="black", vertical=False, position_x=0.2, position_y=0.03,
                 width=0.6, height=0.07, title_font_size=16, label_font_size=14,

@@ -14,7 +14,8 @@ from ..illuminance import Occluder, illuminance
 from ..scene import Scene, SceneSurface, gather, lit_from_behind, load_scene
 from ..surfaces import MeshSurface
 from ._common import nice_ticks, round_sig, tick_label
-from ._three_d import (attach_info, fit_camera, new_plotter, pyvista_module, scalar_bar_args)
+from ._three_d import (attach_info, fit_camera, new_plotter, pyvista_module, scalar_bar_args,
+                       space_bar_titles)
 
 
 def _load_scene(scene):
@@ -327,6 +328,7 @@ def _render_lit(sc, lit: _Lit, *, size_px, off_screen, cmap: str, clim, title, v
         clim = (0.0, float(nice_ticks(emax, nbins=8)[-1]) if emax > 0 else 1.0)
     plotter = new_plotter(size_px, off_screen)
     _draw_lit(plotter, lit, cmap, clim)
+    space_bar_titles(plotter)
     points = [np.asarray(s.points, dtype=float) for s in lit.surfaces]
     points += _draw_luminaires(plotter, sc.luminaires, np.concatenate(points))
     text = title if title is not None else (

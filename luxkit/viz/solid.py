@@ -8,7 +8,7 @@ from ..distribution import Distribution
 from ..errors import InputError
 from ._common import default_title, intensity_unit_factor, nice_ticks
 from ._three_d import (attach_info, fit_camera, new_plotter, pyvista_module, scalar_bar_args,
-                       view_basis)
+                       space_bar_titles, view_basis)
 
 
 #: The photometric solid's default camera direction (luminaire frame): from the -y
@@ -267,6 +267,7 @@ def _draw_solid_panel(plotter, surface, points, k, panel, n, style, half) -> flo
                          specular=0.0, show_scalar_bar=k == n // 2,
                          scalar_bar_args=scalar_bar_args(label, n_labels=len(style["ticks"])))
         _draw_arrows(plotter, arrows)
+        space_bar_titles(plotter)
         text = style["title"] if n == 1 else (f"{style['title']}\n{name}" if k == 0 else name)
         plotter.add_text(text, position="upper_left", font_size=12 if n == 1 else 10,
                          color="black")
