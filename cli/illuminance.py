@@ -416,7 +416,7 @@ def _print_compliance(checks) -> None:
                  else format(c.computed, digits))
         verdict = "open" if c.passed is None else "pass" if c.passed else "FAIL"
         table.add_row(plain(c.subject), c.quantity, f"{sign} {c.required:g}", value,
-                      verdict + (f" ({plain(c.note)})" if c.passed is None else ""),
+                      plain(verdict + (f" ({c.note})" if c.passed is None else "")),
                       plain(c.source))
     Console(width=132).print(table)
 

@@ -486,3 +486,17 @@ def test_ugr_that_cannot_be_computed_leaves_its_check_open():
     checks = {c.quantity: c for c in res.compliance}
     assert checks["UGR"].passed is None and "background_luminance" in checks["UGR"].note
     assert checks["Em"].passed is True
+
+
+def test_the_compliance_table_prints_notes_and_names_as_they_are(capsys):
+    """A note naming a table ("no [[observer]]: ...") and a surface name with brackets are
+    printed as they are: rich read them as markup (the office printed "no []: add one")."""
+    from cli.illuminance import _print_compliance
+    from luxkit.scene import ComplianceCheck
+
+    _print_compliance([
+        ComplianceCheck("observers", "UGR", 19.0, None, "max", None, "EN 12464-1:2021",
+                        "no [[observer]]: add one"),
+        ComplianceCheck("desk [b]", "Em", 500.0, 512.0, "min", True, "scene file")])
+    out = capsys.readouterr().out
+    assert "no [[observer]]: add one" in out and "desk [b]" in out
