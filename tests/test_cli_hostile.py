@@ -429,7 +429,8 @@ def test_readme_documents_catalog_and_every_observer_key():
     catalog = typer.main.get_command(app).commands["catalog"]
     for option in ("--update", "--workers"):
         assert any(option in p.opts for p in catalog.params)
-        assert "catalog photometry/ -o catalogue" in USER_DOCS and option in USER_DOCS
+        assert "luxkit catalog data/ies_samples/ -o catalogue" in USER_DOCS
+        assert option in USER_DOCS
     block = USER_DOCS.split("[[observer]]\nname", 1)[1].split("```", 1)[0]
     assert sorted(k for k in OBSERVER_KEYS if f"{k} =" in "name =" + block) == \
         sorted(OBSERVER_KEYS)

@@ -185,7 +185,8 @@ def test_isolux_grid_is_luxkit_illuminance_on_the_plane():
     pts = np.column_stack([xx.ravel(), yy.ravel(), np.full(xx.size, -2.5)])
     expected = luxkit.illuminance(pts, [0.0, 0.0, 1.0],
                                   [luxkit.Luminaire(d, position=(0.0, 0.0, 0.0))])
-    np.testing.assert_array_equal(grid.lux, expected.reshape(xx.shape))
+    # the diagram evaluates E = I |h| / D^3 itself (no compiled kernel): the same to rounding
+    np.testing.assert_allclose(grid.lux, expected.reshape(xx.shape), rtol=1e-12, atol=0)
 
 
 def test_inverse_square_cosine_is_the_point_source_over_a_plane():
