@@ -13,7 +13,8 @@ whatever an example writes lands in the temporary folder):
   line through the typer app (typer's ``CliRunner``, from this checkout) and must exit 0, or
   the status :data:`EXIT_STATUS` gives; where the block shows output (a ``$``-prompted
   command followed by lines without the prompt) the output is compared, doctest-style
-  (``...`` matches anything, runs of white space are equal).
+  (``...`` matches anything, runs of white space are equal); a ``$ cat > FILE <<EOF``
+  line writes the here-document that follows it to FILE.
 
 An example that cannot run here is listed in :data:`NOT_RUN` with the reason, and the list
 is checked against the pages, so an entry cannot outlive its example.
@@ -39,21 +40,13 @@ PAGES = sorted(str(p.relative_to(DOCS)) for pattern in ("*.md", "guides/*.md", "
                for p in DOCS.glob(pattern))
 
 #: Examples that are not run: (page, the example's first line as the page has it) -> why.
+#: Only the two install commands: every other example runs (the Dask one on a cluster in
+#: this process, the interpolation on files the page makes first).
 NOT_RUN = {
     ("getting-started.md", "python3 -m venv .venv && . .venv/bin/activate"):
         "installs luxkit into a new virtual environment (the test runs this checkout)",
     ("development.md", 'python3 -m pip install -e ".[docs]"'):
         "installs packages and builds the docs (the build is .ci/run's docs job)",
-    ("guides/catalogues.md", "from dask.distributed import Client"):
-        "needs a Dask scheduler listening at the address it names",
-    ("radiosity.md", "from luxkit.radiosity import Reflector, solve"):
-        "a fragment: room, floor, desk and grid are the reader's own meshes",
-    ("guides/edit.md", "luxkit edit led350.ldt led500.ldt --input-level 350 --measured "
-                       "led700.ldt=700 --interpolate 500"):
-        "needs one luminaire measured at two drive currents; the repository has none",
-    ("guides/scenes.md", "luxkit illuminance --luminaire data/ies_samples/downlight.ies "
-                         "--position 0,0,3 --points my_points.csv --json"):
-        "my_points.csv is the reader's own list of points and normals",
 }
 
 #: Examples that take seconds each (a radiosity solve of the office, a rendered picture, a
@@ -183,6 +176,18 @@ def cli_call(command: str) -> tuple[list[str], bytes | None]:
     return args, stdin
 
 
+def write_here_document(command: str, shown: str) -> bool:
+    """Write the file of a ``$ cat > FILE <<EOF`` line (its "output" is the here-document,
+    up to the ``EOF`` line); whether the line was one."""
+    match = re.fullmatch(r"cat > (\S+) <<'?(\w+)'?", command)
+    if match is None:
+        return False
+    rows = shown.splitlines(keepends=True)
+    assert rows and rows[-1].strip() == match[2], f"{command}: no closing {match[2]} line"
+    Path(match[1]).write_text("".join(rows[:-1]))
+    return True
+
+
 def skipped(page: str, command: str) -> bool:
     """Whether a command line is not run (:data:`NOT_RUN`, or :data:`SLOW` in a quick run)."""
     line = command.split("  #")[0].strip()
@@ -199,6 +204,8 @@ def run_shell(example: Example) -> None:
 
     for command, shown in shell_commands(example.text):
         if skipped(example.page, command):
+            continue
+        if write_here_document(command, shown):
             continue
         args, stdin = cli_call(command)
         with warnings.catch_warnings():
@@ -269,3 +276,6 @@ def test_a_broken_example_fails(in_scratch):
     wrong = "```console\n$ luxkit units 500 lx fc\n46.0 fc\n```\n"
     with pytest.raises(AssertionError, match="shown:"):
         run_page("x.md", wrong)
+    unclosed = "```console\n$ cat > p.csv <<EOF\n0,0,0,0,0,1\n```\n"
+    with pytest.raises(AssertionError, match="no closing EOF"):
+        run_page("x.md", unclosed)
