@@ -29,8 +29,8 @@ and :meth:`RadiositySolution.indirect_illuminance` at any points. The method
    ``tolerance`` times the emitted flux (else a warning says the residual).
    So absorbed + escaped + unshot = the flux on the patches, exactly.
 4. **Final gather.** The indirect illuminance at a point is
-   sum_j F(x -> j) B_j over the patches it sees, with the exact point-to-
-   triangle form factor (Lambert's contour integral over the triangle clipped
+   sum_j F(x -> j) B_j over the patches it sees, with the exact
+   point-to-triangle form factor (Lambert's contour integral over the triangle clipped
    to the point's horizon) and one embree visibility ray per pair; a patch up
    close (F > :data:`NEAR_FORM_FACTOR`) is taken over its pieces, each with
    its own visibility and direct light. Each point averages the (slightly

@@ -657,6 +657,13 @@ def write_points_csv(path, blocks, *, value_name: str = "lux", surface_column: b
     surface_column : bool
         Write the surface name column (scene results) or not (points given by hand).
 
+    Returns
+    -------
+    Path
+        The file written.
+
+    Examples
+    --------
     >>> import tempfile, pathlib
     >>> out = pathlib.Path(tempfile.mkdtemp()) / "e.csv"
     >>> _ = write_points_csv(out, [("desk", [[0, 0, 1]], [0, 0, 1], [250.0])])

@@ -35,21 +35,21 @@ links the two (the inverse-square and cosine laws, the Lambertian
 surface L = rho E / pi, the cone solid angle), and :class:`~luxkit.UnitError`
 names what is missing:
 
-========================  ==================  ====================================
-link                      given by            relation
-========================  ==================  ====================================
-cd <-> lx                 ``distance_m``,     E = I cos(theta) / d^2
-                          ``incidence_deg``
-cd <-> lm                 ``solid_angle_sr``  Phi = I Omega; a uniform cone of full
-                          or                  angle theta has
-                          ``beam_angle_deg``  Omega = 2 pi (1 - cos(theta / 2))
-lm <-> lx                 ``area_m2``         E = Phi / A (flux spread uniformly)
-cd <-> cd/m2              ``area_m2``         L = I / A_p (A_p: projected area)
-lx <-> cd/m2              ``reflectance``     L = rho E / pi (Lambertian surface)
-lm <-> lm s, lx <-> lx s  ``duration_s``      Q = Phi t (constant in time)
-photometric <->           ``spectrum``        X_v = K X_e, K the luminous efficacy
-radiometric                                   of the spectrum (luxkit.spectrum)
-========================  ==================  ====================================
+============================  ==================  ====================================
+link                          given by            relation
+============================  ==================  ====================================
+cd <-> lx                     ``distance_m``,     E = I cos(theta) / d^2
+                              ``incidence_deg``
+cd <-> lm                     ``solid_angle_sr``  Phi = I Omega; a uniform cone of full
+                              or                  angle theta has
+                              ``beam_angle_deg``  Omega = 2 pi (1 - cos(theta / 2))
+lm <-> lx                     ``area_m2``         E = Phi / A (flux spread uniformly)
+cd <-> cd/m2                  ``area_m2``         L = I / A_p (A_p: projected area)
+lx <-> cd/m2                  ``reflectance``     L = rho E / pi (Lambertian surface)
+lm <-> lm s, lx <-> lx s      ``duration_s``      Q = Phi t (constant in time)
+photometric <-> radiometric   ``spectrum``        X_v = K X_e, K the luminous efficacy
+                                                  of the spectrum (luxkit.spectrum)
+============================  ==================  ====================================
 
 The radiometric kinds have the same geometric links (W/sr <-> W/m2 by a
 distance, ...). Each photometric kind pairs with its radiometric counterpart

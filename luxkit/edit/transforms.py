@@ -270,8 +270,13 @@ _IMPLIED = {"rotational": ("rotational", "quadrant", "bilateral-c0", "bilateral-
 def symmetrise(dist: Distribution, symmetry: str, *, tol: float = 1e-6) -> Distribution:
     """The distribution made ``symmetry`` by averaging each plane with its mirror images.
 
+    A distribution that is not symmetric within ``tol`` gets a warning with the
+    largest deviation (per cent of the maximum); the flux of the average equals
+    the flux of the source (mirror images carry equal flux).
+
     Parameters
     ----------
+    dist : Distribution
     symmetry : str
         Type C: ``rotational``, ``quadrant``, ``bilateral-c0``, ``bilateral-c90``;
         types A/B: ``lateral``.
@@ -279,10 +284,12 @@ def symmetrise(dist: Distribution, symmetry: str, *, tol: float = 1e-6) -> Distr
         Largest difference (relative to the maximum) that counts as already
         symmetric: within it the planes are copied and nothing changes.
 
-    A distribution that is not symmetric within ``tol`` gets a warning with the
-    largest deviation (per cent of the maximum); the flux of the average equals
-    the flux of the source (mirror images carry equal flux).
+    Returns
+    -------
+    Distribution
 
+    Examples
+    --------
     >>> d = Distribution.from_arrays([0.0, 90.0, 180.0], [0.0, 90.0],
     ...                              [[1.0, 1.0], [2.0, 2.0], [1.0, 1.0]])
     >>> symmetrise(d, "quadrant").h_stored_deg.tolist()

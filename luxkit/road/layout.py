@@ -28,10 +28,10 @@ from the kerb it serves, positive over the carriageway, negative behind the kerb
 ``height`` the mounting height of the photometric centre above the road; ``offset``
 the x of the row's first luminaire (the field of the first row starts there).
 
-The pose (EN 13201-3:2015 clause 6.3, rotations: orientation about the vertical
-axis, then tilt)
---------------------------------------------------------------------------------
-``street_side_c_deg`` is the C angle of the file that points across the road to the
+The pose
+--------
+EN 13201-3:2015 clause 6.3: the orientation about the vertical axis, then the
+tilt. ``street_side_c_deg`` is the C angle of the file that points across the road to the
 street side (IES roadway files: 0, as the IES street side 270-0-90 is centred on
 0; CIE / EULUMDAT road files: 90, C0 along the road). Without it the file's
 symmetry decides (:func:`street_side`): a file symmetric about the C0-C180 plane
