@@ -42,7 +42,47 @@ def test_a_missing_docstring_is_found(monkeypatch):
     assert luxkit.MeshSurface is surfaces.MeshSurface
 
 
+def test_no_prose_or_doctest_sits_in_a_parameters_section():
+    """Text after the last parameter at the entries' indent (a paragraph, a doctest) shows on
+    the API page as more parameters in bold (it did for symmetrise and write_points_csv)."""
+    assert luxkit_docs.misparsed_parameters() == []
+
+
+def test_a_paragraph_after_the_parameters_is_found(monkeypatch):
+    from luxkit.edit import transforms
+
+    doc = transforms.symmetrise.__doc__.replace("    Returns\n    -------\n    Distribution\n",
+                                                "    A paragraph, not a parameter.\n")
+    monkeypatch.setattr(transforms.symmetrise, "__doc__", doc)
+    assert luxkit_docs.misparsed_parameters() == [
+        "luxkit.edit.symmetrise: A paragraph, not a parameter."]
+
+
+def test_namedtuple_field_aliases_are_left_out_of_the_api_pages():
+    """A NamedTuple's fields would each show "Alias for field number N" (seven on the
+    texture page's Convention)."""
+    from luxkit.texture.conventions import Convention
+
+    assert luxkit_docs._skip_field_alias(None, "class", "name", Convention.name, False, {})
+    assert luxkit_docs._skip_field_alias(None, "function", "light_profile", luxkit_docs.cli_group,
+                                         False, {}) is None
+
+
 # -- the command line ----------------------------------------------------------------------
+
+def test_an_address_in_a_help_text_is_text_not_a_link():
+    """docutils made ``--add``'s FILE@x=DEG a mailto: link and ``--scheduler``'s
+    tcp://HOST:PORT a web link on the CLI pages."""
+    from docutils.core import publish_parts
+
+    commands = luxkit_docs.cli_commands()
+    helps = [next(p.help for p in commands[name].params if p.name == option)
+             for name, option in (("edit", "add"), ("catalog", "scheduler"))]
+    assert "FILE@x=DEG" in helps[0] and "tcp://HOST:PORT" in helps[1]
+    for help_text in helps:
+        body = publish_parts(luxkit_docs._rst_text(help_text), writer="html")["body"]
+        assert "<a " not in body and ("@" in body or "&#64;" in body or "://" in body), body
+
 
 def test_every_cli_option_is_on_its_generated_page(tmp_path):
     names = luxkit_docs.write_cli(tmp_path)

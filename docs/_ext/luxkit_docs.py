@@ -30,6 +30,7 @@ import importlib
 import inspect
 import os
 import pkgutil
+import re
 import sys
 import types
 from pathlib import Path
@@ -282,9 +283,19 @@ def _rst_text(text: str) -> str:
     text = text.replace("\b", "").replace("\\[", "[")  # rich markup: \[ is a bracket
     paragraphs = [" ".join(line.strip() for line in block.splitlines() if line.strip())
                   for block in re.split(r"\n\s*\n", text)]
-    # markup characters escaped, but ``literal`` pairs (the help texts' own code) kept
-    return "\n\n".join(re.sub(r"(?<!`)`(?!`)|([\\*|_\[\]<>])",
-                               lambda m: "\\" + m.group(0), p) for p in paragraphs if p)
+    return "\n\n".join(_escaped(p) for p in paragraphs if p)
+
+
+def _escaped(paragraph: str) -> str:
+    """reStructuredText markup characters of a paragraph escaped outside its ````literal````
+    pairs (the help texts' own code, kept as code); an '@' and a '://' too, else docutils
+    links FILE@x=DEG as an e-mail address and tcp://HOST:PORT as a web address."""
+    import re
+
+    pieces = re.split(r"(``.+?``)", paragraph)
+    return "".join(piece if k % 2 else re.sub(r"[`\\*|_\[\]<>@]|:(?=//)",
+                                              lambda m: "\\" + m.group(0), piece)
+                   for k, piece in enumerate(pieces))
 
 
 def _indented(help_text: str) -> str:
@@ -603,8 +614,60 @@ def _resolve_short_name(app, env, node, contnode):
     return make_refnode(app.builder, node["refdoc"], docname, anchor, contnode, best)
 
 
+def _skip_field_alias(app, what, name, obj, skip, options) -> bool | None:
+    """Leave out a NamedTuple's field getters, whose only docstring is the generated "Alias
+    for field number N" (a page of them says nothing; the class docstring describes the
+    fields)."""
+    doc = getattr(obj, "__doc__", None) or ""
+    return True if FIELD_ALIAS.fullmatch(doc.strip()) else None
+
+
+#: The docstring Python gives a NamedTuple's field getter.
+FIELD_ALIAS = re.compile(r"Alias for field number \d+")
+
+#: The sections of a numpydoc docstring whose entries start with names.
+NAMED_SECTIONS = ("Parameters", "Other Parameters", "Attributes")
+
+
+def misparsed_parameters() -> list[str]:
+    """Public functions and classes (and their methods) whose Parameters / Attributes
+    section holds a line at the entries' indent that is not ``name : type`` nor ``name``
+    (prose or a doctest after the last entry, which the API page shows as parameters in
+    bold): ``where: the line``."""
+    found = []
+    for modname in public_modules():
+        module = importlib.import_module(modname)
+        for name, kind, elsewhere in _rows_of(modname):
+            if elsewhere is not None or kind not in ("function", "class", "exception"):
+                continue
+            obj = getattr(module, name)
+            members = [(name, obj)]
+            if kind == "class":
+                members += [(f"{name}.{m}", getattr(v, "fget", v)) for m, v in vars(obj).items()
+                            if not m.startswith("_") and callable(getattr(v, "fget", v))]
+            for where, member in members:
+                found += [f"{modname}.{where}: {line}" for line in _bad_entries(
+                    inspect.getdoc(member) or "")]
+    return found
+
+
+def _bad_entries(doc: str) -> list[str]:
+    lines = doc.splitlines()
+    bad, section = [], None
+    for k, line in enumerate(lines):
+        underline = k + 1 < len(lines) and re.fullmatch(r"-{3,}", lines[k + 1].strip())
+        if underline and line.strip():
+            section = line.strip()
+        elif section in NAMED_SECTIONS and line and not line[0].isspace() \
+                and not re.fullmatch(r"-{3,}", line) \
+                and not re.fullmatch(r"[\w*]+(, [\w*]+)*( :.*)?", line):
+            bad.append(line)
+    return bad
+
+
 def setup(app):
     app.connect("builder-inited", generate)
+    app.connect("autodoc-skip-member", _skip_field_alias)
     app.connect("autodoc-process-docstring", _constant_docstring, priority=400)
     app.connect("autodoc-process-docstring", _split_attribute_groups, priority=400)
     app.connect("autodoc-process-docstring", _undo_inline_type, priority=600)

@@ -53,16 +53,33 @@ __all__ = ["Convention", "CONVENTIONS", "convention", "texel_grid"]
 
 
 class Convention(NamedTuple):
-    """A renderer's reading of a light profile (see the module docstring)."""
+    """A renderer's reading of a light profile (see the module docstring).
+
+    Attributes
+    ----------
+    name : str
+    layouts : tuple of str
+        The layouts it reads; the first is the default.
+    normalisation : str
+        Its default normalisation.
+    to_renderer : (3, 3) float
+        Luminaire frame -> the renderer's light frame.
+    axes : str
+        Where the luminaire's axes go, in words.
+    how : str
+        How to use the file in the renderer.
+    grids : dict
+        Layout -> (shape(size), directions(shape), solid_angles_sr(shape)) in the
+        luminaire frame.
+    """
 
     name: str
-    layouts: tuple[str, ...]          # what it reads; the first is the default
-    normalisation: str                # its default normalisation
-    to_renderer: np.ndarray           # luminaire frame -> renderer light frame
-    axes: str                         # where the luminaire's axes go, in words
-    how: str                          # how to use the file in the renderer
-    grids: dict                       # layout -> (shape(size), directions(shape),
-    #                                   solid_angles_sr(shape)) in the luminaire frame
+    layouts: tuple[str, ...]
+    normalisation: str
+    to_renderer: np.ndarray
+    axes: str
+    how: str
+    grids: dict
 
 
 def _blender_equirect_directions(shape) -> np.ndarray:

@@ -45,7 +45,19 @@ MAX_TEXELS = 1 << 24
 
 
 class Layout(NamedTuple):
-    """One texel grid: its shape for a size, texel directions, solid angles, coordinates."""
+    """One texel grid: its shape for a size, texel directions, solid angles, coordinates.
+
+    Attributes
+    ----------
+    name : str
+    default_size : int
+    shape : callable(size) -> tuple of int
+    directions : callable(shape) -> (shape + (3,)) float
+        Unit texel directions in luxkit's luminaire frame.
+    solid_angles_sr : callable(shape) -> (shape) float
+    text : str
+        The layout in words.
+    """
 
     name: str
     default_size: int
