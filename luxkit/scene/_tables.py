@@ -74,6 +74,14 @@ def read_maintenance_factor(ctx, where, value) -> float:
     return read_number(ctx, where, "maintenance_factor", value, positive=True, high=1.0)
 
 
+def read_flag(ctx, where: str, table: dict, key: str, default: bool) -> bool:
+    """``table[key]`` (``default`` when absent) as true or false, or a positioned error."""
+    value = table.get(key, default)
+    if not isinstance(value, bool):
+        raise ctx.error(where, f"expected {key!r} as true or false, found {fmt_value(value)}")
+    return value
+
+
 def read_string(ctx, where, key, value) -> str:
     if not isinstance(value, str) or not value:
         raise ctx.error(where, f"expected {key!r} as a non-empty string, found "

@@ -80,8 +80,8 @@ import numpy as np
 
 from ..errors import InputError
 from ..surfaces import Grid, MeshSurface
-from ._tables import (check_keys, fmt_value, grid_offsets, read_array, read_number,
-                      read_numbers, read_string)
+from ._tables import (check_keys, fmt_value, grid_offsets, read_array, read_flag,
+                      read_number, read_numbers, read_string)
 from .model import Scene
 from .objects import Box, Cylinder, is_closed_outward, mesh_contains
 from .rooms import CEILING, FLOOR, WALLS, Opening, Room, distance_to_walls_m, inside_polygon
@@ -135,13 +135,6 @@ def _new_name(ctx, where: str, table: dict, scene: Scene) -> str:
         raise ctx.error(where, f"duplicate name {name!r} (rooms, objects and meshes share "
                                "one set of names)")
     return name
-
-
-def _flag(ctx, where: str, table: dict, key: str, default: bool) -> bool:
-    value = table.get(key, default)
-    if not isinstance(value, bool):
-        raise ctx.error(where, f"expected {key!r} as true or false, found {fmt_value(value)}")
-    return value
 
 
 def _add_mesh(scene: Scene, name: str, mesh, shadows: bool, rho=None) -> None:
@@ -218,7 +211,7 @@ def add_room(ctx, where: str, r: dict, scene: Scene) -> None:
         raise ctx.error(where, f"expected [[room.opening]] tables, found opening = "
                                f"{fmt_value(openings)}")
     rho = _room_reflectance(ctx, where, r["reflectance"]) if "reflectance" in r else {}
-    shadows = _flag(ctx, where, r, "casts_shadows", True)
+    shadows = read_flag(ctx, where, r, "casts_shadows", True)
     if rho and not shadows:
         raise ctx.error(where, "a room with a 'reflectance' must block light: remove "
                                "'casts_shadows = false' or the reflectance")
@@ -280,8 +273,8 @@ def add_object(ctx, where: str, t: dict, scene: Scene, kind: str) -> None:
         def make(p):
             return Cylinder(tuple(p), radius, height, sections)
         faces_each = 4 * sections
-    shadows = _flag(ctx, where, t, "casts_shadows", True)
-    solid = _flag(ctx, where, t, "solid", True)
+    shadows = read_flag(ctx, where, t, "casts_shadows", True)
+    solid = read_flag(ctx, where, t, "solid", True)
     rho = (read_number(ctx, where, "reflectance", t["reflectance"], low=0.0, high=1.0)
            if "reflectance" in t else None)
     if rho is not None and not shadows:

@@ -13,7 +13,7 @@ from .._input import read_input_bytes
 from ..errors import EXCERPT_CHARS, InputError, LuxkitError, quote
 from ..formats.gldf import luminaire_mesh
 from ..illuminance import Occluder, check_mesh
-from ._tables import SceneFiles, check_keys, fmt_value, read_number, read_string
+from ._tables import SceneFiles, check_keys, fmt_value, read_flag, read_number, read_string
 from .layout import mesh_solid
 from .model import Scene
 from .orientation import ORIENTATIONS, room_orientation
@@ -120,10 +120,7 @@ def add_mesh(ctx, where: str, m: dict, scene: Scene, files: SceneFiles) -> None:
         with np.errstate(all="ignore"):  # a non-finite result is refused next
             mesh.apply_transform(np.asarray(t, dtype=float))
         _check_mesh(ctx, where, mesh, f"mesh file {file!r} after its 'transform'")
-    shadows = m.get("casts_shadows", True)
-    if not isinstance(shadows, bool):
-        raise ctx.error(where, f"expected 'casts_shadows' as true or false, found "
-                               f"{fmt_value(shadows)}")
+    shadows = read_flag(ctx, where, m, "casts_shadows", True)
     if "reflectance" in m:
         scene.reflectance[name] = _mesh_reflectance(ctx, where, m["reflectance"], mesh, shadows)
     scene.meshes[name] = mesh

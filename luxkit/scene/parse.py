@@ -19,7 +19,7 @@ from ..geometry import unit_vector
 from ..illuminance import MODES, Luminaire
 from ..surfaces import Grid, MeshSurface, grids_overlap, mesh_spacing, subdivided_face_count
 from ._tables import (ARRAY_KEYS, Ctx, ParseHook, SceneFiles, TableReader, check_keys,
-                      fmt_value, grid_offsets, read_array, read_distribution,
+                      fmt_value, grid_offsets, read_array, read_distribution, read_flag,
                       read_maintenance_factor, read_number, read_numbers, read_string,
                       table_list, table_where)
 from .limits import ResourceLimits
@@ -140,7 +140,7 @@ def parse_scene(text: str, *, source: str = "<scene>", base_dir: str | Path = ".
         for k, t in enumerate(table_list(ctx, doc, kind), 1):
             add_object(ctx, table_where(kind, k), t, scene, kind)
     classify_tables(ctx, scene)
-    point_source = _read_bool(ctx, "", "point_source", doc.get("point_source", False))
+    point_source = read_flag(ctx, "", doc, "point_source", False)
     lums = [(table_where("luminaire", k), lum) for k, lum in
             enumerate(table_list(ctx, doc, "luminaire"), 1)]
     for where, lum in lums:
@@ -250,12 +250,6 @@ def _array_offsets(ctx, where: str, lum: dict, scene: Scene) -> list[np.ndarray]
     return grid_offsets(cnt, sp)
 
 
-def _read_bool(ctx, where: str, key: str, value) -> bool:
-    if not isinstance(value, bool):
-        raise ctx.error(where, f"expected {key!r} as true or false, found {fmt_value(value)}")
-    return value
-
-
 def _add_luminaires(ctx, where: str, lum: dict, scene: Scene, files: SceneFiles,
                     keys: set, point_source: bool = False) -> None:
     """One ``[[luminaire]]`` table: its file placed once or as an array (a point source
@@ -270,7 +264,7 @@ def _add_luminaires(ctx, where: str, lum: dict, scene: Scene, files: SceneFiles,
         flux = read_number(ctx, where, "flux_lm", flux, positive=True)
     lmf = read_maintenance_factor(ctx, where, lum.get("maintenance_factor",
                                                   scene.maintenance_factor))
-    point_source = _read_bool(ctx, where, "point_source", lum.get("point_source", point_source))
+    point_source = read_flag(ctx, where, lum, "point_source", point_source)
     offsets = _array_offsets(ctx, where, lum, scene)
     name = lum.get("name", Path(str(lum["file"])).stem)
     if not isinstance(name, str):
@@ -359,9 +353,7 @@ def _mesh_surface(ctx, where: str, s: dict, name: str, scene: Scene) -> MeshSurf
     if at not in ("faces", "vertices"):
         raise ctx.error(where, f"expected 'at' as 'faces' or 'vertices', found {fmt_value(at)}")
     max_edge = _max_edge(ctx, where, s.get("max_edge", "auto"), scene.meshes[mname])
-    flip = s.get("flip", False)
-    if not isinstance(flip, bool):
-        raise ctx.error(where, f"expected 'flip' as true or false, found {fmt_value(flip)}")
+    flip = read_flag(ctx, where, s, "flip", False)
     mesh = scene.meshes[mname]
     _check_mesh_size(ctx, where, scene, mesh, at, max_edge)
     return MeshSurface(mesh, at=at, max_edge_m=max_edge, flip=flip, name=name)
@@ -432,10 +424,7 @@ def _add_surface(ctx, where: str, s: dict, scene: Scene) -> None:
     if not np.any(axis):
         raise ctx.error(where, "expected 'axis' to be a non-zero vector")
     axis = unit_vector(axis, "axis")  # any finite size: 1e-320 is +z, not 0 lx
-    keep = s.get("keep_inside", False)
-    if not isinstance(keep, bool):
-        raise ctx.error(where, f"expected 'keep_inside' as true or false, found "
-                               f"{fmt_value(keep)}")
+    keep = read_flag(ctx, where, s, "keep_inside", False)
     surf: Grid | MeshSurface
     outside = faces = None
     try:
