@@ -87,7 +87,7 @@ from luxkit import _jit, _radiosity_kernels
 from luxkit._dask import client as dask_client, usage_problem as dask_usage_problem
 from luxkit._input import read_input_bytes
 from luxkit._io import check_outputs
-from luxkit.emergency import EMERGENCY_HOOK, check
+from luxkit.emergency import EMERGENCY_HOOK, check, plan_problem
 from luxkit.errors import InputError, LuxkitWarning, quote
 from luxkit.glare import ugr_text
 from luxkit.illuminance import Luminaire, illuminance, kernels_compiled
@@ -321,11 +321,9 @@ def _emergency_sections(sc, shadows: bool) -> tuple:
     plan = sc.extensions.get("emergency")
     if plan is None or not (plan.targets or plan.luminaires):
         return ()
-    if not plan.targets or not plan.luminaires:
-        warn(f"{sc.source}: the emergency tables name "
-             + ("no escape route, open area, high-risk area or safety point"
-                if not plan.targets else "no emergency luminaire")
-             + ": the report has no emergency lighting section")
+    problem = plan_problem(plan)
+    if problem is not None:
+        warn(f"{sc.source}: {problem}; the report has no emergency lighting section")
         return ()
     from luxkit.emergency.report import emergency_section
 

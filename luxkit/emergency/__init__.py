@@ -26,13 +26,14 @@ from __future__ import annotations
 from .calculation import EmergencyCalculation, TargetResult, calculate
 from .glare import GlareCheck, glare_check, zone_max_intensity
 from .luminaires import EmergencyLuminaire
-from .parse import DEFAULT_RULES, EMERGENCY_HOOK, EmergencyPlan, load_emergency, parse_emergency
+from .parse import (DEFAULT_RULES, EMERGENCY_HOOK, EmergencyPlan, load_emergency,
+                    parse_emergency, plan_problem)
 from .results import Assessment, Check, DurationCheck, EmergencyResult, assess, check
 from .rules import EN1838_GLARE_CD, RULE_SETS, Criterion, RuleSet, glare_limit_cd, rule_set
 from .spacing import SPACING_CASES, SpacingRow, SpacingTable, spacing_table
 from .targets import EscapeRoute, HighRiskArea, OpenArea, SafetyPoint
 
-__all__ = ["load_emergency", "parse_emergency", "EmergencyPlan", "EMERGENCY_HOOK",
+__all__ = ["load_emergency", "parse_emergency", "plan_problem", "EmergencyPlan", "EMERGENCY_HOOK",
            "DEFAULT_RULES", "calculate", "EmergencyCalculation", "TargetResult", "check",
            "assess", "EmergencyResult", "Assessment", "Check", "DurationCheck", "GlareCheck",
            "glare_check", "zone_max_intensity", "EmergencyLuminaire", "RULE_SETS", "RuleSet",

@@ -50,7 +50,7 @@ from .rules import RULE_SETS, rule_set
 from .targets import (AREA_STEP_M, OPEN_AREA_BORDER_M, ROUTE_STEP_M, EscapeRoute, HighRiskArea,
                       OpenArea, SafetyPoint)
 
-__all__ = ["EmergencyPlan", "EMERGENCY_HOOK", "load_emergency", "parse_emergency",
+__all__ = ["EmergencyPlan", "EMERGENCY_HOOK", "load_emergency", "parse_emergency", "plan_problem",
            "DEFAULT_RULES"]
 
 #: The rule sets checked when neither the scene file nor the caller names any.
@@ -205,15 +205,22 @@ EMERGENCY_HOOK = ParseHook("emergency", ("emergency", "escape_route", "open_area
                             "safety_point": frozenset(_POINT_KEYS)})
 
 
+def plan_problem(plan: EmergencyPlan) -> str | None:
+    """Why ``plan`` has nothing to check (no target, or no emergency luminaire), or None."""
+    if not plan.targets:
+        return ("no [[escape_route]], [[open_area]], [[high_risk_area]] or [[safety_point]]: "
+                "nothing to check")
+    if not plan.luminaires:
+        return ("no emergency luminaire: give a [[luminaire]] emergency = true, "
+                "emergency_file or emergency_factor (or a .gldf with emergency emitters)")
+    return None
+
+
 def _plan_of(scene: Scene) -> EmergencyPlan:
     plan = scene.extensions["emergency"]
-    if not plan.targets:
-        raise InputError(f"{scene.source}: no [[escape_route]], [[open_area]], "
-                         "[[high_risk_area]] or [[safety_point]]: nothing to check")
-    if not plan.luminaires:
-        raise InputError(f"{scene.source}: no emergency luminaire: give a [[luminaire]] "
-                         "emergency = true, emergency_file or emergency_factor (or a .gldf "
-                         "with emergency emitters)")
+    problem = plan_problem(plan)
+    if problem is not None:
+        raise InputError(f"{scene.source}: {problem}")
     return plan
 
 
